@@ -1,0 +1,36 @@
+#pragma once
+/// The subcommands of the fsilab command line, each in its own file: it declares its options
+/// on the CLI11 app, and runs when chosen, returning the process exit code.
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fsilab::app {
+
+/// Exit codes: a diverged run is a result, told apart from bad input or a failure.
+enum ExitCode : int { exit_completed = 0, exit_failed = 1, exit_diverged = 2 };
+
+/// The built-in cases: $FSILAB_CASES_DIR if set, else the source tree's benchmarks/cases.
+std::filesystem::path cases_directory();
+
+/// "fsilab: error: <message>" on stderr, from rank 0 only (every rank hits the same bad input).
+void report_error(const std::string& message);
+
+struct RunOptions {
+  std::string case_name = "verification/poisson-2d";
+  std::string strategy, level, dt, end, output;  // kept as text: the schema checks them
+  std::vector<std::string> sets;
+};
+CLI::App* add_run_command(CLI::App& app, RunOptions& options);
+int run_case(const RunOptions& options);
+
+CLI::App* add_cases_command(CLI::App& app);
+int list_builtin_cases();
+
+CLI::App* add_keys_command(CLI::App& app);
+int list_case_keys();
+
+}  // namespace fsilab::app

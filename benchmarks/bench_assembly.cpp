@@ -1,0 +1,366 @@
+// Assembly throughput of core/assembler (issue 2): cells per second for
+//   * the 2D P1 vector Laplacian (two unknowns per vertex, interleaved; 6x6 element matrices),
+//   * the 3D P1 scalar Laplacian (4x4 element matrices),
+// each on >= 1M cells of a gmsh unit box, refined uniformly. Setup (mesh, distribute,
+// FunctionSpace, Assembler graph) is timed apart from the assembly proper, which is what a
+// time step repeats: new_matrix + add_cells + finish. The assembly runs several times; best
+// and median are reported. Two cheap variants split its cost: the same loop with a kernel
+// that copies a constant matrix (scatter + loop overhead only), and the kernel alone over
+// all cells with no scatter (kernel evaluation only).
+//
+//   bench_assembly [JSON_PATH] [--quick] [--repetitions N]   (JSON_PATH: bench_assembly.json)
+//   mpirun -n P bench_assembly ...                           (per-rank throughput reported)
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <nlohmann/json.hpp>
+
+#include "benchmarks/stream_triad.hpp"
+#include "core/assembler.hpp"
+#include "core/function_space.hpp"
+#include "core/gmsh_io.hpp"
+#include "core/lagrange.hpp"
+#include "core/partition.hpp"
+#include "core/quadrature.hpp"
+
+namespace {
+
+using namespace fsilab;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Times `work` on every rank and returns the slowest rank's seconds (what a parallel
+/// phase costs); the barrier keeps one rank's late start out of the others' clocks.
+/// `local` receives this rank's own seconds, for per-rank throughput.
+double timed(const la::Comm& comm, const std::function<void()>& work, double* local = nullptr) {
+  comm.barrier();
+  const auto t0 = Clock::now();
+  work();
+  const double t = seconds_since(t0);
+  double slowest = t;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, t, Teuchos::outArg(slowest));
+  if (local) *local = t;
+  return slowest;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// --- kernels, written as verification/elliptic.cpp writes them (reference tabulation,
+// affine map, quadrature loop), so that their cost is what the project's solvers pay.
+
+template <int D>
+AffineMap<D> cell_map(const Mesh& mesh, int c) {
+  const int* v = mesh.cell_vertices(c);
+  return AffineMap<D>([&](int i) { return mesh.vertex(v[i]); });
+}
+
+template <int D>
+Eigen::Matrix<double, D + 1, D> physical_gradients(const ReferenceTabulation& tab, int q,
+                                                   const Eigen::Matrix<double, D, D>& J_inv_T) {
+  Eigen::Matrix<double, D + 1, D> G;
+  for (int i = 0; i <= D; ++i)
+    G.row(i) = (J_inv_T * Eigen::Map<const Eigen::Matrix<double, D, 1>>(tab.gradient(q, i))).transpose();
+  return G;
+}
+
+/// grad u : grad v for `Components` copies of a P1 scalar Laplacian, dofs interleaved
+/// (dof = node * Components + component): the block pattern of the vector problems.
+template <int D, int Components>
+struct P1LaplacianKernel {
+  static constexpr int nodes = D + 1;
+  static constexpr int size = nodes * Components;
+  const Mesh& mesh;
+  const ReferenceTabulation& tab;
+
+  void operator()(int c, ElementMatrix<size>& Ae) const {
+    const auto map = cell_map<D>(mesh, c);
+    for (int q = 0; q < tab.rule->size(); ++q) {
+      const auto G = physical_gradients<D>(tab, q, map.J_inv_T);
+      const Eigen::Matrix<double, nodes, nodes> K = (tab.rule->weights[q] * std::abs(map.det)) * G * G.transpose();
+      for (int i = 0; i < nodes; ++i)
+        for (int j = 0; j < nodes; ++j)
+          for (int a = 0; a < Components; ++a) Ae(i * Components + a, j * Components + a) += K(i, j);
+    }
+  }
+};
+
+// --- one benchmark case
+
+struct Settings {
+  std::string name;
+  int dim = 2, components = 1;
+  double h = 0.1;
+  int level = 0;
+};
+
+struct Sample {  // one assembly: the slowest rank's seconds per phase
+  double new_matrix = 0, add_cells = 0, finish = 0, total = 0, local_total = 0;
+};
+
+struct Summary {
+  double best = 0, median = 0;
+  std::vector<double> all;
+};
+
+Summary summarize(const std::vector<double>& all) {
+  return {*std::min_element(all.begin(), all.end()), median(all), all};
+}
+
+nlohmann::json to_json(const Summary& s) {
+  return {{"best_seconds", s.best}, {"median_seconds", s.median}, {"all_seconds", s.all}};
+}
+
+struct CaseResult {
+  Settings settings;
+  long long cells = 0, vertices = 0, dofs = 0, nonzeros = 0;
+  long long min_rank_cells = 0, max_rank_cells = 0;
+  double mesh_s = 0, distribute_s = 0, space_s = 0, assembler_s = 0;
+  Summary total, new_matrix, add_cells, finish, scatter_only, kernel_only;
+  double min_rank_cells_per_s = 0, max_rank_cells_per_s = 0;  // best repetition, own clock
+  double row_sum_error = 0, frobenius = 0;
+  double csr_bytes = 0;  // values + column indices + row offsets of the global matrix
+};
+
+template <int D, int Components>
+CaseResult run_case(const Settings& s, int repetitions, const Teuchos::RCP<const la::Comm>& comm) {
+  using Kernel = P1LaplacianKernel<D, Components>;
+  constexpr int N = Kernel::size;
+  CaseResult r;
+  r.settings = s;
+  const bool root = comm->getRank() == 0;
+
+  // --- setup: built once per mesh, shared by every matrix of a run
+  GlobalMesh global;
+  r.mesh_s = timed(*comm, [&] { if (root) global = unit_box_mesh(D, s.h, s.level); });
+  Mesh mesh;
+  r.distribute_s = timed(*comm, [&] { mesh = distribute(global, MPI_COMM_WORLD); });
+  global = GlobalMesh();  // the rank-local mesh is all that assembly needs
+  std::unique_ptr<FunctionSpace> space;
+  r.space_s = timed(*comm, [&] { space = std::make_unique<FunctionSpace>(mesh, 1, Components); });
+  std::unique_ptr<Assembler> assembler;
+  r.assembler_s = timed(*comm, [&] { assembler = std::make_unique<Assembler>(*space); });
+
+  r.cells = mesh.num_global_cells;
+  r.vertices = mesh.num_global_vertices;
+  r.dofs = space->num_global_dofs();
+  const long long my_cells = mesh.num_cells();
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, my_cells, Teuchos::outArg(r.min_rank_cells));
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, my_cells, Teuchos::outArg(r.max_rank_cells));
+
+  const ReferenceTabulation tab(D, 1, 0);  // P1 stiffness: one point is exact
+  const Kernel kernel{mesh, tab};
+
+  // --- the assembly proper, repeated; one matrix alive at a time
+  Teuchos::RCP<la::FECrsMatrix> A;
+  std::vector<double> total, new_matrix, add_cells, finish, local_total;
+  for (int rep = 0; rep < repetitions; ++rep) {
+    A = Teuchos::null;  // freeing the previous matrix is not part of assembling this one
+    Sample t;
+    comm->barrier();
+    const auto t0 = Clock::now();
+    t.new_matrix = timed(*comm, [&] { A = assembler->new_matrix(); });
+    t.add_cells = timed(*comm, [&] { assembler->add_cells<N>(*A, kernel); });
+    t.finish = timed(*comm, [&] { Assembler::finish(*A); });
+    t.local_total = seconds_since(t0);
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, t.local_total, Teuchos::outArg(t.total));
+    total.push_back(t.total);
+    new_matrix.push_back(t.new_matrix);
+    add_cells.push_back(t.add_cells);
+    finish.push_back(t.finish);
+    local_total.push_back(t.local_total);
+  }
+  r.total = summarize(total);
+  r.new_matrix = summarize(new_matrix);
+  r.add_cells = summarize(add_cells);
+  r.finish = summarize(finish);
+
+  // Per-rank throughput: each rank's own cells over its own clock (best repetition); with
+  // one rank this is the single-core number the target is about. The per-phase barriers
+  // make a fast rank wait for a slow one, so its clock includes that wait.
+  const double my_rate = static_cast<double>(my_cells) / *std::min_element(local_total.begin(), local_total.end());
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, my_rate, Teuchos::outArg(r.min_rank_cells_per_s));
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, my_rate, Teuchos::outArg(r.max_rank_cells_per_s));
+
+  // Sanity of what was timed: a Laplacian without boundary conditions maps constants to
+  // zero, so max |A 1| must be round-off relative to the largest entry.
+  {
+    la::Vector ones(A->getDomainMap()), y(A->getRangeMap());
+    ones.putScalar(1.0);
+    A->apply(ones, y);
+    r.frobenius = A->getFrobeniusNorm();
+    r.row_sum_error = y.normInf() / (r.frobenius / std::sqrt(static_cast<double>(r.dofs)));
+    r.nonzeros = static_cast<long long>(A->getGlobalNumEntries());
+    r.csr_bytes = static_cast<double>(r.nonzeros) * (sizeof(double) + sizeof(la::LocalOrdinal)) +
+                  static_cast<double>(r.dofs + 1) * sizeof(std::size_t);
+  }
+
+  // Split of add_cells: (a) scatter only: the same loop with a kernel that copies a fixed
+  // element matrix (loop, setZero, copy and sum_into); (b) kernel only: every cell's
+  // element matrix computed, summed into a sink instead of the matrix.
+  ElementMatrix<N> fixed;
+  fixed.setZero();
+  kernel(0, fixed);
+  std::vector<double> scatter_only, kernel_only;
+  double sink = 0.0;
+  for (int rep = 0; rep < repetitions; ++rep) {
+    A = Teuchos::null;
+    A = assembler->new_matrix();
+    scatter_only.push_back(timed(*comm, [&] {
+      assembler->add_cells<N>(*A, [&](int, ElementMatrix<N>& Ae) { Ae = fixed; });
+    }));
+    kernel_only.push_back(timed(*comm, [&] {
+      ElementMatrix<N> Ae;
+      const int nc = mesh.num_cells();
+      for (int c = 0; c < nc; ++c) {
+        Ae.setZero();
+        kernel(c, Ae);
+        sink += Ae.sum();  // keeps every entry live
+      }
+    }));
+    Assembler::finish(*A);
+  }
+  A = Teuchos::null;
+  if (sink == 42.0) std::printf("(sink)\n");  // never true in practice; defeats elimination
+  r.scatter_only = summarize(scatter_only);
+  r.kernel_only = summarize(kernel_only);
+  return r;
+}
+
+nlohmann::json to_json(const CaseResult& r, int ranks) {
+  const double cells = static_cast<double>(r.cells);
+  return {{"name", r.settings.name},
+          {"dim", r.settings.dim},
+          {"components", r.settings.components},
+          {"element_matrix", std::to_string((r.settings.dim + 1) * r.settings.components) + "x" +
+                                 std::to_string((r.settings.dim + 1) * r.settings.components)},
+          {"mesh", {{"generator", "unit_box_mesh"}, {"h", r.settings.h}, {"level", r.settings.level}}},
+          {"cells", r.cells},
+          {"vertices", r.vertices},
+          {"dofs", r.dofs},
+          {"nonzeros", r.nonzeros},
+          {"cells_per_rank_min", r.min_rank_cells},
+          {"cells_per_rank_max", r.max_rank_cells},
+          {"setup_seconds",
+           {{"mesh", r.mesh_s},
+            {"distribute", r.distribute_s},
+            {"function_space", r.space_s},
+            {"assembler", r.assembler_s},
+            {"total", r.mesh_s + r.distribute_s + r.space_s + r.assembler_s}}},
+          {"assembly", to_json(r.total)},
+          {"new_matrix", to_json(r.new_matrix)},
+          {"add_cells", to_json(r.add_cells)},
+          {"finish", to_json(r.finish)},
+          {"add_cells_scatter_only", to_json(r.scatter_only)},
+          {"kernel_only", to_json(r.kernel_only)},
+          {"cells_per_s_best", cells / r.total.best},
+          {"cells_per_s_median", cells / r.total.median},
+          {"cells_per_s_per_rank_best", cells / r.total.best / ranks},
+          {"cells_per_s_rank_min", r.min_rank_cells_per_s},
+          {"cells_per_s_rank_max", r.max_rank_cells_per_s},
+          {"ns_per_cell_per_rank_best", 1e9 * r.total.best * ranks / cells},
+          {"csr_bytes", r.csr_bytes},
+          {"csr_bytes_per_s_best", r.csr_bytes / r.total.best},
+          {"check_row_sum_error_relative", r.row_sum_error},
+          {"check_frobenius_norm", r.frobenius}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tpetra::ScopeGuard mpi(&argc, &argv);
+  std::string json_path = "bench_assembly.json";
+  bool quick = false;
+  int repetitions = 5;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--quick") {
+      quick = true;
+    } else if (arg == "--repetitions" && i + 1 < argc) {
+      repetitions = std::max(1, std::atoi(argv[++i]));
+    } else if (arg == "-h" || arg == "--help") {
+      std::cout << "usage: bench_assembly [JSON_PATH] [--quick] [--repetitions N]\n";
+      return 0;
+    } else {
+      json_path = arg;
+    }
+  }
+  auto comm = la::make_comm(MPI_COMM_WORLD);
+  const bool root = comm->getRank() == 0;
+  const int ranks = comm->getSize();
+
+  // Coarse gmsh meshes refined uniformly (fast to make): 2D h = 0.01, level 3 gives about
+  // 1.5M triangles; 3D h = 0.07, level 2 about 1.2M tetrahedra. --quick: two levels fewer.
+  const int fewer = quick ? 2 : 0;
+  const std::vector<Settings> settings = {
+      {"2D P1 vector Laplacian", 2, 2, 0.01, 3 - fewer},
+      {"3D P1 scalar Laplacian", 3, 1, 0.07, 2 - fewer},
+  };
+
+  // The memory bandwidth of this machine, in the same run, for context (bench_spmv's triad):
+  // assembly of a large system streams the whole matrix at least once.
+  comm->barrier();
+  const auto triad = bench::stream_triad(quick ? (std::size_t(1) << 22) : (std::size_t(1) << 24), 5);
+
+  std::vector<CaseResult> results;
+  results.push_back(run_case<2, 2>(settings[0], repetitions, comm));
+  results.push_back(run_case<3, 1>(settings[1], repetitions, comm));
+
+  if (!root) return 0;
+  std::printf("\nAssembly throughput: %d rank%s, %d repetitions; times are the slowest rank's\n\n",
+              ranks, ranks > 1 ? "s" : "", repetitions);
+  std::printf("| case | cells | dofs | setup [s] | assembly best / median [s] | cells/s per rank (best) "
+              "| new_matrix / add_cells / finish [s] | kernel only / scatter only [s] |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  nlohmann::json cases = nlohmann::json::array();
+  for (const auto& r : results) {
+    const double setup = r.mesh_s + r.distribute_s + r.space_s + r.assembler_s;
+    std::printf("| %s | %lld | %lld | %.2f | %.3f / %.3f | %.3g | %.3f / %.3f / %.3f | %.3f / %.3f |\n",
+                r.settings.name.c_str(), r.cells, r.dofs, setup, r.total.best, r.total.median,
+                static_cast<double>(r.cells) / r.total.best / ranks, r.new_matrix.best,
+                r.add_cells.best, r.finish.best, r.kernel_only.best, r.scatter_only.best);
+    cases.push_back(to_json(r, ranks));
+  }
+  std::printf("\nsetup split [s] (mesh / distribute / FunctionSpace / Assembler graph):\n");
+  for (const auto& r : results)
+    std::printf("  %s: %.2f / %.2f / %.2f / %.2f\n", r.settings.name.c_str(), r.mesh_s,
+                r.distribute_s, r.space_s, r.assembler_s);
+  std::printf("checks (max|A 1| relative to the rms entry, should be round-off):");
+  for (const auto& r : results) std::printf(" %.1e", r.row_sum_error);
+  std::printf("\nSTREAM triad (rank 0): %.2f GB/s\n", triad.gb_per_s);
+
+  const double rate_2d = static_cast<double>(results[0].cells) / results[0].total.best / ranks;
+  const bool meets = rate_2d >= 1e6;
+  std::printf("target >= 1M 2D P1 cells/s per core: %.3g cells/s per rank -> %s\n", rate_2d,
+              meets ? "met" : "NOT met");
+
+  const nlohmann::json out = {
+      {"benchmark", "assembly"},
+      {"mpi_ranks", ranks},
+      {"quick", quick},
+      {"repetitions", repetitions},
+      {"timing", "slowest rank per phase, after a barrier; assembly = new_matrix + add_cells + finish"},
+      {"triad", {{"elements", triad.elements}, {"best_seconds_rank0", triad.best_seconds},
+                 {"gb_per_s_rank0", triad.gb_per_s}}},
+      {"cases", cases},
+      {"target_cells_per_s_per_core_2d", 1e6},
+      {"cells_per_s_per_rank_2d", rate_2d},
+      {"meets_target", meets}};
+  std::ofstream(json_path) << out.dump(2) << "\n";
+  std::printf("wrote %s\n", json_path.c_str());
+  return 0;
+}

@@ -1,0 +1,169 @@
+#include "core/assembler.hpp"
+
+#include "core/lagrange.hpp"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+namespace fsilab {
+
+Assembler::Assembler(const FunctionSpace& space)
+    : space_(&space), dofs_per_cell_(space.nodes_per_cell() * space.components()) {
+  const Mesh& mesh = space.mesh();
+  const int nc = mesh.num_cells(), npc = space.nodes_per_cell(), ncomp = space.components();
+  cell_dofs_.resize(static_cast<std::size_t>(nc) * dofs_per_cell_);
+  std::vector<int> valence(space.num_nodes(), 0);
+  for (int c = 0; c < nc; ++c) {
+    const int* nodes = space.cell_nodes(c);
+    for (int i = 0; i < npc; ++i) {
+      ++valence[nodes[i]];
+      for (int k = 0; k < ncomp; ++k) cell_dofs_[static_cast<std::size_t>(c) * dofs_per_cell_ + i * ncomp + k] = nodes[i] * ncomp + k;
+    }
+  }
+  // A row couples at most (cells around its node) x (dofs per cell); an exact count is not
+  // needed because the graph is compressed at fill-complete.
+  const int max_valence = valence.empty() ? 1 : *std::max_element(valence.begin(), valence.end());
+  const std::size_t max_row = static_cast<std::size_t>(max_valence) * dofs_per_cell_;
+
+  auto overlap = space.overlap_map();
+  graph_ = Teuchos::rcp(new la::FECrsGraph(space.owned_map(), overlap, max_row));
+  graph_->beginAssembly();
+  std::vector<la::GlobalOrdinal> gids(dofs_per_cell_);
+  for (int c = 0; c < nc; ++c) {
+    const int* dofs = cell_dofs(c);
+    for (int j = 0; j < dofs_per_cell_; ++j) gids[j] = overlap->getGlobalElement(dofs[j]);
+    for (int i = 0; i < dofs_per_cell_; ++i)
+      graph_->insertGlobalIndices(gids[i], dofs_per_cell_, gids.data());
+  }
+  graph_->endAssembly();
+
+  // Column numbering of the owned + shared matrix, seen from one matrix in assembly mode.
+  la::FECrsMatrix probe(graph_);
+  probe.beginAssembly();
+  auto col_map = probe.getColMap();
+  column_of_dof_.resize(overlap->getNodeNumElements());
+  for (std::size_t i = 0; i < column_of_dof_.size(); ++i)
+    column_of_dof_[i] = col_map->getLocalElement(overlap->getGlobalElement(static_cast<int>(i)));
+  probe.endAssembly();
+}
+
+Teuchos::RCP<la::FECrsMatrix> Assembler::new_matrix() const {
+  auto A = Teuchos::rcp(new la::FECrsMatrix(graph_));
+  A->beginAssembly();
+  return A;
+}
+
+Teuchos::RCP<la::FEMultiVector> Assembler::new_rhs() const {
+  auto b = Teuchos::rcp(new la::FEMultiVector(space_->owned_map(),
+                                              Teuchos::rcp(new la::Import(space_->owned_map(), space_->overlap_map())), 1));
+  b->beginAssembly();
+  return b;
+}
+
+Assembler::LocalCsr Assembler::local_csr(la::FECrsMatrix& A) {
+  auto local = A.getLocalMatrixHost();
+  return {local.graph.row_map.data(), local.graph.entries.data(), local.values.data()};
+}
+
+void Assembler::finish(la::FECrsMatrix& A) { A.endAssembly(); }
+Teuchos::RCP<la::Vector> Assembler::finish(la::FEMultiVector& b) {
+  b.endAssembly();
+  auto owned = Teuchos::rcp(new la::Vector(b.getMap()));
+  owned->update(1.0, *b.getVector(0), 0.0);
+  return owned;
+}
+
+void Assembler::apply_dirichlet(la::CrsMatrix& A, la::MultiVector& b, const DirichletBC& bc) {
+  if (bc.dofs.size() != bc.values.size()) throw std::invalid_argument("apply_dirichlet: dofs/values size mismatch");
+  auto domain = A.getDomainMap();
+  // Lifting: b <- b - A g, with g the Dirichlet values (zero elsewhere).
+  la::Vector g(domain), marker(domain);
+  {
+    auto gv = g.getDataNonConst(0);
+    auto mv = marker.getDataNonConst(0);
+    for (std::size_t i = 0; i < bc.dofs.size(); ++i) {
+      gv[bc.dofs[i]] = bc.values[i];
+      mv[bc.dofs[i]] = 1.0;
+    }
+  }
+  A.apply(g, b, Teuchos::NO_TRANS, -1.0, 1.0);
+
+  la::Vector column_marker(A.getColMap());
+  column_marker.doImport(marker, la::Import(domain, A.getColMap()), Tpetra::INSERT);
+  auto cm = column_marker.getData(0);
+  auto rm = marker.getData(0);
+  auto gv = g.getData(0);
+  auto row_map = A.getRowMap();
+  auto col_map = A.getColMap();
+
+  // Row by row through Tpetra's API: in parallel the owned rows of an FECrsMatrix are a view
+  // into the owned + shared storage, which raw edits of the local matrix would bypass.
+  auto* fe = dynamic_cast<la::FECrsMatrix*>(&A);  // FE matrices guard edits by a modify phase
+  if (fe) fe->beginModify(); else A.resumeFill();
+  auto bv = b.getDataNonConst(0);
+  const int nrows = static_cast<int>(row_map->getNodeNumElements());
+  std::vector<double> row_values;
+  std::vector<int> row_columns;
+  for (int r = 0; r < nrows; ++r) {
+    la::CrsMatrix::local_inds_host_view_type columns;
+    la::CrsMatrix::values_host_view_type values;
+    A.getLocalRowView(r, columns, values);
+    const bool dirichlet_row = rm[r] != 0.0;
+    const int diagonal_column = col_map->getLocalElement(row_map->getGlobalElement(r));
+    row_values.assign(values.data(), values.data() + values.extent(0));
+    row_columns.assign(columns.data(), columns.data() + columns.extent(0));
+    bool changed = false;
+    for (std::size_t k = 0; k < row_columns.size(); ++k) {
+      const int col = row_columns[k];
+      if (col == diagonal_column && dirichlet_row) {
+        // Keep the diagonal's scale so the row is as well conditioned as its neighbours.
+        if (row_values[k] == 0.0) row_values[k] = 1.0;
+        bv[r] = row_values[k] * gv[r];
+        changed = true;
+      } else if ((dirichlet_row || cm[col] != 0.0) && row_values[k] != 0.0) {
+        row_values[k] = 0.0;
+        changed = true;
+      }
+    }
+    if (changed)
+      A.replaceLocalValues(r, static_cast<int>(row_columns.size()), row_values.data(), row_columns.data());
+  }
+  if (fe) fe->endModify(); else A.fillComplete(domain, A.getRangeMap());
+}
+
+std::vector<int> Assembler::boundary_dofs(const std::vector<int>& markers, int component) const {
+  const Mesh& mesh = space_->mesh();
+  const int ncomp = space_->components(), d = mesh.dim;
+  std::set<int> nodes;
+  for (int f = 0; f < mesh.num_facets(); ++f) {
+    if (std::find(markers.begin(), markers.end(), mesh.facet_marker[f]) == markers.end()) continue;
+    const int c = mesh.facet_cell[f], opposite = mesh.facet_local_index[f];
+    const int* cn = space_->cell_nodes(c);
+    // vertices of the facet: all cell vertices but the opposite one
+    for (int i = 0; i <= d; ++i)
+      if (i != opposite) nodes.insert(cn[i]);
+    if (space_->degree() == 2) {
+      const auto edges = reference_edges(d);
+      for (int e = 0; e < mesh.edges_per_cell(); ++e)
+        if (edges[e][0] != opposite && edges[e][1] != opposite) nodes.insert(cn[d + 1 + e]);
+    }
+  }
+  // A node on a marked facet may be owned by a rank that has no cell at that facet: mark
+  // the nodes on the owned + shared map and sum the marks into their owners.
+  la::Vector shared(space_->overlap_map()), owned(space_->owned_map());
+  {
+    auto mark = shared.getDataNonConst(0);
+    for (int n : nodes)
+      for (int k = 0; k < ncomp; ++k)
+        if (component < 0 || k == component) mark[n * ncomp + k] = 1.0;
+  }
+  owned.doExport(shared, la::Export(space_->overlap_map(), space_->owned_map()), Tpetra::ADD);
+  std::vector<int> dofs;
+  auto mark = owned.getData(0);
+  for (int i = 0; i < space_->num_owned_dofs(); ++i)
+    if (mark[i] > 0.0) dofs.push_back(i);
+  return dofs;
+}
+
+}  // namespace fsilab

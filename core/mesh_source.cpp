@@ -1,0 +1,60 @@
+#include "core/mesh_source.hpp"
+
+#include "core/gmsh_io.hpp"
+#include "core/partition.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace fsilab {
+
+GlobalMesh build_global_mesh(const nlohmann::json& geometry, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank != 0) return {};
+  const int dim = geometry.at("dim");
+  const int level = geometry.value("level", 0);
+  GlobalMesh mesh;
+  if (geometry.contains("generator")) {
+    const std::string generator = geometry.at("generator");
+    if (generator != "unit-box") throw std::runtime_error("geometry.generator: unknown generator '" + generator + "'");
+    mesh = unit_box_mesh(dim, geometry.at("h").get<double>(), level);
+  } else {
+    const std::string file = geometry.at("file");
+    const std::string ext = std::filesystem::path(file).extension().string();
+    mesh = ext == ".geo" ? mesh_geo(file, level, geometry.value("h", 0.0)) : read_msh(file, level);
+  }
+  if (mesh.dim != dim)
+    throw std::runtime_error("geometry.dim is " + std::to_string(dim) + " but the mesh is " +
+                             std::to_string(mesh.dim) + "-dimensional");
+  return mesh;
+}
+
+Mesh load_mesh(const nlohmann::json& geometry, MPI_Comm comm) {
+  // An error on rank 0 (missing file, gmsh failure) must reach every rank, not hang them.
+  std::string error;
+  GlobalMesh global;
+  try {
+    global = build_global_mesh(geometry, comm);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  int length = static_cast<int>(error.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+  if (length > 0) {
+    error.resize(length);
+    MPI_Bcast(error.data(), length, MPI_CHAR, 0, comm);
+    throw std::runtime_error(error);
+  }
+  Mesh mesh = distribute(global, comm);
+  int inverted = -1;
+  for (int c = 0; c < mesh.num_cells() && inverted < 0; ++c)
+    if (mesh.cell_volume(c) <= 0.0) inverted = c;
+  long long first = inverted >= 0 ? mesh.cell_original_id[inverted] : -1, worst = -1;
+  MPI_Allreduce(&first, &worst, 1, MPI_LONG_LONG, MPI_MAX, comm);
+  if (worst >= 0)
+    throw std::runtime_error("mesh cell " + std::to_string(worst) + " is inverted or degenerate (volume <= 0)");
+  return mesh;
+}
+
+}  // namespace fsilab

@@ -1,0 +1,44 @@
+#pragma once
+/// Progress of a time loop, one line on rank 0 at most every `interval` seconds (and always
+/// for the first and the last step): step, simulated time / end, iterations, elapsed, ETA.
+///   step 120  t 0.12 / 1 (12.0%)  iterations nonlinear 3, linear 41  elapsed 0:00:07  ETA 0:00:51
+
+#include "core/run_record.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <iostream>
+#include <string>
+
+namespace fsilab {
+
+class Progress {
+ public:
+  /// `end_time`: when the run stops in simulated time (<= start_time: unknown); `max_steps`:
+  /// the step cap, if any (0: none). The ETA comes from whichever is nearer to being reached.
+  Progress(MPI_Comm comm, double end_time, long max_steps = 0, double start_time = 0.0,
+           std::ostream& out = std::cout, double interval_seconds = 1.0);
+
+  /// Reports a finished step; prints when due.
+  void update(const StepReport& report);
+
+  /// The line update() would print for `report` after `elapsed_seconds` (for tests and logs).
+  std::string line(const StepReport& report, double elapsed_seconds) const;
+
+ private:
+  double fraction_done(const StepReport& report) const;
+
+  int rank_ = 0;
+  double end_time_, start_time_;
+  long max_steps_;
+  std::ostream& out_;
+  double interval_;
+  std::chrono::steady_clock::time_point start_;
+  double last_print_ = -1.0;  ///< elapsed seconds at the last line (-1: none yet)
+};
+
+/// "1:02:03" from seconds.
+std::string format_duration(double seconds);
+
+}  // namespace fsilab
