@@ -22,6 +22,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
+find_package(SUNDIALS REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
@@ -37,12 +38,18 @@ target_link_libraries(fsilab_trilinos INTERFACE
 set(FSILAB_WARNINGS -Wall -Wextra)
 
 # fsilab_module(NAME DIR DEPS...) builds every .cpp under DIR into library NAME.
+# A module without sources yet is an interface library, so that its dependants link it already.
 function(fsilab_module name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-  add_library(${name} ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_options(${name} PRIVATE ${FSILAB_WARNINGS})
-  target_link_libraries(${name} PUBLIC ${ARGN})
+  if(sources)
+    add_library(${name} ${sources})
+    target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(${name} PRIVATE ${FSILAB_WARNINGS})
+    target_link_libraries(${name} PUBLIC ${ARGN})
+  else()
+    add_library(${name} INTERFACE)
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
 endfunction()
 
 fsilab_module(fsilab_core core
@@ -51,11 +58,14 @@ fsilab_module(fsilab_core core
 target_include_directories(fsilab_core SYSTEM PUBLIC
   ${HDF5_C_INCLUDE_DIRS} ${GMSH_INCLUDE_DIR} ${METIS_INCLUDE_DIR})
 fsilab_module(fsilab_verification verification fsilab_core)
+fsilab_module(fsilab_fluid fluid fsilab_core)
+fsilab_module(fsilab_solid solid fsilab_core SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial)
+set(FSILAB_MODULES fsilab_fluid fsilab_solid fsilab_verification fsilab_core)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(fsilab ${app_sources})
 target_compile_options(fsilab PRIVATE ${FSILAB_WARNINGS})
-target_link_libraries(fsilab PRIVATE fsilab_verification fsilab_core CLI11::CLI11)
+target_link_libraries(fsilab PRIVATE ${FSILAB_MODULES} CLI11::CLI11)
 target_compile_definitions(fsilab PRIVATE
   FSILAB_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/cases")
 

@@ -16,7 +16,9 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <cstdint>
 #include <iostream>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -99,6 +101,65 @@ struct P1LaplacianKernel {
   }
 };
 
+// --- mesh locality experiment (--reorder)
+
+/// Position of a point on a Morton (Z-order) curve through the bounding box [lo, hi].
+std::uint64_t morton_key(const double* p, int dim, const double* lo, const double* hi) {
+  const int bits = 63 / dim;
+  std::uint64_t q[3] = {0, 0, 0}, key = 0;
+  for (int k = 0; k < dim; ++k)
+    q[k] = static_cast<std::uint64_t>((p[k] - lo[k]) / (hi[k] - lo[k]) * static_cast<double>((std::uint64_t(1) << bits) - 1));
+  for (int b = bits - 1; b >= 0; --b)
+    for (int k = 0; k < dim; ++k) key = (key << 1) | ((q[k] >> b) & 1);
+  return key;
+}
+
+/// Renumbers the vertices and cells of a mesh along a Z-order curve, so that the cells
+/// visited one after the other touch nearby matrix rows. gmsh's uniform refinement
+/// appends each level's new vertices after the old ones, so a cell's vertices (and thus
+/// its matrix rows) lie far apart in memory; this measures what that costs the scatter.
+void reorder_z_curve(GlobalMesh& g) {
+  const int d = g.dim, nv = g.num_vertices(), nc = g.num_cells(), vpc = d + 1;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int v = 0; v < nv; ++v)
+    for (int k = 0; k < d; ++k) {
+      lo[k] = std::min(lo[k], g.x[v * d + k]);
+      hi[k] = std::max(hi[k], g.x[v * d + k]);
+    }
+  auto sorted_by = [](const std::vector<std::uint64_t>& key) {
+    std::vector<int> order(key.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+    return order;
+  };
+  std::vector<std::uint64_t> key(nv);
+  for (int v = 0; v < nv; ++v) key[v] = morton_key(&g.x[v * d], d, lo, hi);
+  const auto vertex_order = sorted_by(key);
+  std::vector<int> new_vertex(nv);
+  std::vector<double> x(g.x.size());
+  for (int i = 0; i < nv; ++i) {
+    new_vertex[vertex_order[i]] = i;
+    std::copy_n(&g.x[vertex_order[i] * d], d, &x[i * d]);
+  }
+  key.assign(nc, 0);
+  for (int c = 0; c < nc; ++c) {
+    double centroid[3] = {0, 0, 0};
+    for (int i = 0; i < vpc; ++i)
+      for (int k = 0; k < d; ++k) centroid[k] += g.x[g.cells[c * vpc + i] * d + k] / vpc;
+    key[c] = morton_key(centroid, d, lo, hi);
+  }
+  const auto cell_order = sorted_by(key);
+  std::vector<int> cells(g.cells.size()), markers(nc);
+  for (int i = 0; i < nc; ++i) {
+    for (int j = 0; j < vpc; ++j) cells[i * vpc + j] = new_vertex[g.cells[cell_order[i] * vpc + j]];
+    markers[i] = g.cell_marker[cell_order[i]];
+  }
+  for (int& v : g.facets) v = new_vertex[v];
+  g.x.swap(x);
+  g.cells.swap(cells);
+  g.cell_marker.swap(markers);
+}
+
 // --- one benchmark case
 
 struct Settings {
@@ -137,7 +198,7 @@ struct CaseResult {
 };
 
 template <int D, int Components>
-CaseResult run_case(const Settings& s, int repetitions, const Teuchos::RCP<const la::Comm>& comm) {
+CaseResult run_case(const Settings& s, int repetitions, bool reorder, const Teuchos::RCP<const la::Comm>& comm) {
   using Kernel = P1LaplacianKernel<D, Components>;
   constexpr int N = Kernel::size;
   CaseResult r;
@@ -146,7 +207,11 @@ CaseResult run_case(const Settings& s, int repetitions, const Teuchos::RCP<const
 
   // --- setup: built once per mesh, shared by every matrix of a run
   GlobalMesh global;
-  r.mesh_s = timed(*comm, [&] { if (root) global = unit_box_mesh(D, s.h, s.level); });
+  r.mesh_s = timed(*comm, [&] {
+    if (!root) return;
+    global = unit_box_mesh(D, s.h, s.level);
+    if (reorder) reorder_z_curve(global);
+  });
   Mesh mesh;
   r.distribute_s = timed(*comm, [&] { mesh = distribute(global, MPI_COMM_WORLD); });
   global = GlobalMesh();  // the rank-local mesh is all that assembly needs
@@ -284,16 +349,18 @@ nlohmann::json to_json(const CaseResult& r, int ranks) {
 int main(int argc, char** argv) {
   Tpetra::ScopeGuard mpi(&argc, &argv);
   std::string json_path = "bench_assembly.json";
-  bool quick = false;
+  bool quick = false, reorder = false;
   int repetitions = 5;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") {
       quick = true;
+    } else if (arg == "--reorder") {
+      reorder = true;
     } else if (arg == "--repetitions" && i + 1 < argc) {
       repetitions = std::max(1, std::atoi(argv[++i]));
     } else if (arg == "-h" || arg == "--help") {
-      std::cout << "usage: bench_assembly [JSON_PATH] [--quick] [--repetitions N]\n";
+      std::cout << "usage: bench_assembly [JSON_PATH] [--quick] [--repetitions N] [--reorder]\n";
       return 0;
     } else {
       json_path = arg;
@@ -317,8 +384,8 @@ int main(int argc, char** argv) {
   const auto triad = bench::stream_triad(quick ? (std::size_t(1) << 22) : (std::size_t(1) << 24), 5);
 
   std::vector<CaseResult> results;
-  results.push_back(run_case<2, 2>(settings[0], repetitions, comm));
-  results.push_back(run_case<3, 1>(settings[1], repetitions, comm));
+  results.push_back(run_case<2, 2>(settings[0], repetitions, reorder, comm));
+  results.push_back(run_case<3, 1>(settings[1], repetitions, reorder, comm));
 
   if (!root) return 0;
   std::printf("\nAssembly throughput: %d rank%s, %d repetitions; times are the slowest rank's\n\n",
@@ -352,6 +419,7 @@ int main(int argc, char** argv) {
       {"benchmark", "assembly"},
       {"mpi_ranks", ranks},
       {"quick", quick},
+      {"reorder_z_curve", reorder},
       {"repetitions", repetitions},
       {"timing", "slowest rank per phase, after a barrier; assembly = new_matrix + add_cells + finish"},
       {"triad", {{"elements", triad.elements}, {"best_seconds_rank0", triad.best_seconds},

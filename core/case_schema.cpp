@@ -30,7 +30,7 @@ Schema build_case_schema() {
       .describe("one paragraph: what the case computes and checks");
   s.string("problem")
       .require()
-      .one_of({"poisson", "linear-elasticity"})
+      .one_of({"poisson", "linear-elasticity", "fluid", "solid"})
       .describe("which equations are solved");
   s.string("strategy")
       .default_to("unified")
@@ -57,6 +57,11 @@ Schema build_case_schema() {
       .at_least(0)
       .default_to(0)
       .describe("mesh level: each level refines level 0 uniformly once");
+  s.free_section("geometry.parameters")
+      .only_when("geometry.file")
+      .describe("numbers passed to the .geo file's DefineConstant[ name = {..., Name \"Parameters/name\"} ]");
+  s.string_list("geometry.regions")
+      .describe("keep only the cells of these physical groups (e.g. [fluid]); default: all cells");
 
   s.section("time").optional().describe("time window (absent for steady problems)");
   s.number("time.dt").require().greater_than(0).in_unit("s").describe("time step");
@@ -94,6 +99,10 @@ Schema build_case_schema() {
       .default_to("direct")
       .one_of({"direct", "krylov"})
       .describe("direct (Amesos2) or krylov (Belos with a preconditioner)");
+
+  // Each physics module's keys live in a file of their own (case_schema_<module>.cpp).
+  add_fluid_keys(s);
+  add_solid_keys(s);
 
   s.section("output").describe("what the run writes");
   s.string("output.directory")

@@ -107,6 +107,10 @@ class Schema {
 };
 
 /// The schema of fsilab case files (core/case_schema.cpp lists every key).
+/// The keys of each physics module, added to the case schema (one file per module).
+void add_fluid_keys(Schema& schema);
+void add_solid_keys(Schema& schema);
+
 const Schema& case_schema();
 
 /// Where each key of a case came from, for error messages: "case.yaml:12" or

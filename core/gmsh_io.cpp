@@ -133,6 +133,16 @@ void refine(int level) {
   for (int l = 0; l < level; ++l) gmsh::model::mesh::refine();
 }
 
+/// gmsh reports errors by throwing a std::string; make them ordinary exceptions.
+template <class F>
+GlobalMesh with_gmsh(F&& f) {
+  try {
+    return f();
+  } catch (const std::string& message) {
+    throw std::runtime_error("gmsh: " + message);
+  }
+}
+
 void require_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error("mesh file '" + path + "' does not exist");
 }
@@ -141,32 +151,36 @@ void require_file(const std::string& path) {
 
 GlobalMesh read_msh(const std::string& path, int level) {
   require_file(path);
-  GmshSession session;
-  gmsh::open(path);
-  refine(level);
-  return extract_model();
+  return with_gmsh([&] {
+    GmshSession session;
+    gmsh::open(path);
+    refine(level);
+    return extract_model();
+  });
 }
 
-GlobalMesh mesh_geo(const std::string& path, int level, double characteristic_length) {
+GlobalMesh mesh_geo(const std::string& path, int level, const std::map<std::string, double>& parameters) {
   require_file(path);
-  GmshSession session;
-  gmsh::open(path);
-  if (characteristic_length > 0) {
-    gmsh::option::setNumber("Mesh.MeshSizeMax", characteristic_length);
-  }
-  gmsh::model::mesh::generate(gmsh::model::getDimension());
-  refine(level);
-  return extract_model();
+  return with_gmsh([&] {
+    GmshSession session;
+    for (const auto& [name, value] : parameters) gmsh::onelab::setNumber("Parameters/" + name, {value});
+    gmsh::open(path);
+    gmsh::model::mesh::generate(gmsh::model::getDimension());
+    refine(level);
+    return extract_model();
+  });
 }
 
 GlobalMesh mesh_generated(int dim, int level, const std::function<void()>& build) {
-  GmshSession session;
-  gmsh::model::add("fsilab");
-  build();
-  gmsh::model::occ::synchronize();
-  gmsh::model::mesh::generate(dim);
-  refine(level);
-  return extract_model();
+  return with_gmsh([&] {
+    GmshSession session;
+    gmsh::model::add("fsilab");
+    build();
+    gmsh::model::occ::synchronize();
+    gmsh::model::mesh::generate(dim);
+    refine(level);
+    return extract_model();
+  });
 }
 
 GlobalMesh unit_box_mesh(int dim, double h, int level, const std::array<double, 3>& lower,

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
 
 namespace fsilab {
@@ -16,9 +17,10 @@ namespace fsilab {
 /// Read a .msh file (any version gmsh reads). Throws naming the file if it is missing/invalid.
 GlobalMesh read_msh(const std::string& path, int level = 0);
 
-/// Mesh a .geo file with gmsh, then refine `level` times.
+/// Mesh a .geo file with gmsh, then refine `level` times. `parameters` set the file's
+/// `DefineConstant[ name = {default, Name "Parameters/name"} ]` values (ONELAB).
 GlobalMesh mesh_geo(const std::string& path, int level = 0,
-                    double characteristic_length = 0.0);
+                    const std::map<std::string, double>& parameters = {});
 
 /// Build a model with the gmsh API inside `build` (gmsh is initialized, a model added, the
 /// OpenCASCADE kernel synchronized after), mesh it in `dim` dimensions, refine `level` times.

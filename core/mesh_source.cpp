@@ -1,9 +1,11 @@
 #include "core/mesh_source.hpp"
 
 #include "core/gmsh_io.hpp"
+#include "core/mesh_region.hpp"
 #include "core/partition.hpp"
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 namespace fsilab {
@@ -22,8 +24,13 @@ GlobalMesh build_global_mesh(const nlohmann::json& geometry, MPI_Comm comm) {
   } else {
     const std::string file = geometry.at("file");
     const std::string ext = std::filesystem::path(file).extension().string();
-    mesh = ext == ".geo" ? mesh_geo(file, level, geometry.value("h", 0.0)) : read_msh(file, level);
+    std::map<std::string, double> parameters;
+    for (const auto& [name, value] : geometry.value("parameters", nlohmann::json::object()).items())
+      parameters[name] = value.get<double>();
+    mesh = ext == ".geo" ? mesh_geo(file, level, parameters) : read_msh(file, level);
   }
+  if (geometry.contains("regions"))
+    mesh = restrict_to_regions(mesh, geometry.at("regions").get<std::vector<std::string>>());
   if (mesh.dim != dim)
     throw std::runtime_error("geometry.dim is " + std::to_string(dim) + " but the mesh is " +
                              std::to_string(mesh.dim) + "-dimensional");

@@ -9,7 +9,7 @@ foreach(src ${test_sources})
   string(REGEX REPLACE "^test_" "" name ${stem})
   add_executable(${stem} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_main.cpp)
   target_compile_options(${stem} PRIVATE ${FSILAB_WARNINGS})
-  target_link_libraries(${stem} PRIVATE fsilab_verification fsilab_core GTest::gtest)
+  target_link_libraries(${stem} PRIVATE ${FSILAB_MODULES} GTest::gtest)
   target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   set(outdir ${CMAKE_CURRENT_BINARY_DIR}/output/${name})
   target_compile_definitions(${stem} PRIVATE
