@@ -25,8 +25,8 @@ GlobalMesh build_global_mesh(const nlohmann::json& geometry, MPI_Comm comm) {
     const std::string file = geometry.at("file");
     const std::string ext = std::filesystem::path(file).extension().string();
     std::map<std::string, double> parameters;
-    for (const auto& [name, value] : geometry.value("parameters", nlohmann::json::object()).items())
-      parameters[name] = value.get<double>();
+    const nlohmann::json given = geometry.value("parameters", nlohmann::json::object());
+    for (const auto& [name, value] : given.items()) parameters[name] = value.get<double>();
     mesh = ext == ".geo" ? mesh_geo(file, level, parameters) : read_msh(file, level);
   }
   if (geometry.contains("regions"))

@@ -15,7 +15,8 @@ foreach(src ${test_sources})
   target_compile_definitions(${stem} PRIVATE
     FSILAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FSILAB_BINARY="$<TARGET_FILE:fsilab>"
-    FSILAB_TEST_OUTPUT_DIR="${outdir}")
+    FSILAB_TEST_OUTPUT_DIR="${outdir}"
+    MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(${stem} fsilab)
   if(name MATCHES "_mpi$")
     string(REGEX REPLACE "_mpi$" "" base ${name})
