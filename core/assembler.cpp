@@ -38,14 +38,12 @@ Assembler::Assembler(const FunctionSpace& space)
   }
   graph_->endAssembly();
 
-  // Column numbering of the owned + shared matrix, seen from one matrix in assembly mode.
-  la::FECrsMatrix probe(graph_);
-  probe.beginAssembly();
-  auto col_map = probe.getColMap();
+  // Column numbering of the owned + shared matrix: its graph and the owned graph (a view of
+  // the owned rows) share one column map.
+  auto col_map = graph_->getColMap();
   column_of_dof_.resize(overlap->getNodeNumElements());
   for (std::size_t i = 0; i < column_of_dof_.size(); ++i)
     column_of_dof_[i] = col_map->getLocalElement(overlap->getGlobalElement(static_cast<int>(i)));
-  probe.endAssembly();
 }
 
 Teuchos::RCP<la::FECrsMatrix> Assembler::new_matrix() const {
