@@ -17,7 +17,10 @@ foreach(src ${test_sources})
     FSILAB_BINARY="$<TARGET_FILE:fsilab>"
     FSILAB_TEST_OUTPUT_DIR="${outdir}"
     MPIEXEC="${MPIEXEC_EXECUTABLE}")
-  add_dependencies(${stem} fsilab)
+  file(READ ${src} text)
+  if(text MATCHES "FSILAB_BINARY")  # only the command-line tests need the app built first
+    add_dependencies(${stem} fsilab)
+  endif()
   if(name MATCHES "_mpi$")
     string(REGEX REPLACE "_mpi$" "" base ${name})
     add_test(NAME ${base} COMMAND ${mpirun} -np 1 $<TARGET_FILE:${stem}>)
