@@ -1,0 +1,54 @@
+#pragma once
+/// Time stepping of the solid with a scheme of the generalized-alpha family (time_scheme.hpp):
+/// one Newton solve per step for u_{n+1}, with the consistent Jacobian
+///   (1 - alpha_m) / (beta dt^2) M + (1 - alpha_f) K(u_{n+1-alpha_f}).
+///
+/// The loads (body force, tractions) are whatever the SolidOperator holds when step() is
+/// called; a coupling sets the interface traction before each step (or each coupling
+/// iteration: step() may be repeated from the same state with restore()).
+
+#include "core/assembler.hpp"
+#include "solid/newton.hpp"
+#include "solid/solid_operator.hpp"
+#include "solid/time_scheme.hpp"
+
+namespace fsilab::solid {
+
+class Dynamics {
+ public:
+  /// `clamped`: the dofs held at zero displacement (and velocity).
+  Dynamics(const SolidOperator& op, TimeScheme scheme, std::vector<int> clamped, LinearSolver& solver,
+           NewtonSettings newton);
+
+  /// State at t0 from u0 and v0 (owned map); a0 solves M a0 = f_ext - f_int(u0).
+  void initialize(const la::Vector& u0, const la::Vector& v0, double t0 = 0.0);
+  /// Advances by dt. Throws fsilab::Diverged (with the residual history) if Newton fails.
+  NewtonReport step(double dt);
+
+  /// The state before the last step() (for coupling iterations that redo a step).
+  void restore();
+
+  double time() const { return time_; }
+  const la::Vector& displacement() const { return *u_; }
+  const la::Vector& velocity() const { return *v_; }
+  const la::Vector& acceleration() const { return *a_; }
+  const TimeScheme& scheme() const { return scheme_; }
+
+  /// 1/2 v.M v.
+  double kinetic_energy() const;
+  /// Kinetic + stored energy - f_ext.u (the potential of dead loads): conserved by the exact
+  /// solution of an undamped problem under constant loads.
+  double total_energy() const;
+
+ private:
+  const SolidOperator* op_;
+  TimeScheme scheme_;
+  DirichletBC clamped_;
+  LinearSolver* solver_;
+  NewtonSettings newton_;
+  Teuchos::RCP<la::FECrsMatrix> mass_;
+  Teuchos::RCP<la::Vector> u_, v_, a_, u_old_, v_old_, a_old_;
+  double time_ = 0.0, time_old_ = 0.0;
+};
+
+}  // namespace fsilab::solid
