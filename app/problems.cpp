@@ -1,6 +1,8 @@
 // The registry of problems: one line per problem, naming the module's entry point.
 #include "app/problems.hpp"
 
+#include "fluid/run_fluid.hpp"
+#include "solid/run_solid.hpp"
 #include "verification/run_elliptic.hpp"
 
 namespace fsilab::app {
@@ -9,6 +11,8 @@ const std::map<std::string, ProblemFunction>& problems() {
   static const std::map<std::string, ProblemFunction> registry = {
       {"poisson", verification::run_poisson},
       {"linear-elasticity", verification::run_linear_elasticity},
+      {"fluid", fluid::run_fluid},
+      {"solid", solid::run_solid},
   };
   return registry;
 }

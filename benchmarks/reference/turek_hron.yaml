@@ -1,0 +1,18 @@
+# Turek & Hron (2006), "Proposal for numerical benchmarking of fluid-structure interaction
+# between an elastic object and laminar incompressible flow", in Bungartz & Schäfer (eds.),
+# Fluid-Structure Interaction, LNCSE 53, pp. 371-385. DOI 10.1007/3-540-34596-5_15.
+# Values as quoted in the featflow benchmark pages (TU Dortmund); copied from the project's
+# shared reference file (../shared/reference/turek_hron.yaml). Drag and lift act on the whole
+# body (cylinder + flag), per unit depth [N/m]. Periodic: [mean, amplitude, frequency_Hz],
+# mean = (max+min)/2, amplitude = (max-min)/2 over the last full period.
+geometry:
+  channel: {length: 2.5, height: 0.41}
+  cylinder: {centre: [0.2, 0.2], radius: 0.05}
+  flag: {length: 0.35, height: 0.02, y_range: [0.19, 0.21], tip_x: 0.6}
+inflow:
+  profile: "u(0,y) = 1.5 * Ubar * y * (H - y) / (H/2)^2"
+  ramp: "u(t,0,y) = u(0,y) * (1 - cos(pi*t/2)) / 2 for t < 2"
+  outflow: do-nothing
+CFD1: {rho_f: 1000, nu_f: 1.0e-3, Ubar: 0.2, Re: 20, drag: 14.29, lift: 1.119}     # featflow finest: 1.42929e+01, 1.11905e+00
+CFD2: {rho_f: 1000, nu_f: 1.0e-3, Ubar: 1.0, Re: 100, drag: 136.7, lift: 10.53}    # featflow finest: 1.36700e+02, 1.05343e+01
+CFD3: {rho_f: 1000, nu_f: 1.0e-3, Ubar: 2.0, Re: 200, drag: [439.45, 5.6183, 4.3956], lift: [-11.893, 437.81, 4.3956]}

@@ -1,0 +1,81 @@
+#pragma once
+/// The fluid's physical and numerical parameters, read once from the case's `fluid:` section
+/// (core/case_schema_fluid.cpp documents every key) and passed `const&` to the solver.
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+#include <vector>
+
+namespace fsilab::fluid {
+
+/// Time dependence of the inflow: u(t, x) = profile(x) * waveform(t).
+enum class Waveform {
+  constant,     ///< 1
+  cosine_ramp,  ///< (1 - cos(pi t / T)) / 2 for t < T, then 1 (Turek–Hron: T = 2 s)
+  sine,         ///< sin(pi t / T) (Schäfer–Turek 2D-3: T = 8 s)
+};
+
+enum class InflowProfile {
+  parabolic,  ///< 1.5 Ubar * 4 s (1 - s), s in [0, 1] across the inlet (mean Ubar)
+  plug,       ///< Ubar everywhere on the inlet
+};
+
+struct InflowSettings {
+  std::vector<std::string> boundaries;  ///< facet groups of the inlet
+  InflowProfile profile = InflowProfile::parabolic;
+  double mean_velocity = 0.0;            ///< Ubar [m/s], in +x
+  Waveform waveform = Waveform::constant;
+  double period = 2.0;                   ///< T of the waveform [s]
+  double value(double t) const;          ///< waveform(t)
+};
+
+/// The simplified GLS stabilization of the paper, eq. (14):
+///   delta1 = kappa1 / rho * (k^-2 + |U - M|^2 h^-2 + (kappa_nu nu h^-2)^2)^(-1/2),
+///   delta2 = kappa2 rho h |U|.
+/// kappa_nu = 0 is the paper's delta1. Its GLS residual drops the diffusion term, which is not
+/// zero for the exact solution, so the scheme is consistent only to O(delta1); where the
+/// viscosity dominates (small cell Péclet number, or a steady solve with a long k) that costs
+/// accuracy: on Kovasznay's flow the paper's delta1 converges at about h^0.6 in L2. The
+/// viscous limit (Shakib/Franca form, kappa_nu ~ 4) makes delta1 ~ h^2/nu there, and the
+/// rates optimal again; it changes nothing where convection or 1/k dominates.
+struct Stabilization {
+  double kappa1 = 1.0;
+  double kappa2 = 1.0;
+  double kappa_nu = 0.0;
+};
+
+/// A fixed-point (Picard) or Newton iteration per step, stopped when the relative increments
+/// of velocity and pressure are both below `tolerance`.
+struct NonlinearSettings {
+  bool newton = true;
+  double tolerance = 1e-8;
+  int max_iterations = 25;
+};
+
+enum class ViscousForm {
+  symmetric,  ///< (2 mu eps(u), eps(v)): the paper's tau_f (6); do-nothing means sigma n = 0
+  laplacian,  ///< (mu grad u, grad v): do-nothing means mu du/dn - p n = 0 (Turek's form)
+};
+
+struct FluidParameters {
+  double rho = 1.0;  ///< density [kg/m^3]
+  double mu = 1e-3;  ///< dynamic viscosity [Pa s]
+  ViscousForm viscous_form = ViscousForm::symmetric;
+  Stabilization stabilization;
+  NonlinearSettings nonlinear;
+  InflowSettings inflow;
+  std::vector<std::string> no_slip;       ///< facet groups with u = 0
+  std::vector<std::string> body;          ///< facet groups whose force is reported (drag/lift)
+  std::vector<std::string> outflow;       ///< do-nothing boundaries (nothing to impose; listed for checks)
+  /// Steady mode: solve the steady equations directly (Newton); `steady_k` is the time step
+  /// that the stabilization delta1 is computed with, so that the steady solution is exactly
+  /// the state that pseudo-time marching with that step converges to.
+  bool steady = false;
+  double steady_k = 0.01;
+};
+
+/// Reads the `fluid:` section of a validated case.
+FluidParameters fluid_parameters_from_json(const nlohmann::json& fluid);
+
+}  // namespace fsilab::fluid

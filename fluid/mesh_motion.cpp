@@ -1,0 +1,88 @@
+#include "fluid/mesh_motion.hpp"
+
+#include "core/lagrange.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace fsilab::fluid {
+
+namespace {
+
+template <int D>
+void assemble_smoother(const Mesh& mesh, const Assembler& assembler, la::FECrsMatrix& A) {
+  constexpr int N = (D + 1) * D;
+  assembler.add_cells<N>(A, [&](int c, ElementMatrix<N>& Ae) {
+    const int* v = mesh.cell_vertices(c);
+    const AffineMap<D> map([&](int i) { return mesh.vertex(v[i]); });
+    const auto G = p1_gradients<D>(map.J_inv_T);
+    double volume = std::abs(map.det);
+    for (int d = 2; d <= D; ++d) volume /= d;
+    // E = 1/|K| times |K| from the integral: every cell contributes G G^T alone.
+    const Eigen::Matrix<double, D + 1, D + 1> GG = G * G.transpose();
+    for (int i = 0; i <= D; ++i)
+      for (int j = 0; j <= D; ++j)
+        for (int a = 0; a < D; ++a) Ae(i * D + a, j * D + a) += GG(i, j);
+  });
+}
+
+}  // namespace
+
+LinearSmoother::LinearSmoother(Mesh& mesh, std::vector<BoundaryMotion> moving, const std::vector<int>& fixed,
+                               const Teuchos::ParameterList& solver)
+    : mesh_(&mesh),
+      moving_(std::move(moving)),
+      reference_(mesh.x),
+      space_(mesh, 1, mesh.dim),
+      assembler_(space_),
+      matrix_(assembler_.new_matrix()),
+      solver_(solver) {
+  if (mesh.dim == 2) assemble_smoother<2>(mesh, assembler_, *matrix_);
+  else assemble_smoother<3>(mesh, assembler_, *matrix_);
+  Assembler::finish(*matrix_);
+  moving_offsets_.push_back(0);
+  for (const BoundaryMotion& m : moving_) {
+    for (int dof : assembler_.boundary_dofs(m.markers)) moving_dofs_.push_back(dof);
+    moving_offsets_.push_back(moving_dofs_.size());
+  }
+  fixed_dofs_ = assembler_.boundary_dofs(fixed);
+}
+
+void LinearSmoother::move_to(double t, double k, std::vector<double>& mesh_velocity) {
+  const int d = mesh_->dim;
+  // Fixed first, so that a vertex shared with a moving boundary moves.
+  std::map<int, double> values;
+  for (int dof : fixed_dofs_) values[dof] = 0.0;
+  for (std::size_t m = 0; m < moving_.size(); ++m)
+    for (std::size_t i = moving_offsets_[m]; i < moving_offsets_[m + 1]; ++i) {
+      const int dof = moving_dofs_[i], v = space_.node_vertex(dof / d);
+      std::array<double, 3> X{0, 0, 0};
+      for (int a = 0; a < d; ++a) X[a] = reference_[static_cast<std::size_t>(v) * d + a];
+      values[dof] = moving_[m].displacement(X, t)[dof % d];
+    }
+  DirichletBC bc;
+  for (const auto& [dof, g] : values) bc.dofs.push_back(dof), bc.values.push_back(g);
+
+  // The reference matrix is kept; the Dirichlet rows are imposed on a copy.
+  Teuchos::RCP<la::CrsMatrix> A = Teuchos::rcp(new la::CrsMatrix(*matrix_, Teuchos::Copy));
+  la::Vector b(space_.owned_map()), displacement(space_.owned_map());
+  Assembler::apply_dirichlet(*A, b, bc);
+  solver_.set_operator(A);
+  solver_.solve(b, displacement);
+
+  la::Vector ghosted(space_.overlap_map());
+  space_.to_ghosted(displacement, ghosted);
+  auto dv = ghosted.getData(0);
+  mesh_velocity.assign(mesh_->x.size(), 0.0);
+  for (int n = 0; n < space_.num_nodes(); ++n) {
+    const int v = space_.node_vertex(n);
+    for (int a = 0; a < d; ++a) {
+      const std::size_t i = static_cast<std::size_t>(v) * d + a;
+      const double x_new = reference_[i] + dv[n * d + a];
+      mesh_velocity[i] = (x_new - mesh_->x[i]) / k;
+      mesh_->x[i] = x_new;
+    }
+  }
+}
+
+}  // namespace fsilab::fluid

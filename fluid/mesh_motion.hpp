@@ -1,0 +1,53 @@
+#pragma once
+/// Mesh motion for ALE (paper §3.5.1): the linear smoother. The displacement d of the fluid
+/// mesh from its reference configuration X solves, per component, the Laplace problem
+///   -div(E grad d) = 0,  E = 1/|K| (stiffer in small cells, so that the small cells near a
+///   body move almost rigidly and the large ones far away absorb the deformation),
+/// with d prescribed on moving boundaries and zero on the other marked boundaries. The
+/// problem lives on the reference mesh, so its matrix is assembled and factored once; each
+/// move is one solve. The mesh velocity is M = (x^n - x^{n-1}) / k, exactly the discrete rate
+/// of the vertex positions, so that the sum of k M over the steps is the displacement.
+///
+/// Not implemented yet: the nonlinear quality-based smoother of §3.5.2.
+
+#include "core/assembler.hpp"
+#include "core/function_space.hpp"
+#include "core/linear_solver.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace fsilab::fluid {
+
+/// d = displacement(X, t) on the facets of `markers` (X the reference position).
+struct BoundaryMotion {
+  std::vector<int> markers;
+  std::function<std::array<double, 3>(const std::array<double, 3>& X, double t)> displacement;
+};
+
+class LinearSmoother {
+ public:
+  /// `fixed`: marked facets that do not move. The mesh's current coordinates are the reference.
+  LinearSmoother(Mesh& mesh, std::vector<BoundaryMotion> moving, const std::vector<int>& fixed,
+                 const Teuchos::ParameterList& solver);
+
+  /// Moves the vertices to their positions at time t and writes M = (x(t) - x(t - k)) / k
+  /// at every local vertex (Mesh::x layout). Collective.
+  void move_to(double t, double k, std::vector<double>& mesh_velocity);
+
+ private:
+  Mesh* mesh_;
+  std::vector<BoundaryMotion> moving_;
+  std::vector<double> reference_;  ///< X, Mesh::x layout
+  FunctionSpace space_;            ///< P1 vector
+  Assembler assembler_;
+  Teuchos::RCP<la::FECrsMatrix> matrix_;
+  LinearSolver solver_;
+  std::vector<int> moving_dofs_, fixed_dofs_;
+  std::vector<std::size_t> moving_offsets_;
+};
+
+}  // namespace fsilab::fluid

@@ -1,0 +1,280 @@
+#include "fluid/navier_stokes.hpp"
+
+#include "core/lagrange.hpp"
+#include "core/quadrature.hpp"
+#include "core/run_record.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <algorithm>
+#include <limits>
+#include <map>
+
+namespace fsilab::fluid {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+NavierStokes::NavierStokes(Mesh& mesh, const FluidParameters& parameters, const Teuchos::ParameterList& solver)
+    : mesh_(&mesh),
+      parameters_(parameters),
+      space_(mesh, 1, mesh.dim + 1),
+      assembler_(space_),
+      solver_(solver),
+      solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
+      residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
+      mesh_velocity_(static_cast<std::size_t>(mesh.num_vertices()) * mesh.dim, 0.0) {
+  condition_offsets_.push_back(0);
+}
+
+void NavierStokes::add_velocity_condition(VelocityCondition condition) {
+  const int nc = dim() + 1;
+  for (int dof : assembler_.boundary_dofs(condition.markers))
+    if (dof % nc < dim()) condition_dofs_.push_back(dof);
+  condition_offsets_.push_back(condition_dofs_.size());
+  conditions_.push_back(std::move(condition));
+}
+
+void NavierStokes::pin_pressure(const std::array<double, 3>& point, double value) {
+  // The owned vertex nearest to the point, then the nearest over the ranks (lowest rank on ties).
+  double best = std::numeric_limits<double>::max();
+  int best_node = -1;
+  for (int n = 0; n < space_.num_owned_nodes(); ++n) {
+    const auto x = space_.node_coordinates(n);
+    double d2 = 0.0;
+    for (int k = 0; k < dim(); ++k) d2 += (x[k] - point[k]) * (x[k] - point[k]);
+    if (d2 < best) best = d2, best_node = n;
+  }
+  struct { double d; int rank; } local{best, mesh_->rank()}, global{};
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, mesh_->comm);
+  pinned_dof_ = global.rank == mesh_->rank() ? best_node * (dim() + 1) + dim() : -1;
+  pinned_value_ = value;
+}
+
+DirichletBC NavierStokes::dirichlet(double t, double k, bool steady) const {
+  // Later conditions win at shared nodes (a no-slip wall over the inlet's corner node).
+  std::map<int, double> values;
+  const int nc = dim() + 1;
+  for (std::size_t c = 0; c < conditions_.size(); ++c)
+    for (std::size_t i = condition_offsets_[c]; i < condition_offsets_[c + 1]; ++i) {
+      const int dof = condition_dofs_[i];
+      const auto x = space_.node_coordinates(dof / nc);
+      // The unknown is Ū = (U^n + U^{n-1})/2, so its data are the mean of the two times'.
+      const double g = steady ? conditions_[c].value(x, t)[dof % nc]
+                              : 0.5 * (conditions_[c].value(x, t)[dof % nc] + conditions_[c].value(x, t - k)[dof % nc]);
+      values[dof] = g;
+    }
+  if (pinned_dof_ >= 0) values[pinned_dof_] = pinned_value_;
+  DirichletBC bc;
+  for (const auto& [dof, g] : values) {
+    bc.dofs.push_back(dof);
+    bc.values.push_back(g);
+  }
+  return bc;
+}
+
+template <int D>
+void NavierStokes::assemble(la::FECrsMatrix& A, la::FEMultiVector& b, const la::Vector& w_ghosted,
+                            const la::Vector& old_ghosted, double k, bool steady) const {
+  constexpr int Nodes = D + 1, C = D + 1, N = Nodes * C;
+  const FluidParameters& p = parameters_;
+  const double rho = p.rho, mu = p.mu;
+  const double mass = steady ? 0.0 : 2.0 * rho / k;  // rho (U^n - U^{n-1})/k = 2 rho/k (Ū - U^{n-1})
+  const double k_delta = steady ? p.steady_k : k;
+  const bool newton = p.nonlinear.newton, symmetric = p.viscous_form == ViscousForm::symmetric;
+  const ReferenceTabulation tab(D, 1, 2);
+  const auto w_values = w_ghosted.getData(0);
+  const auto old_values = old_ghosted.getData(0);
+  auto b_values = b.getDataNonConst(0);
+  const Mesh& mesh = *mesh_;
+
+  assembler_.add_cells<N>(A, [&](int c, ElementMatrix<N>& Ae) {
+    const int* v = mesh.cell_vertices(c);
+    const int* dofs = assembler_.cell_dofs(c);
+    const AffineMap<D> map([&](int i) { return mesh.vertex(v[i]); });
+    const Eigen::Matrix<double, Nodes, D> G = p1_gradients<D>(map.J_inv_T);
+    double volume = std::abs(map.det);
+    for (int d = 2; d <= D; ++d) volume /= d;
+
+    // Nodal values: the iterate w (= Ū), the previous step U^{n-1}, the mesh velocity M.
+    Eigen::Matrix<double, Nodes, D> w, u_old, m;
+    for (int i = 0; i < Nodes; ++i)
+      for (int a = 0; a < D; ++a) {
+        w(i, a) = w_values[dofs[i * C + a]];
+        u_old(i, a) = old_values[dofs[i * C + a]];
+        m(i, a) = mesh_velocity_[static_cast<std::size_t>(v[i]) * D + a];
+      }
+    // Stabilization parameters from the cell means (eq. 14): from U^{n-1} when marching in
+    // time, as the paper does (explicit in delta); from the iterate in the steady mode.
+    const Eigen::Matrix<double, 1, D> u_delta = (steady ? w : u_old).colwise().mean();
+    const Eigen::Matrix<double, 1, D> beta_delta = u_delta - m.colwise().mean();
+    const double h = mesh.cell_diameter(c);
+    const double viscous = p.stabilization.kappa_nu * mu / (rho * h * h);
+    const double delta1 = p.stabilization.kappa1 / rho /
+                          std::sqrt(1.0 / (k_delta * k_delta) + beta_delta.squaredNorm() / (h * h) + viscous * viscous);
+    const double delta2 = p.stabilization.kappa2 * rho * h * u_delta.norm();
+    const Eigen::Matrix<double, D, D> grad_w = w.transpose() * G;  // (grad w)_ab = d w_a / d x_b
+
+    // Terms constant over the cell: viscosity, grad-div.
+    const Eigen::Matrix<double, Nodes, Nodes> GG = G * G.transpose();
+    for (int i = 0; i < Nodes; ++i)
+      for (int j = 0; j < Nodes; ++j)
+        for (int a = 0; a < D; ++a) {
+          Ae(i * C + a, j * C + a) += volume * mu * GG(i, j);
+          for (int e = 0; e < D; ++e)
+            Ae(i * C + a, j * C + e) += volume * ((symmetric ? mu * G(j, a) * G(i, e) : 0.0) + delta2 * G(i, a) * G(j, e));
+        }
+
+    ElementVector<N> be = ElementVector<N>::Zero();
+    for (int q = 0; q < tab.rule->size(); ++q) {
+      const double wq = tab.rule->weights[q] * std::abs(map.det);
+      Eigen::Matrix<double, Nodes, 1> phi;
+      for (int i = 0; i < Nodes; ++i) phi[i] = tab.value(q, i);
+      const Eigen::Matrix<double, 1, D> w_q = phi.transpose() * w;
+      const Eigen::Matrix<double, 1, D> beta = w_q - phi.transpose() * m;  // Ū - M
+      const Eigen::Matrix<double, 1, D> u_old_q = phi.transpose() * u_old;
+      const Eigen::Matrix<double, Nodes, 1> bG = G * beta.transpose();     // beta . grad phi_i
+      const Eigen::Matrix<double, D, 1> conv_w = grad_w * w_q.transpose();  // (w . grad) w
+      for (int i = 0; i < Nodes; ++i) {
+        for (int a = 0; a < D; ++a) {
+          be[i * C + a] += wq * mass * phi[i] * u_old_q[a];
+          if (newton) be[i * C + a] += wq * rho * conv_w[a] * (phi[i] + delta1 * rho * bG[i]);
+        }
+        if (newton) be[i * C + D] += wq * delta1 * rho * G.row(i).dot(conv_w);
+        for (int j = 0; j < Nodes; ++j) {
+          // Momentum rows: mass, Picard convection, GLS convection-convection, pressure.
+          const double uu = mass * phi[i] * phi[j] + rho * phi[i] * bG[j] + delta1 * rho * rho * bG[i] * bG[j];
+          for (int a = 0; a < D; ++a) {
+            Ae(i * C + a, j * C + a) += wq * uu;
+            Ae(i * C + a, j * C + D) += wq * (-phi[j] * G(i, a) + delta1 * rho * bG[i] * G(j, a));
+            // Continuity row: div Ū, and the PSPG part of the GLS term.
+            Ae(i * C + D, j * C + a) += wq * (phi[i] * G(j, a) + delta1 * rho * G(i, a) * bG[j]);
+          }
+          Ae(i * C + D, j * C + D) += wq * delta1 * GG(i, j);
+          if (newton) {
+            // (delta_u . grad) w in the Galerkin term and in the GLS residual.
+            for (int a = 0; a < D; ++a)
+              for (int e = 0; e < D; ++e)
+                Ae(i * C + a, j * C + e) += wq * rho * phi[j] * grad_w(a, e) * (phi[i] + delta1 * rho * bG[i]);
+            for (int e = 0; e < D; ++e)
+              Ae(i * C + D, j * C + e) += wq * delta1 * rho * phi[j] * G.row(i).dot(grad_w.col(e));
+          }
+        }
+      }
+    }
+    for (int i = 0; i < N; ++i) b_values[dofs[i]] += be[i];
+  });
+}
+
+StepResult NavierStokes::iterate(double t, double k, bool steady) {
+  StepResult result;
+  const int nc = dim() + 1;
+  const DirichletBC bc = dirichlet(t, k, steady);
+  const NonlinearSettings& nl = parameters_.nonlinear;
+
+  // The previous step U^{n-1} (ghosted) and the iterate w = Ū, started from U^{n-1}.
+  la::Vector old_ghosted(space_.overlap_map()), w_ghosted(space_.overlap_map());
+  space_.to_ghosted(*solution_, old_ghosted);
+  la::Vector w(*solution_, Teuchos::Copy), w_new(space_.owned_map());
+  {
+    auto wv = w.getDataNonConst(0);
+    for (std::size_t i = 0; i < bc.dofs.size(); ++i) wv[bc.dofs[i]] = bc.values[i];
+  }
+  std::vector<char> is_dirichlet(space_.num_owned_dofs(), 0);
+  for (int dof : bc.dofs) is_dirichlet[dof] = 1;
+
+  for (int it = 0;; ++it) {
+    auto t0 = Clock::now();
+    space_.to_ghosted(w, w_ghosted);
+    auto A = assembler_.new_matrix();
+    auto b_fe = assembler_.new_rhs();
+    if (dim() == 2) assemble<2>(*A, *b_fe, w_ghosted, old_ghosted, k, steady);
+    else assemble<3>(*A, *b_fe, w_ghosted, old_ghosted, k, steady);
+    Assembler::finish(*A);
+    auto b = Assembler::finish(*b_fe);
+    // r = A(w) w - b(w): the nonlinear residual at w (exact for Picard and Newton alike).
+    A->apply(w, *residual_);
+    residual_->update(-1.0, *b, 1.0);
+    {
+      auto r = residual_->getData(0);
+      double local = 0.0, global = 0.0;
+      for (int i = 0; i < space_.num_owned_dofs(); ++i)
+        if (!is_dirichlet[i]) local += r[i] * r[i];
+      MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh_->comm);
+      result.residual_norm = std::sqrt(global);
+    }
+    result.assembly_seconds += seconds_since(t0);
+
+    const bool converged = it > 0 && result.velocity_increment < nl.tolerance && result.pressure_increment < nl.tolerance;
+    if (converged) break;
+    if (!std::isfinite(result.residual_norm) || it >= nl.max_iterations)
+      throw Diverged(fmt::format(
+          "fluid: the nonlinear iteration at t = {} did not converge in {} iterations (relative increments "
+          "velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
+          t, it, result.velocity_increment, result.pressure_increment, nl.tolerance, result.residual_norm));
+
+    t0 = Clock::now();
+    Assembler::apply_dirichlet(*A, *b, bc);
+    solver_.set_operator(A);
+    w_new.update(1.0, w, 0.0);
+    const SolveStats stats = solver_.solve(*b, w_new);
+    result.solve_seconds += seconds_since(t0);
+    result.linear_iterations += stats.iterations;
+    ++result.iterations;
+    if (!stats.converged)
+      throw Diverged(fmt::format("fluid: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
+                                 stats.relative_residual, stats.message));
+
+    // Relative increments of velocity and pressure, measured apart (their scales differ).
+    // The pressure's scale is at least the dynamic pressure rho U_rms^2, so that a flow whose
+    // pressure is nearly zero (uniform flow) does not measure round-off against round-off.
+    double local[4] = {0, 0, 0, 0}, global[4];
+    {
+      auto a = w.getData(0);
+      auto n = w_new.getData(0);
+      for (int i = 0; i < space_.num_owned_dofs(); ++i) {
+        const int s = i % nc == dim() ? 2 : 0;
+        local[s] += (n[i] - a[i]) * (n[i] - a[i]);
+        local[s + 1] += n[i] * n[i];
+      }
+    }
+    MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, mesh_->comm);
+    const double nodes = static_cast<double>(space_.num_global_nodes());
+    const double dynamic = parameters_.rho * global[1] / (dim() * nodes);  // rho U_rms^2
+    result.velocity_increment = std::sqrt(global[0] / std::max(global[1], 1e-300));
+    result.pressure_increment = std::sqrt(global[2] / std::max({global[3], dynamic * dynamic * nodes, 1e-300}));
+    w.update(1.0, w_new, 0.0);
+  }
+
+  // Accept: U^n = 2 Ū - U^{n-1} for the velocity, P^n as solved.
+  if (steady) {
+    solution_->update(1.0, w, 0.0);
+  } else {
+    auto u = solution_->getDataNonConst(0);
+    auto wv = w.getData(0);
+    for (int i = 0; i < space_.num_owned_dofs(); ++i) u[i] = i % nc == dim() ? wv[i] : 2.0 * wv[i] - u[i];
+  }
+  return result;
+}
+
+StepResult NavierStokes::step(double t, double k) { return iterate(t, k, false); }
+
+StepResult NavierStokes::solve_steady(double t) { return iterate(t, 0.0, true); }
+
+std::array<double, 3> NavierStokes::force_on(const std::vector<int>& markers) const {
+  const int nc = dim() + 1;
+  double local[3] = {0, 0, 0}, global[3] = {0, 0, 0};
+  auto r = residual_->getData(0);
+  for (int dof : assembler_.boundary_dofs(markers))
+    if (dof % nc < dim()) local[dof % nc] -= r[dof];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, mesh_->comm);
+  return {global[0], global[1], global[2]};
+}
+
+}  // namespace fsilab::fluid
