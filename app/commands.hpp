@@ -33,4 +33,8 @@ int list_builtin_cases();
 CLI::App* add_keys_command(CLI::App& app);
 int list_case_keys();
 
+/// `fsilab compare`: a case over a grid of runs, then a table and charts (app/compare.hpp).
+CLI::App* add_compare_command(CLI::App& app);
+int run_compare();
+
 }  // namespace fsilab::app

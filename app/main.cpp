@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   CLI::App* run = add_run_command(app, run_options);
   CLI::App* cases = add_cases_command(app);
   CLI::App* keys = add_keys_command(app);
+  CLI::App* compare = add_compare_command(app);
 
   if (argc == 1) {
     report_error("expected a command: run, cases or keys (see 'fsilab --help')");
@@ -62,5 +63,6 @@ int main(int argc, char** argv) {
   if (*run) return run_case(run_options);
   if (*cases) return list_builtin_cases();
   if (*keys) return list_case_keys();
+  if (*compare) return run_compare();
   return exit_failed;
 }
