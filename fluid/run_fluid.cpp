@@ -4,10 +4,10 @@
 #include "core/mesh_source.hpp"
 #include "core/probe.hpp"
 #include "core/progress.hpp"
+#include "core/time_series.hpp"
 #include "core/xdmf_writer.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/navier_stokes.hpp"
-#include "fluid/time_series.hpp"
 
 #include <fmt/format.h>
 
@@ -18,6 +18,16 @@
 #include <stdexcept>
 
 namespace fsilab::fluid {
+
+nlohmann::json compared(double value, const nlohmann::json& reference) {
+  nlohmann::json q = {{"value", value}};
+  if (reference.is_number()) {
+    const double r = reference.get<double>();
+    q["reference"] = {{"value", r}};
+    q["error"] = {{"absolute", value - r}, {"relative", r != 0.0 ? (value - r) / std::abs(r) : value - r}};
+  }
+  return q;
+}
 
 namespace {
 

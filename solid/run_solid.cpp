@@ -7,9 +7,9 @@
 #include "core/mesh_source.hpp"
 #include "core/probe.hpp"
 #include "core/progress.hpp"
+#include "core/time_series.hpp"
 #include "core/xdmf_writer.hpp"
 #include "solid/dynamics.hpp"
-#include "solid/oscillation.hpp"
 #include "solid/solid_case.hpp"
 #include "solid/static_solver.hpp"
 
@@ -132,7 +132,7 @@ void run_dynamic(const SolidCase& c, const SolidOperator& op, const DirichletBC&
   }
   if (!point_a.active()) return;
   for (int k = 0; k < op.mesh().dim; ++k) {
-    const Oscillation o = last_period(times, series[k]);
+    const PeriodicStats o = last_period(times, series[k]);
     const json reference = c.reference.value(kProbeNames[k], json());
     json q = o.found ? compared_periodic(o.mean, o.amplitude, o.frequency, reference)
                      : json{{"note", "no full period in the run"}};
