@@ -60,7 +60,7 @@ target_include_directories(fsilab_core SYSTEM PUBLIC
 fsilab_module(fsilab_verification verification fsilab_core)
 fsilab_module(fsilab_fluid fluid fsilab_core)
 fsilab_module(fsilab_solid solid fsilab_core SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial)
-fsilab_module(fsilab_coupling coupling fsilab_core SUNDIALS::kinsol SUNDIALS::nvecserial)
+fsilab_module(fsilab_coupling coupling fsilab_fluid fsilab_solid fsilab_core SUNDIALS::kinsol SUNDIALS::nvecserial)
 fsilab_module(fsilab_unified unified fsilab_fluid fsilab_solid fsilab_core)
 set(FSILAB_MODULES fsilab_coupling fsilab_unified fsilab_fluid fsilab_solid fsilab_verification fsilab_core)
 

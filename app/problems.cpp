@@ -1,6 +1,7 @@
 // The registry of problems: one line per problem, naming the module's entry point.
 #include "app/problems.hpp"
 
+#include "coupling/partitioned_fsi.hpp"
 #include "fluid/run_fluid.hpp"
 #include "solid/run_solid.hpp"
 #include "verification/run_elliptic.hpp"
@@ -13,6 +14,7 @@ const std::map<std::string, ProblemFunction>& problems() {
       {"linear-elasticity", verification::run_linear_elasticity},
       {"fluid", fluid::run_fluid},
       {"solid", solid::run_solid},
+      {"fsi", coupling::run_fsi},
   };
   return registry;
 }

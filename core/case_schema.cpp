@@ -30,7 +30,7 @@ Schema build_case_schema() {
       .describe("one paragraph: what the case computes and checks");
   s.string("problem")
       .require()
-      .one_of({"poisson", "linear-elasticity", "fluid", "solid"})
+      .one_of({"poisson", "linear-elasticity", "fluid", "solid", "fsi"})
       .describe("which equations are solved");
   s.string("strategy")
       .default_to("unified")
@@ -103,6 +103,7 @@ Schema build_case_schema() {
   // Each physics module's keys live in a file of their own (case_schema_<module>.cpp).
   add_fluid_keys(s);
   add_solid_keys(s);
+  add_coupling_keys(s);
 
   s.section("output").describe("what the run writes");
   s.string("output.directory")

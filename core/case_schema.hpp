@@ -110,6 +110,7 @@ class Schema {
 /// The keys of each physics module, added to the case schema (one file per module).
 void add_fluid_keys(Schema& schema);
 void add_solid_keys(Schema& schema);
+void add_coupling_keys(Schema& schema);
 
 const Schema& case_schema();
 

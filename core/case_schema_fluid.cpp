@@ -7,7 +7,7 @@ namespace fsilab {
 void add_fluid_keys(Schema& s) {
   using nlohmann::json;
   s.section("fluid")
-      .only_when("problem", {"fluid"})
+      .only_when("problem", {"fluid", "fsi"})
       .describe("incompressible Navier-Stokes, P1-P1 GLS, cG(1)cG(0), ALE");
   s.number("fluid.rho").require().greater_than(0).in_unit("kg/m^3").describe("density");
   s.number("fluid.mu").require().greater_than(0).in_unit("Pa s").describe("dynamic viscosity");

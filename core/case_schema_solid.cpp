@@ -7,7 +7,7 @@ namespace fsilab {
 void add_solid_keys(Schema& s) {
   using nlohmann::json;
   s.section("solid")
-      .only_when("problem", {"solid"})
+      .only_when("problem", {"solid", "fsi"})
       .describe("total Lagrangian hyperelastic solid (P1/P2 displacement, Newton, load steps, dynamics)");
   s.string("solid.law")
       .default_to("stvk")

@@ -1,0 +1,38 @@
+// The case-file keys of the partitioned coupling (coupling/partitioned_fsi.hpp): its section
+// of the schema. The method is DESIGN §3.3; the scheme's own keys are read by
+// coupling/factory.cpp (make_acceleration, criteria_from_json), which rejects unknown ones.
+#include "core/case_schema.hpp"
+
+namespace fsilab {
+
+void add_coupling_keys(Schema& s) {
+  using nlohmann::json;
+  s.section("coupling")
+      .only_when("problem", {"fsi"})
+      .describe("partitioned Dirichlet-Neumann coupling of fluid and solid (the scheme is `strategy`)");
+  s.string("coupling.interface").default_to("interface").describe("facet group of the wet interface (in both regions)");
+  s.string_list("coupling.fluid_regions").default_to(json::array({"fluid"})).describe("cell groups of the fluid");
+  s.string_list("coupling.solid_regions").default_to(json::array({"solid"})).describe("cell groups of the solid");
+  s.string_list("coupling.fixed")
+      .default_to(json::array({"inlet", "outlet", "walls", "cylinder"}))
+      .describe("fluid facet groups that the mesh motion holds fixed");
+  s.integer("coupling.predictor_order")
+      .at_least(0)
+      .at_most(2)
+      .default_to(1)
+      .describe("extrapolation order of the interface predictor (0: last state)");
+  s.boolean("coupling.verbose").default_to(false).describe("print each step's coupling residuals");
+  s.free_section("coupling.convergence")
+      .describe("relative_tolerance [1e-6], absolute_tolerance [1e-12], max_iterations [100], "
+                "divergence_factor [1e4], stall_window [10] (coupling/convergence.hpp)");
+  s.free_section("coupling.constant").describe("omega [0.5]");
+  s.free_section("coupling.aitken")
+      .describe("initial_omega [0.5], omega_max [10], first_omega initial|previous, stall_omega [1e-8]");
+  s.free_section("coupling.iqn-ils")
+      .describe("initial_relaxation [0.1], max_columns [100], reused_steps [0], filter_tolerance [1e-3]");
+  s.free_section("coupling.anderson").describe("m [5], damping [1], delay [0]");
+  s.free_section("coupling.reference").describe("reference values of ux_A, uy_A, drag, lift");
+  s.string("coupling.reference_source").default_to("").describe("where the reference values come from");
+}
+
+}  // namespace fsilab

@@ -1,0 +1,273 @@
+#include "coupling/partitioned_fsi.hpp"
+
+#include "core/linear_solver.hpp"
+#include "core/mesh_region.hpp"
+#include "core/mesh_source.hpp"
+#include "core/partition.hpp"
+#include "core/probe.hpp"
+#include "core/progress.hpp"
+#include "coupling/factory.hpp"
+#include "coupling/interface_map.hpp"
+#include "coupling/predictor.hpp"
+#include "fluid/boundary_conditions.hpp"
+#include "fluid/mesh_motion.hpp"
+#include "fluid/navier_stokes.hpp"
+#include "solid/coupling_interface.hpp"
+#include "solid/solid_case.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+
+namespace fsilab::coupling {
+
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+using Key = std::array<double, 3>;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+Key key_of(const double* x, int d) {
+  Key k{0, 0, 0};
+  for (int a = 0; a < d; ++a) k[a] = x[a];
+  return k;
+}
+
+std::vector<int> tags_of(const Mesh& mesh, const std::vector<std::string>& names) {
+  std::vector<int> tags;
+  for (const auto& n : names) tags.push_back(mesh.names.facet_tag(n));
+  return tags;
+}
+
+}  // namespace
+
+void run_fsi(const CaseFile& case_file, RunRecord& record) {
+  const json& settings = case_file.settings;
+  const json& cs = settings.at("coupling");
+  const std::string strategy = settings.at("strategy");
+  if (strategy == "unified") throw std::runtime_error("problem fsi is the partitioned solver: pick a coupling scheme with --strategy (aitken, iqn-ils, ...), not unified");
+  const std::string interface_name = cs.at("interface");
+
+  // --- the one conforming mesh, split into its fluid and solid regions
+  Mesh fluid_mesh, solid_mesh;
+  std::vector<int> fluid_parent, solid_parent;
+  {
+    auto timer = record.phase("mesh");
+    json geometry = settings.at("geometry");
+    geometry.erase("regions");
+    const GlobalMesh whole = build_global_mesh(geometry, record.comm());
+    const GlobalMesh fg = restrict_to_regions(whole, cs.at("fluid_regions").get<std::vector<std::string>>(), &fluid_parent);
+    const GlobalMesh sg = restrict_to_regions(whole, cs.at("solid_regions").get<std::vector<std::string>>(), &solid_parent);
+    fluid_mesh = distribute(fg, record.comm());
+    solid_mesh = distribute(sg, record.comm());
+  }
+  const int d = fluid_mesh.dim;
+
+  // --- fluid
+  const json& fluid = settings.at("fluid");
+  const fluid::FluidParameters fp = fluid::fluid_parameters_from_json(fluid);
+  const Teuchos::ParameterList solver_list = solver_parameters_from_json(settings.value("solver", json::object()));
+  fluid::NavierStokes ns(fluid_mesh, fp, solver_list);
+  fluid::add_case_conditions(ns);
+  // The interface: u = M, looked up by the node's current position (filled after each move).
+  std::map<Key, Key> interface_velocity;
+  ns.add_velocity_condition({{fluid_mesh.names.facet_tag(interface_name)},
+                             [&interface_velocity](const Key& x, double) {
+                               const auto it = interface_velocity.find(x);
+                               if (it == interface_velocity.end())
+                                 throw std::logic_error("fsi: interface velocity asked at an unknown position");
+                               return it->second;
+                             }});
+  const std::vector<int> body = tags_of(fluid_mesh, fp.body);
+  // Mesh motion: the interface moves by x, the other marked boundaries stay.
+  std::map<Key, Key> interface_displacement;  // by reference position
+  std::vector<std::string> fixed_names = cs.at("fixed").get<std::vector<std::string>>();
+  fluid::LinearSmoother smoother(fluid_mesh,
+                                 {{{fluid_mesh.names.facet_tag(interface_name)},
+                                   [&interface_displacement](const Key& X, double) {
+                                     const auto it = interface_displacement.find(X);
+                                     if (it == interface_displacement.end())
+                                       throw std::logic_error("fsi: interface displacement asked at an unknown position");
+                                     return it->second;
+                                   }}},
+                                 tags_of(fluid_mesh, fixed_names), solver_list);
+
+  // --- solid
+  const solid::SolidCase sc = solid::read_solid_case(settings);
+  if (!sc.scheme) throw std::runtime_error("fsi: solid.scheme must be a time scheme, not static");
+  solid::SolidOperator op(solid_mesh, sc.degree, sc.material, sc.density);
+  if (!sc.gravity.empty()) op.set_gravity(sc.gravity);
+  LinearSolver solid_solver(solver_list);
+  const std::vector<int> clamp = op.boundary_dofs(tags_of(solid_mesh, sc.clamped));
+  solid::CouplingInterface solid(op, {solid_mesh.names.facet_tag(interface_name)}, clamp, *sc.scheme, solid_solver,
+                                 sc.newton);
+  solid.initialize(0.0);
+  std::unique_ptr<PointProbe> probe;
+  if (!sc.probe.empty()) probe = std::make_unique<PointProbe>(op.space(), Key{sc.probe[0], sc.probe[1], 0.0});
+  la::Vector solid_ghosted(op.space().overlap_map());
+
+  // --- interface
+  const InterfaceMap imap(fluid_mesh, fluid_parent, fluid_mesh.names.facet_tag(interface_name), solid_mesh,
+                          solid_parent, solid_mesh.names.facet_tag(interface_name), op.space());
+  const int n_if = imap.size() * d;
+  std::vector<Key> reference_positions(imap.size());
+  for (int i = 0; i < imap.size(); ++i) reference_positions[i] = key_of(fluid_mesh.vertex(imap.fluid_vertices()[i]), d);
+
+  record.set_mesh(fluid_mesh.num_global_cells + solid_mesh.num_global_cells,
+                  fluid_mesh.num_global_vertices + solid_mesh.num_global_vertices - imap.size(),
+                  {{"u", fluid_mesh.num_global_vertices * d}, {"p", fluid_mesh.num_global_vertices},
+                   {"displacement", op.space().num_global_dofs()}, {"interface", n_if}});
+
+  std::unique_ptr<Acceleration> scheme = make_acceleration(strategy, cs.value(strategy, json::object()));
+  const ConvergenceCriteria criteria = criteria_from_json(cs.value("convergence", json::object()));
+  InterfacePredictor predictor(cs.at("predictor_order").get<int>());
+  const bool verbose = cs.at("verbose").get<bool>();
+  if (fluid_mesh.rank() == 0)
+    std::cout << fmt::format("  fsi {}: fluid {} cells ({} dofs), solid {} cells ({} dofs, P{}), {} interface vertices\n",
+                             strategy, fluid_mesh.num_global_cells, ns.space().num_global_dofs(),
+                             solid_mesh.num_global_cells, op.space().num_global_dofs(), sc.degree, imap.size());
+
+  const double dt = sc.dt;
+  long steps = std::lround(sc.end_time / dt);
+  if (sc.max_steps > 0) steps = std::min(steps, sc.max_steps);
+  Progress progress(fluid_mesh.comm, sc.end_time, steps);
+
+  const la::Vector& residual = ns.residual();
+  Eigen::VectorXd forces(n_if);
+  la::Vector traction(op.space().owned_map());
+  predictor.push(InterfaceVector(fluid_mesh.comm, n_if));
+  long total_coupling = 0, max_coupling = 0, total_fluid = 0, total_solid = 0;
+  std::vector<double> last;  // ux_A, uy_A, drag, lift of the last step
+
+  for (long n = 1; n <= steps; ++n) {
+    const double t = n * dt;
+    const std::vector<double> x_old = fluid_mesh.x;
+    const la::Vector u_old(ns.solution(), Teuchos::Copy);
+    bool solid_stepped = false;
+    int fluid_iterations = 0, solid_iterations = 0;
+    long linear_iterations = 0;
+    double fluid_seconds = 0, solid_seconds = 0, motion_seconds = 0;
+
+    const FixedPointMap H = [&](const InterfaceVector& x, InterfaceVector& x_tilde) {
+      fluid_mesh.x = x_old;
+      ns.solution().assign(u_old);
+      if (solid_stepped) solid.restore();
+      auto t0 = Clock::now();
+      for (int i = 0; i < imap.size(); ++i) {
+        Key u{0, 0, 0};
+        for (int a = 0; a < d; ++a) u[a] = x.local()[i * d + a];
+        interface_displacement[reference_positions[i]] = u;
+      }
+      smoother.move_to(t, dt, ns.mesh_velocity());
+      interface_velocity.clear();
+      for (int i = 0; i < imap.size(); ++i) {
+        const int v = imap.fluid_vertices()[i];
+        Key m{0, 0, 0};
+        for (int a = 0; a < d; ++a) m[a] = ns.mesh_velocity()[static_cast<std::size_t>(v) * d + a];
+        interface_velocity[key_of(fluid_mesh.vertex(v), d)] = m;
+      }
+      for (int c = 0; c < fluid_mesh.num_cells(); ++c)
+        if (fluid_mesh.cell_volume(c) <= 0.0)
+          throw Diverged(fmt::format("step {}: fluid cell {} inverted by the mesh motion", n, c));
+      motion_seconds += seconds_since(t0);
+      t0 = Clock::now();
+      const fluid::StepResult fr = ns.step(t, dt);
+      fluid_seconds += seconds_since(t0);
+      fluid_iterations += fr.iterations;
+      linear_iterations += fr.linear_iterations;
+      record.add_phase_seconds("fluid_assembly", fr.assembly_seconds);
+      record.add_phase_seconds("fluid_solve", fr.solve_seconds);
+      auto r = residual.getData(0);
+      for (int i = 0; i < imap.size(); ++i) {
+        const int node = ns.space().vertex_node(imap.fluid_vertices()[i]);
+        for (int a = 0; a < d; ++a) forces[i * d + a] = -r[node * (d + 1) + a];
+      }
+      imap.forces_to_traction(forces, traction);
+      solid.set_interface_traction(traction);
+      t0 = Clock::now();
+      const solid::NewtonReport sr = solid.step(dt);
+      solid_seconds += seconds_since(t0);
+      solid_stepped = true;
+      solid_iterations += sr.iterations;
+      linear_iterations += sr.linear_iterations;
+      imap.gather_solid(op.space(), solid.displacement(), x_tilde.local());
+    };
+
+    InterfaceVector x = predictor.predict();
+    const CouplingReport report = scheme->solve_step(H, x, criteria);
+    record.add_phase_seconds("fluid", fluid_seconds);
+    record.add_phase_seconds("solid", solid_seconds);
+    record.add_phase_seconds("mesh_motion", motion_seconds);
+    record.add_phase_seconds("acceleration", report.acceleration_seconds);
+    if (verbose && fluid_mesh.rank() == 0) {
+      std::string res;
+      for (double rn : report.residual_norms) res += fmt::format(" {:.2e}", rn);
+      std::cout << fmt::format("  step {} t {:.4f}: {} {} its, residuals{}\n", n, t, report.scheme,
+                               report.iterations, res);
+    }
+    if (!report.converged() && report.status != CouplingStatus::single_pass)
+      throw Diverged(fmt::format("step {} (t = {}): coupling {}: {}", n, t, to_string(report.status), report.reason));
+    predictor.push(x);
+
+    total_coupling += report.iterations;
+    max_coupling = std::max<long>(max_coupling, report.iterations);
+    total_fluid += fluid_iterations;
+    total_solid += solid_iterations;
+    StepReport row;
+    row.step = n;
+    row.time = t;
+    row.iterations.coupling = report.iterations;
+    row.iterations.nonlinear = fluid_iterations + solid_iterations;
+    row.iterations.linear = linear_iterations;
+    last.clear();
+    if (probe) {
+      op.space().to_ghosted(solid.displacement(), solid_ghosted);
+      const auto a = probe->evaluate(solid_ghosted);
+      row.values.push_back({"ux_A", a[0]});
+      row.values.push_back({"uy_A", a[1]});
+      last.push_back(a[0]);
+      last.push_back(a[1]);
+    }
+    const auto f = ns.force_on(body);
+    row.values.push_back({"drag", f[0]});
+    row.values.push_back({"lift", f[1]});
+    last.push_back(f[0]);
+    last.push_back(f[1]);
+    row.values.push_back({"fluid_newton", static_cast<double>(fluid_iterations)});
+    row.values.push_back({"solid_newton", static_cast<double>(solid_iterations)});
+    row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});
+    if (!report.updates.empty()) row.values.push_back({"omega", report.updates.back().omega});
+    row.values.push_back({"fluid_seconds", fluid_seconds});
+    row.values.push_back({"solid_seconds", solid_seconds});
+    row.values.push_back({"mesh_motion_seconds", motion_seconds});
+    record.end_step(row);
+    progress.update(row);
+  }
+
+  // FSI1 is steady: the quantities are the values at the end of the window.
+  const json reference = cs.value("reference", json::object());
+  const char* names[4] = {"ux_A", "uy_A", "drag", "lift"};
+  const std::size_t offset = probe ? 0 : 2;
+  for (std::size_t k = 0; k < last.size(); ++k) {
+    json q = solid::compared_value(last[k], reference.value(names[k + offset], json()));
+    if (q.contains("reference") && cs.contains("reference_source")) q["reference"]["source"] = cs.at("reference_source");
+    record.set_quantity(names[k + offset], q);
+  }
+  const double mean_coupling = steps > 0 ? static_cast<double>(total_coupling) / static_cast<double>(steps) : 0.0;
+  record.set_quantity("coupling_iterations", {{"total", total_coupling}, {"mean", mean_coupling}, {"max", max_coupling}});
+  record.set_quantity("fluid_newton_iterations", {{"total", total_fluid}});
+  record.set_quantity("solid_newton_iterations", {{"total", total_solid}});
+  record.set_quantity("coupling_scheme", {{"name", scheme->name()}, {"settings", scheme->settings()}});
+  if (fluid_mesh.rank() == 0) {
+    std::string line;
+    for (std::size_t k = 0; k < last.size(); ++k) line += fmt::format("  {} {:.6e}", names[k + offset], last[k]);
+    std::cout << line << fmt::format("\n  coupling iterations: mean {:.2f}, max {}\n", mean_coupling, max_coupling);
+  }
+}
+
+}  // namespace fsilab::coupling
