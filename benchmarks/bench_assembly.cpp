@@ -8,16 +8,19 @@
 // that copies a constant matrix (scatter + loop overhead only), and the kernel alone over
 // all cells with no scatter (kernel evaluation only).
 //
-//   bench_assembly [JSON_PATH] [--quick] [--repetitions N]   (JSON_PATH: bench_assembly.json)
+//   bench_assembly [JSON_PATH] [--quick] [--repetitions N] [--reorder]  (default bench_assembly.json)
 //   mpirun -n P bench_assembly ...                           (per-rank throughput reported)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <cstdint>
 #include <iostream>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -54,6 +57,14 @@ double timed(const la::Comm& comm, const std::function<void()>& work, double* lo
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, t, Teuchos::outArg(slowest));
   if (local) *local = t;
   return slowest;
+}
+
+/// This process's CPU seconds: with the wall clock, it tells whether a run had its core to
+/// itself (on a shared machine a run that got half a core reads CPU / wall ~ 0.5).
+double cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double median(std::vector<double> v) {
@@ -169,8 +180,8 @@ struct Settings {
   int level = 0;
 };
 
-struct Sample {  // one assembly: the slowest rank's seconds per phase
-  double new_matrix = 0, add_cells = 0, finish = 0, total = 0, local_total = 0;
+struct Sample {  // one assembly: seconds per phase (slowest rank) and this rank's own total
+  double new_matrix = 0, add_cells = 0, finish = 0, total = 0, local_total = 0, cpu = 0;
 };
 
 struct Summary {
@@ -192,6 +203,8 @@ struct CaseResult {
   long long min_rank_cells = 0, max_rank_cells = 0;
   double mesh_s = 0, distribute_s = 0, space_s = 0, assembler_s = 0;
   Summary total, new_matrix, add_cells, finish, scatter_only, kernel_only;
+  Summary cpu;  // CPU seconds of the assembly, slowest rank
+  double cpu_over_wall = 0;  // of the repetition with the best wall time
   double min_rank_cells_per_s = 0, max_rank_cells_per_s = 0;  // best repetition, own clock
   double row_sum_error = 0, frobenius = 0;
   double csr_bytes = 0;  // values + column indices + row offsets of the global matrix
@@ -232,27 +245,34 @@ CaseResult run_case(const Settings& s, int repetitions, bool reorder, const Teuc
 
   // --- the assembly proper, repeated; one matrix alive at a time
   Teuchos::RCP<la::FECrsMatrix> A;
-  std::vector<double> total, new_matrix, add_cells, finish, local_total;
+  std::vector<double> total, new_matrix, add_cells, finish, local_total, cpu;
   for (int rep = 0; rep < repetitions; ++rep) {
     A = Teuchos::null;  // freeing the previous matrix is not part of assembling this one
     Sample t;
     comm->barrier();
     const auto t0 = Clock::now();
+    const double cpu0 = cpu_seconds();
     t.new_matrix = timed(*comm, [&] { A = assembler->new_matrix(); });
     t.add_cells = timed(*comm, [&] { assembler->add_cells<N>(*A, kernel); });
     t.finish = timed(*comm, [&] { Assembler::finish(*A); });
     t.local_total = seconds_since(t0);
+    const double my_cpu = cpu_seconds() - cpu0;
+    Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, my_cpu, Teuchos::outArg(t.cpu));
     Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, t.local_total, Teuchos::outArg(t.total));
     total.push_back(t.total);
     new_matrix.push_back(t.new_matrix);
     add_cells.push_back(t.add_cells);
     finish.push_back(t.finish);
     local_total.push_back(t.local_total);
+    cpu.push_back(t.cpu);
   }
   r.total = summarize(total);
   r.new_matrix = summarize(new_matrix);
   r.add_cells = summarize(add_cells);
   r.finish = summarize(finish);
+  r.cpu = summarize(cpu);
+  const auto fastest = std::min_element(total.begin(), total.end()) - total.begin();
+  r.cpu_over_wall = cpu[fastest] / total[fastest];
 
   // Per-rank throughput: each rank's own cells over its own clock (best repetition); with
   // one rank this is the single-core number the target is about. The per-phase barriers
@@ -262,7 +282,7 @@ CaseResult run_case(const Settings& s, int repetitions, bool reorder, const Teuc
   Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, my_rate, Teuchos::outArg(r.max_rank_cells_per_s));
 
   // Sanity of what was timed: a Laplacian without boundary conditions maps constants to
-  // zero, so max |A 1| must be round-off relative to the largest entry.
+  // zero, so max |A 1| must be round-off relative to a typical row (||A||_F / sqrt(rows)).
   {
     la::Vector ones(A->getDomainMap()), y(A->getRangeMap());
     ones.putScalar(1.0);
@@ -330,6 +350,8 @@ nlohmann::json to_json(const CaseResult& r, int ranks) {
           {"new_matrix", to_json(r.new_matrix)},
           {"add_cells", to_json(r.add_cells)},
           {"finish", to_json(r.finish)},
+          {"assembly_cpu", to_json(r.cpu)},
+          {"cpu_over_wall_best", r.cpu_over_wall},
           {"add_cells_scatter_only", to_json(r.scatter_only)},
           {"kernel_only", to_json(r.kernel_only)},
           {"cells_per_s_best", cells / r.total.best},
@@ -388,25 +410,35 @@ int main(int argc, char** argv) {
   results.push_back(run_case<3, 1>(settings[1], repetitions, reorder, comm));
 
   if (!root) return 0;
-  std::printf("\nAssembly throughput: %d rank%s, %d repetitions; times are the slowest rank's\n\n",
-              ranks, ranks > 1 ? "s" : "", repetitions);
-  std::printf("| case | cells | dofs | setup [s] | assembly best / median [s] | cells/s per rank (best) "
-              "| new_matrix / add_cells / finish [s] | kernel only / scatter only [s] |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("\nAssembly throughput: %d rank%s, %d repetitions%s; times are the slowest rank's\n\n",
+              ranks, ranks > 1 ? "s" : "", repetitions, reorder ? ", mesh Z-order renumbered" : "");
+  std::printf("| case | cells | dofs | setup [s] | assembly best / median [ms] | cells/s per rank (best) "
+              "| new_matrix / add_cells / finish [ms] | kernel only / scatter only [ms] | CPU / wall |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   nlohmann::json cases = nlohmann::json::array();
   for (const auto& r : results) {
     const double setup = r.mesh_s + r.distribute_s + r.space_s + r.assembler_s;
-    std::printf("| %s | %lld | %lld | %.2f | %.3f / %.3f | %.3g | %.3f / %.3f / %.3f | %.3f / %.3f |\n",
-                r.settings.name.c_str(), r.cells, r.dofs, setup, r.total.best, r.total.median,
-                static_cast<double>(r.cells) / r.total.best / ranks, r.new_matrix.best,
-                r.add_cells.best, r.finish.best, r.kernel_only.best, r.scatter_only.best);
+    std::printf("| %s | %lld | %lld | %.2f | %.0f / %.0f | %.2fM | %.0f / %.0f / %.0f | %.0f / %.0f | %.2f |\n",
+                r.settings.name.c_str(), r.cells, r.dofs, setup, 1e3 * r.total.best,
+                1e3 * r.total.median, static_cast<double>(r.cells) / r.total.best / ranks * 1e-6,
+                1e3 * r.new_matrix.best, 1e3 * r.add_cells.best, 1e3 * r.finish.best,
+                1e3 * r.kernel_only.best, 1e3 * r.scatter_only.best, r.cpu_over_wall);
+    if (r.cpu_over_wall < 0.9) std::printf("  (warning: CPU / wall < 0.9, the core was shared)\n");
+    if (!quick && r.cells < 1000000) std::printf("  (warning: fewer than 1M cells)\n");
     cases.push_back(to_json(r, ranks));
   }
   std::printf("\nsetup split [s] (mesh / distribute / FunctionSpace / Assembler graph):\n");
   for (const auto& r : results)
     std::printf("  %s: %.2f / %.2f / %.2f / %.2f\n", r.settings.name.c_str(), r.mesh_s,
                 r.distribute_s, r.space_s, r.assembler_s);
-  std::printf("checks (max|A 1| relative to the rms entry, should be round-off):");
+  if (ranks > 1) {
+    std::printf("per-rank throughput, each rank's cells over its own clock (min / max over ranks):\n");
+    for (const auto& r : results)
+      std::printf("  %s: %.2fM / %.2fM cells/s (cells per rank %lld..%lld)\n", r.settings.name.c_str(),
+                  1e-6 * r.min_rank_cells_per_s, 1e-6 * r.max_rank_cells_per_s, r.min_rank_cells,
+                  r.max_rank_cells);
+  }
+  std::printf("check max|A 1| / (||A||_F / sqrt(rows)), round-off expected:");
   for (const auto& r : results) std::printf(" %.1e", r.row_sum_error);
   std::printf("\nSTREAM triad (rank 0): %.2f GB/s\n", triad.gb_per_s);
 
