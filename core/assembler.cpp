@@ -44,6 +44,24 @@ Assembler::Assembler(const FunctionSpace& space)
   column_of_dof_.resize(overlap->getNodeNumElements());
   for (std::size_t i = 0; i < column_of_dof_.size(); ++i)
     column_of_dof_[i] = col_map->getLocalElement(overlap->getGlobalElement(static_cast<int>(i)));
+
+  // 12 dofs per cell (P1 vectors in 3D, P2 vectors in 2D) is 288 bytes of offsets a cell.
+  constexpr int kMaxPrecomputedDofs = 12;
+  if (dofs_per_cell_ <= kMaxPrecomputedDofs && nc > 0) {
+    auto A = new_matrix();
+    const LocalCsr csr = local_csr(*A);
+    const int n = dofs_per_cell_;
+    entry_offsets_.resize(static_cast<std::size_t>(nc) * n * n);
+    for (int c = 0; c < nc; ++c) {
+      const int* dofs = cell_dofs(c);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const std::size_t at = find_entry(csr, dofs[i], column_of_dof_[dofs[j]]);
+          entry_offsets_[(static_cast<std::size_t>(c) * n + i) * n + j] =
+              static_cast<std::uint16_t>(at - csr.row_begin[dofs[i]]);
+        }
+    }
+  }
 }
 
 Teuchos::RCP<la::FECrsMatrix> Assembler::new_matrix() const {

@@ -11,6 +11,7 @@
 
 #include <Eigen/Dense>
 
+#include <cstdint>
 #include <vector>
 
 namespace fsilab {
@@ -72,29 +73,42 @@ private:
     double* values;
   };
   static LocalCsr local_csr(la::FECrsMatrix& A);
-  void sum_into(const LocalCsr& csr, const int* dofs, const double* Ae_rowmajor) const {
-    for (int i = 0; i < dofs_per_cell_; ++i) {
-      const int row = dofs[i];
-      const std::size_t begin = csr.row_begin[row], end = csr.row_begin[row + 1];
-      const double* Ae_row = Ae_rowmajor + static_cast<std::size_t>(i) * dofs_per_cell_;
-      for (int j = 0; j < dofs_per_cell_; ++j) {
-        const int col = column_of_dof_[dofs[j]];
-        // Rows are short and sorted: a bisection then a few steps beats a hash.
-        std::size_t lo = begin, hi = end;
-        while (hi - lo > 8) {
-          const std::size_t mid = (lo + hi) / 2;
-          if (csr.columns[mid] <= col) lo = mid; else hi = mid;
-        }
-        while (csr.columns[lo] != col) ++lo;
-        csr.values[lo] += Ae_row[j];
-      }
+  /// Position of column `col` in row `row`: rows are short and sorted, so a bisection then a
+  /// few steps beats a hash.
+  static std::size_t find_entry(const LocalCsr& csr, int row, int col) {
+    std::size_t lo = csr.row_begin[row], hi = csr.row_begin[row + 1];
+    while (hi - lo > 8) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (csr.columns[mid] <= col) lo = mid; else hi = mid;
     }
+    while (csr.columns[lo] != col) ++lo;
+    return lo;
+  }
+  void sum_into(const LocalCsr& csr, int c, const double* Ae_rowmajor) const {
+    const int* dofs = cell_dofs(c);
+    const int n = dofs_per_cell_;
+    if (!entry_offsets_.empty()) {  // precomputed: no search at all
+      const std::uint16_t* offset = &entry_offsets_[static_cast<std::size_t>(c) * n * n];
+      for (int i = 0; i < n; ++i) {
+        double* row = csr.values + csr.row_begin[dofs[i]];
+        for (int j = 0; j < n; ++j) row[offset[i * n + j]] += Ae_rowmajor[i * n + j];
+      }
+      return;
+    }
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        csr.values[find_entry(csr, dofs[i], column_of_dof_[dofs[j]])] += Ae_rowmajor[i * n + j];
   }
 
   const FunctionSpace* space_;
   int dofs_per_cell_;
   std::vector<int> cell_dofs_;
   std::vector<int> column_of_dof_;  ///< overlap dof -> column of the assembly-mode matrix
+  /// For small elements, the offset within its row of every element-matrix entry, cell by
+  /// cell: the scatter, which otherwise dominates assembly, then needs no search. Valid for
+  /// every matrix of this Assembler, since they all share one static graph. Left empty where
+  /// it would cost more memory than it saves time (large element matrices).
+  std::vector<std::uint16_t> entry_offsets_;
   Teuchos::RCP<la::FECrsGraph> graph_;
 };
 
@@ -108,7 +122,7 @@ void Assembler::add_cells(la::FECrsMatrix& A, Kernel&& kernel) const {
   for (int c = 0; c < ncells; ++c) {
     Ae.setZero();
     kernel(c, Ae);
-    sum_into(csr, cell_dofs(c), Ae.data());  // row-major storage
+    sum_into(csr, c, Ae.data());  // row-major storage
   }
 }
 
