@@ -76,21 +76,6 @@ double median(std::vector<double> v) {
 // --- kernels, written as verification/elliptic.cpp writes them (reference tabulation,
 // affine map, quadrature loop), so that their cost is what the project's solvers pay.
 
-template <int D>
-AffineMap<D> cell_map(const Mesh& mesh, int c) {
-  const int* v = mesh.cell_vertices(c);
-  return AffineMap<D>([&](int i) { return mesh.vertex(v[i]); });
-}
-
-template <int D>
-Eigen::Matrix<double, D + 1, D> physical_gradients(const ReferenceTabulation& tab, int q,
-                                                   const Eigen::Matrix<double, D, D>& J_inv_T) {
-  Eigen::Matrix<double, D + 1, D> G;
-  for (int i = 0; i <= D; ++i)
-    G.row(i) = (J_inv_T * Eigen::Map<const Eigen::Matrix<double, D, 1>>(tab.gradient(q, i))).transpose();
-  return G;
-}
-
 /// grad u : grad v for `Components` copies of a P1 scalar Laplacian, dofs interleaved
 /// (dof = node * Components + component): the block pattern of the vector problems.
 template <int D, int Components>
@@ -103,7 +88,7 @@ struct P1LaplacianKernel {
   void operator()(int c, ElementMatrix<size>& Ae) const {
     const auto map = cell_map<D>(mesh, c);
     for (int q = 0; q < tab.rule->size(); ++q) {
-      const auto G = physical_gradients<D>(tab, q, map.J_inv_T);
+      const auto G = physical_gradients<D, D + 1>(tab, q, map.J_inv_T);
       const Eigen::Matrix<double, nodes, nodes> K = (tab.rule->weights[q] * std::abs(map.det)) * G * G.transpose();
       for (int i = 0; i < nodes; ++i)
         for (int j = 0; j < nodes; ++j)

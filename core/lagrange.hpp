@@ -61,6 +61,7 @@ Eigen::Matrix<double, D + 1, D> p1_gradients(const Eigen::Matrix<double, D, D>& 
 
 }  // namespace fsilab
 
+#include "core/mesh.hpp"
 #include "core/quadrature.hpp"
 
 #include <vector>
@@ -79,5 +80,27 @@ struct ReferenceTabulation {
   double value(int q, int i) const { return values[static_cast<std::size_t>(q) * nodes + i]; }
   const double* gradient(int q, int i) const { return &gradients[(static_cast<std::size_t>(q) * nodes + i) * dim]; }
 };
+
+}  // namespace fsilab
+
+namespace fsilab {
+
+/// The affine map of cell c of a mesh, from its current vertex coordinates.
+template <int D>
+AffineMap<D> cell_map(const Mesh& mesh, int c) {
+  const int* v = mesh.cell_vertices(c);
+  return AffineMap<D>([&](int i) { return mesh.vertex(v[i]); });
+}
+
+/// Gradients in the cell's coordinates of all Nodes shape functions at quadrature point q of
+/// a tabulation (rows = nodes), from the transposed inverse Jacobian of its affine map.
+template <int D, int Nodes>
+Eigen::Matrix<double, Nodes, D> physical_gradients(const ReferenceTabulation& tab, int q,
+                                                   const Eigen::Matrix<double, D, D>& J_inv_T) {
+  Eigen::Matrix<double, Nodes, D> G;
+  for (int i = 0; i < Nodes; ++i)
+    G.row(i) = (J_inv_T * Eigen::Map<const Eigen::Matrix<double, D, 1>>(tab.gradient(q, i))).transpose();
+  return G;
+}
 
 }  // namespace fsilab

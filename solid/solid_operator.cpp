@@ -34,22 +34,6 @@ void dispatch(int dim, int degree, F&& f) {
 /// for St. Venant–Kirchhoff (P cubic in F, F linear) and ample for the others.
 int stiffness_quadrature(int degree) { return degree == 1 ? 1 : 4; }
 
-template <int D>
-AffineMap<D> cell_map(const Mesh& mesh, int c) {
-  const int* v = mesh.cell_vertices(c);
-  return AffineMap<D>([&](int i) { return mesh.vertex(v[i]); });
-}
-
-/// Reference-configuration gradients of the shape functions at point q: rows = nodes.
-template <int D, int Nodes>
-Eigen::Matrix<double, Nodes, D> shape_gradients(const ReferenceTabulation& tab, int q,
-                                                const Eigen::Matrix<double, D, D>& J_inv_T) {
-  Eigen::Matrix<double, Nodes, D> G;
-  for (int i = 0; i < Nodes; ++i)
-    G.row(i) = (J_inv_T * Eigen::Map<const Eigen::Matrix<double, D, 1>>(tab.gradient(q, i))).transpose();
-  return G;
-}
-
 /// F = I + sum_i u_i (x) Grad N_i.
 template <int D, int Nodes, class Values>
 Tensor2<D> deformation_gradient(const Eigen::Matrix<double, Nodes, D>& G, const Values& u, const int* nodes) {
@@ -105,7 +89,7 @@ Teuchos::RCP<la::Vector> SolidOperator::internal_force(const la::Vector& u) cons
         const auto map = cell_map<D>(*mesh_, c);
         const int* nodes = space_.cell_nodes(c);
         for (int q = 0; q < tab.rule->size(); ++q) {
-          const auto G = shape_gradients<D, Nodes>(tab, q, map.J_inv_T);
+          const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
           const Tensor2<D> P = law.template stress<D>(deformation_gradient<D, Nodes>(G, uv, nodes));
           const double w = tab.rule->weights[q] * std::abs(map.det);
           const Eigen::Matrix<double, Nodes, D> PG = w * G * P.transpose();  // (i, a) = P_aJ G_iJ
@@ -135,7 +119,7 @@ Teuchos::RCP<la::FECrsMatrix> SolidOperator::tangent(const la::Vector& u, double
         const int* nodes = space_.cell_nodes(c);
         if (stiffness_factor != 0.0)
           for (int q = 0; q < tab.rule->size(); ++q) {
-            const auto G = shape_gradients<D, Nodes>(tab, q, map.J_inv_T);
+            const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
             const Tangent<D> Aq = law.template tangent<D>(deformation_gradient<D, Nodes>(G, uv, nodes));
             const double w = stiffness_factor * tab.rule->weights[q] * std::abs(map.det);
             // B(bL, j b') = dF_bL / du_(j,b') = delta_bb' G_jL: then K = B^T A B, done densely
@@ -268,7 +252,7 @@ double SolidOperator::strain_energy(const la::Vector& u) const {
       for (int c = 0; c < mesh_->num_cells(); ++c) {
         const auto map = cell_map<D>(*mesh_, c);
         for (int q = 0; q < tab.rule->size(); ++q) {
-          const auto G = shape_gradients<D, Nodes>(tab, q, map.J_inv_T);
+          const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
           local += tab.rule->weights[q] * std::abs(map.det) *
                    law.template energy<D>(deformation_gradient<D, Nodes>(G, uv, space_.cell_nodes(c)));
         }
@@ -292,7 +276,7 @@ double SolidOperator::min_jacobian(const la::Vector& u) const {
     for (int c = 0; c < mesh_->num_cells(); ++c) {
       const auto map = cell_map<D>(*mesh_, c);
       for (int q = 0; q < tab.rule->size(); ++q) {
-        const auto G = shape_gradients<D, Nodes>(tab, q, map.J_inv_T);
+        const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
         local = std::min(local, deformation_gradient<D, Nodes>(G, uv, space_.cell_nodes(c)).determinant());
       }
     }

@@ -34,12 +34,9 @@ Teuchos::RCP<la::FECrsMatrix> laplacian(const Assembler& assembler) {
   const ReferenceTabulation tab(D, Degree, 2 * (Degree - 1));
   auto A = assembler.new_matrix();
   assembler.add_cells<N>(*A, [&](int c, ElementMatrix<N>& Ae) {
-    const int* v = mesh.cell_vertices(c);
-    const AffineMap<D> map([&](int i) { return mesh.vertex(v[i]); });
+    const auto map = cell_map<D>(mesh, c);
     for (int q = 0; q < tab.rule->size(); ++q) {
-      Eigen::Matrix<double, N, D> G;
-      for (int i = 0; i < N; ++i)
-        G.row(i) = (map.J_inv_T * Eigen::Map<const Eigen::Matrix<double, D, 1>>(tab.gradient(q, i))).transpose();
+      const auto G = physical_gradients<D, N>(tab, q, map.J_inv_T);
       Ae += tab.rule->weights[q] * std::abs(map.det) * G * G.transpose();
     }
   });

@@ -18,22 +18,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// Physical gradients of all shape functions at quadrature point q: rows = nodes.
-template <int D, int Nodes>
-Eigen::Matrix<double, Nodes, D> physical_gradients(const ReferenceTabulation& tab, int q,
-                                                   const Eigen::Matrix<double, D, D>& J_inv_T) {
-  Eigen::Matrix<double, Nodes, D> G;
-  for (int i = 0; i < Nodes; ++i)
-    G.row(i) = (J_inv_T * Eigen::Map<const Eigen::Matrix<double, D, 1>>(tab.gradient(q, i))).transpose();
-  return G;
-}
-
-template <int D>
-AffineMap<D> cell_map(const Mesh& mesh, int c) {
-  const int* v = mesh.cell_vertices(c);
-  return AffineMap<D>([&](int i) { return mesh.vertex(v[i]); });
-}
-
 template <int D, int Degree>
 void assemble_and_solve(const Mesh& mesh, const EllipticSettings& s, EllipticResult& result) {
   constexpr int Nodes = Degree == 1 ? D + 1 : (D == 2 ? 6 : 10);
