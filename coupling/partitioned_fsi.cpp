@@ -6,6 +6,7 @@
 #include "core/partition.hpp"
 #include "core/probe.hpp"
 #include "core/progress.hpp"
+#include "core/quantity.hpp"
 #include "coupling/factory.hpp"
 #include "coupling/interface_map.hpp"
 #include "coupling/predictor.hpp"
@@ -254,7 +255,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   const char* names[4] = {"ux_A", "uy_A", "drag", "lift"};
   const std::size_t offset = probe ? 0 : 2;
   for (std::size_t k = 0; k < last.size(); ++k) {
-    json q = solid::compared_value(last[k], reference.value(names[k + offset], json()));
+    json q = compared_value(last[k], reference.value(names[k + offset], json()));
     if (q.contains("reference") && cs.contains("reference_source")) q["reference"]["source"] = cs.at("reference_source");
     record.set_quantity(names[k + offset], q);
   }

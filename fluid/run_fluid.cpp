@@ -3,6 +3,7 @@
 #include "core/linear_solver.hpp"
 #include "core/mesh_source.hpp"
 #include "core/probe.hpp"
+#include "core/quantity.hpp"
 #include "core/progress.hpp"
 #include "core/time_series.hpp"
 #include "core/xdmf_writer.hpp"
@@ -18,16 +19,6 @@
 #include <stdexcept>
 
 namespace fsilab::fluid {
-
-nlohmann::json compared(double value, const nlohmann::json& reference) {
-  nlohmann::json q = {{"value", value}};
-  if (reference.is_number()) {
-    const double r = reference.get<double>();
-    q["reference"] = {{"value", r}};
-    q["error"] = {{"absolute", value - r}, {"relative", r != 0.0 ? (value - r) / std::abs(r) : value - r}};
-  }
-  return q;
-}
 
 namespace {
 
@@ -196,7 +187,7 @@ void run_fluid(const CaseFile& case_file, RunRecord& record) {
     const StepReport row = report(1, t, r);
     print_quantities(mesh.rank(), row.values);
     for (const auto& [name, v] : row.values)
-      if (name != "residual") record.set_quantity(name, compared(v, reference.value(name, json())));
+      if (name != "residual") record.set_quantity(name, compared_value(v, reference.value(name, json())));
     record.set_quantity("nonlinear_iterations", {{"value", r.iterations}});
     if (output) {
       auto timer = record.phase("output");
@@ -230,7 +221,7 @@ void run_fluid(const CaseFile& case_file, RunRecord& record) {
   if (series.count("c_L") && fluid.contains("body_diameter")) {
     const PeriodicStats s = last_period(times, series.at("c_L"));
     if (s.found) {
-      json st = compared(s.frequency * fluid.at("body_diameter").get<double>() / p.inflow.mean_velocity,
+      json st = compared_value(s.frequency * fluid.at("body_diameter").get<double>() / p.inflow.mean_velocity,
                          reference.value("St", json()));
       record.set_quantity("St", st);
     }

@@ -12,9 +12,4 @@ namespace fsilab::fluid {
 
 void run_fluid(const CaseFile& case_file, RunRecord& record);
 
-/// {"value", "reference": {"value"}, "error": {"absolute", "relative"}} for a steady value;
-/// without a reference (null) just {"value"}. (The periodic statistics are core's,
-/// core/time_series.hpp.)
-nlohmann::json compared(double value, const nlohmann::json& reference);
-
 }  // namespace fsilab::fluid

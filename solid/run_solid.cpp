@@ -6,6 +6,7 @@
 #include "core/linear_solver.hpp"
 #include "core/mesh_source.hpp"
 #include "core/probe.hpp"
+#include "core/quantity.hpp"
 #include "core/progress.hpp"
 #include "core/time_series.hpp"
 #include "core/xdmf_writer.hpp"

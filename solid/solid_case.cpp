@@ -20,10 +20,6 @@ json reference_entry(const YAML::Node& node) {
   return out;
 }
 
-double relative(double value, double reference) {
-  return reference != 0.0 ? (value - reference) / std::abs(reference) : value - reference;
-}
-
 }  // namespace
 
 SolidCase read_solid_case(const json& settings) {
@@ -69,28 +65,6 @@ SolidCase read_solid_case(const json& settings) {
     c.reference_source = file + ": " + key;
   }
   return c;
-}
-
-json compared_value(double value, const json& reference) {
-  json q = {{"value", value}};
-  if (reference.is_number()) {
-    const double r = reference.get<double>();
-    q["reference"] = {{"value", r}};
-    q["error"] = {{"absolute", value - r}, {"relative", relative(value, r)}};
-  }
-  return q;
-}
-
-json compared_periodic(double mean, double amplitude, double frequency, const json& reference) {
-  json q = {{"mean", mean}, {"amplitude", amplitude}, {"frequency", frequency}};
-  if (reference.is_object()) {
-    json error = json::object();
-    for (const auto& [key, r] : reference.items())
-      if (q.contains(key)) error[key] = relative(q.at(key).get<double>(), r.get<double>());
-    q["reference"] = reference;
-    q["error"] = error;  // relative, per entry
-  }
-  return q;
 }
 
 }  // namespace fsilab::solid

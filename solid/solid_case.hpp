@@ -35,9 +35,4 @@ struct SolidCase {
 /// case missing from its file).
 SolidCase read_solid_case(const nlohmann::json& settings);
 
-/// {"value", "reference": {"value"}, "error": {"absolute", "relative"}} (DESIGN §5).
-nlohmann::json compared_value(double value, const nlohmann::json& reference);
-/// {"mean", "amplitude", "frequency", "reference": {...}, "error": {key: relative}}.
-nlohmann::json compared_periodic(double mean, double amplitude, double frequency, const nlohmann::json& reference);
-
 }  // namespace fsilab::solid

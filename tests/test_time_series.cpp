@@ -4,7 +4,7 @@
 // must recover the frequency to far better than one sample spacing would (0.5 % of the
 // period), and the refined extremes the amplitude to better than the samples do.
 #include "core/time_series.hpp"
-#include "fluid/run_fluid.hpp"
+#include "core/quantity.hpp"
 
 #include <gtest/gtest.h>
 
@@ -87,8 +87,8 @@ TEST(TimeSeries, NonUniformSpacing) {
   EXPECT_NEAR(s.amplitude, 0.5, 1e-3);
 }
 
-// The fluid's steady-value comparison against a reference (was in the fluid time-series test).
-TEST(TimeSeries, FluidComparedRelativeError) {
-  const auto q = fluid::compared(14.3, 14.29);
+// The steady-value comparison every solver reports its quantities with (core/quantity.hpp).
+TEST(Quantity, ComparedValueRelativeError) {
+  const auto q = compared_value(14.3, 14.29);
   EXPECT_NEAR(q["error"]["relative"].get<double>(), 0.01 / 14.29, 1e-12);
 }
