@@ -151,7 +151,7 @@ Mesh distribute(const GlobalMesh& global_in, MPI_Comm comm) {
   std::vector<int> cell_edges(static_cast<std::size_t>(nc) * epc), edge_vertices, edge_owner;
   {
     std::unordered_map<long long, int> index;
-    index.reserve(static_cast<std::size_t>(nc) * (d == 2 ? 2 : 2));
+    index.reserve(static_cast<std::size_t>(nc) * epc / 2);  // interior edges belong to 2 or more cells
     for (int c = 0; c < nc; ++c)
       for (int e = 0; e < epc; ++e) {
         const int a = g.cells[c * vpc + ref_edges[e][0]], b = g.cells[c * vpc + ref_edges[e][1]];

@@ -93,6 +93,7 @@ void assemble_and_solve(const Mesh& mesh, const EllipticSettings& s, EllipticRes
 
   result.solution = Teuchos::rcp(new la::Vector(V.owned_map()));
   LinearSolver solver(s.solver);
+  result.solver_description = solver.description();
   solver.set_operator(A);
   result.solve = solver.solve(*b, *result.solution);
 }

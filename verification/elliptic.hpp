@@ -36,6 +36,7 @@ struct EllipticResult {
   double l2_error = 0.0, h1_error = 0.0;  ///< ||u - u_h||, |u - u_h|_1
   double l2_norm = 0.0, h1_norm = 0.0;    ///< of the exact solution, for relative errors
   SolveStats solve;
+  std::string solver_description;  ///< LinearSolver::description() of the solver used
   double assembly_seconds = 0.0;
 };
 

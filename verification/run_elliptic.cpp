@@ -74,7 +74,7 @@ void run(const CaseFile& case_file, RunRecord& record, EllipticProblem problem) 
     record.set_quantity("u_integral_right", {{"value", flux}});
   }
   record.set_quantity("linear_solver", {{"value", r.solve.relative_residual},
-                                        {"method", LinearSolver(s.solver).description()},
+                                        {"method", r.solver_description},
                                         {"iterations", r.solve.iterations}});
   step.values = {{"l2_error", r.l2_error}, {"h1_error", r.h1_error}, {"u_centre", u_centre[0]}};
   record.end_step(step);
@@ -93,7 +93,7 @@ void run(const CaseFile& case_file, RunRecord& record, EllipticProblem problem) 
                              "u(centre) = {:.6f} (exact {:.6f}), {} in {} iterations\n",
                              field, s.degree, mesh.num_global_cells, V.num_global_dofs(), r.l2_error,
                              r.l2_error / r.l2_norm, r.h1_error, u_centre[0], exact.value(0, centre.data()),
-                             LinearSolver(s.solver).description(), r.solve.iterations);
+                             r.solver_description, r.solve.iterations);
 }
 
 }  // namespace
