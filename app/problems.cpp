@@ -4,6 +4,7 @@
 #include "coupling/partitioned_fsi.hpp"
 #include "fluid/run_fluid.hpp"
 #include "solid/run_solid.hpp"
+#include "unified/run_unified.hpp"
 #include "verification/run_elliptic.hpp"
 
 namespace fsilab::app {
@@ -14,7 +15,12 @@ const std::map<std::string, ProblemFunction>& problems() {
       {"linear-elasticity", verification::run_linear_elasticity},
       {"fluid", fluid::run_fluid},
       {"solid", solid::run_solid},
-      {"fsi", coupling::run_fsi},
+      // One case, every strategy: the monolithic solver or a partitioned coupling scheme.
+      {"fsi",
+       [](const CaseFile& c, RunRecord& r) {
+         if (c.settings.at("strategy") == "unified") unified::run_unified(c, r);
+         else coupling::run_fsi(c, r);
+       }},
   };
   return registry;
 }

@@ -104,6 +104,7 @@ Schema build_case_schema() {
   add_fluid_keys(s);
   add_solid_keys(s);
   add_coupling_keys(s);
+  add_unified_keys(s);
 
   s.section("output").describe("what the run writes");
   s.string("output.directory")

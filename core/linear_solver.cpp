@@ -1,5 +1,7 @@
 #include "core/linear_solver.hpp"
 
+#include "core/umfpack_lu.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -141,7 +143,10 @@ const std::vector<std::pair<std::string, std::string>> amesos2_broken = {
 
 std::string checked_direct_package(const ParameterList& p) {
   std::vector<std::pair<std::string, std::string>> available;
+  // UMFPACK is called directly (core/umfpack_lu.hpp), whatever Amesos2 was built with.
+  available.emplace_back("UMFPACK", "");
   for (const auto& name : amesos2_candidates) {
+    if (name == "UMFPACK") continue;
     const bool broken = std::any_of(amesos2_broken.begin(), amesos2_broken.end(),
                                     [&](const auto& b) { return b.first == name; });
     if (!broken && Amesos2::query(name)) available.emplace_back(name, "");
@@ -155,7 +160,7 @@ std::string checked_direct_package(const ParameterList& p) {
                for (const auto& a : available) names.push_back(a.first);
                return names;
              }()));
-  return get_choice(p, "direct package", "KLU2", available);
+  return get_choice(p, "direct package", "UMFPACK", available);
 }
 
 Options read_options(const ParameterList& p) {
@@ -334,6 +339,12 @@ class GatheredDirectSolver {
   void solve(const la::MultiVector& b, la::MultiVector& x) const;
 
  private:
+  /// The gathered matrix in CSR with rows and columns numbered 0..N-1 (rank 0).
+  struct SerialCsr {
+    std::vector<int> row_begin, columns;
+    std::vector<double> values;
+  };
+  SerialCsr serial_csr(const la::CrsMatrix& gathered) const;
   RCP<la::CrsMatrix> renumbered(const la::CrsMatrix& gathered);
   void throw_if_failed_on_root(const la::Comm& comm, const std::string& why, bool failed) const;
 
@@ -343,6 +354,7 @@ class GatheredDirectSolver {
   RCP<const la::Import> import_;   // row map of A -> gather_map_
   RCP<const la::Map> serial_map_;  // 0..N-1 on MPI_COMM_SELF, rank 0 only
   RCP<DirectSolver> solver_;       // rank 0 only
+  std::unique_ptr<UmfpackLU> umfpack_;  // rank 0 only, when package_ is UMFPACK
 };
 
 void GatheredDirectSolver::throw_if_failed_on_root(const la::Comm& comm, const std::string& why,
@@ -371,6 +383,14 @@ void GatheredDirectSolver::factor(const RCP<const la::CrsMatrix>& A, bool same_g
   bool failed = false;
   if (A->getComm()->getRank() == 0) {
     try {
+      if (package_ == "UMFPACK") {
+        SerialCsr csr = serial_csr(*gathered);
+        if (!umfpack_ || !same_graph || !umfpack_->analyzed()) {
+          umfpack_ = std::make_unique<UmfpackLU>();
+          umfpack_->analyze(static_cast<int>(csr.row_begin.size()) - 1, csr.row_begin, csr.columns);
+        }
+        umfpack_->factor(csr.values.data());
+      } else {
       auto serial = renumbered(*gathered);
       if (solver_.is_null()) {
         solver_ = Amesos2::create<la::CrsMatrix, la::MultiVector>(package_, serial);
@@ -382,13 +402,37 @@ void GatheredDirectSolver::factor(const RCP<const la::CrsMatrix>& A, bool same_g
         solver_->setA(serial, Amesos2::SYMBFACT);
       }
       solver_->numericFactorization();
+      }
     } catch (const std::exception& e) {
       failed = true;
       why = e.what();
       solver_ = Teuchos::null;
+      umfpack_.reset();
     }
   }
   throw_if_failed_on_root(*A->getComm(), why, failed);
+}
+
+GatheredDirectSolver::SerialCsr GatheredDirectSolver::serial_csr(const la::CrsMatrix& gathered) const {
+  const auto& columns = *gathered.getColMap();
+  const int rows = static_cast<int>(gathered.getNodeNumRows());
+  SerialCsr csr;
+  csr.row_begin.assign(rows + 1, 0);
+  csr.columns.reserve(gathered.getNodeNumEntries());
+  csr.values.reserve(gathered.getNodeNumEntries());
+  std::vector<std::pair<int, double>> row;
+  for (int i = 0; i < rows; ++i) {
+    la::CrsMatrix::local_inds_host_view_type cols;
+    la::CrsMatrix::values_host_view_type vals;
+    gathered.getLocalRowView(i, cols, vals);
+    row.clear();
+    for (std::size_t k = 0; k < cols.extent(0); ++k)
+      row.emplace_back(gather_map_->getLocalElement(columns.getGlobalElement(cols(k))), vals(k));
+    std::sort(row.begin(), row.end());
+    for (const auto& [c, v] : row) csr.columns.push_back(c), csr.values.push_back(v);
+    csr.row_begin[i + 1] = static_cast<int>(csr.columns.size());
+  }
+  return csr;
 }
 
 RCP<la::CrsMatrix> GatheredDirectSolver::renumbered(const la::CrsMatrix& gathered) {
@@ -429,6 +473,13 @@ void GatheredDirectSolver::solve(const la::MultiVector& b, la::MultiVector& x) c
   bool failed = false;
   if (b.getMap()->getComm()->getRank() == 0) {
     try {
+      if (umfpack_) {
+        for (std::size_t c = 0; c < columns; ++c) {
+          auto from = b_root.getData(c);
+          auto to = x_root.getDataNonConst(c);
+          umfpack_->solve(from.getRawPtr(), to.getRawPtr());
+        }
+      } else {
       la::MultiVector b_serial(serial_map_, columns, false), x_serial(serial_map_, columns);
       for (std::size_t c = 0; c < columns; ++c) {
         auto from = b_root.getData(c);
@@ -440,6 +491,7 @@ void GatheredDirectSolver::solve(const la::MultiVector& b, la::MultiVector& x) c
         auto from = x_serial.getData(c);
         auto to = x_root.getDataNonConst(c);
         std::copy(from.begin(), from.end(), to.begin());
+      }
       }
     } catch (const std::exception& e) {
       failed = true;

@@ -10,7 +10,7 @@ namespace fsilab::fluid {
 namespace {
 
 template <int D>
-void assemble_smoother(const Mesh& mesh, const Assembler& assembler, la::FECrsMatrix& A) {
+void assemble_stiffness(const Mesh& mesh, const Assembler& assembler, la::FECrsMatrix& A) {
   constexpr int N = (D + 1) * D;
   assembler.add_cells<N>(A, [&](int c, ElementMatrix<N>& Ae) {
     const int* v = mesh.cell_vertices(c);
@@ -28,6 +28,11 @@ void assemble_smoother(const Mesh& mesh, const Assembler& assembler, la::FECrsMa
 
 }  // namespace
 
+void assemble_mesh_stiffness(const Mesh& mesh, const Assembler& assembler, la::FECrsMatrix& A) {
+  if (mesh.dim == 2) assemble_stiffness<2>(mesh, assembler, A);
+  else assemble_stiffness<3>(mesh, assembler, A);
+}
+
 LinearSmoother::LinearSmoother(Mesh& mesh, std::vector<BoundaryMotion> moving, const std::vector<int>& fixed,
                                const Teuchos::ParameterList& solver)
     : mesh_(&mesh),
@@ -37,8 +42,7 @@ LinearSmoother::LinearSmoother(Mesh& mesh, std::vector<BoundaryMotion> moving, c
       assembler_(space_),
       matrix_(assembler_.new_matrix()),
       solver_(solver) {
-  if (mesh.dim == 2) assemble_smoother<2>(mesh, assembler_, *matrix_);
-  else assemble_smoother<3>(mesh, assembler_, *matrix_);
+  assemble_mesh_stiffness(mesh, assembler_, *matrix_);
   Assembler::finish(*matrix_);
   moving_offsets_.push_back(0);
   for (const BoundaryMotion& m : moving_) {

@@ -28,6 +28,10 @@ struct BoundaryMotion {
   std::function<std::array<double, 3>(const std::array<double, 3>& X, double t)> displacement;
 };
 
+/// The smoother's matrix, per component sum over cells of (1/|K|) (grad phi_i, grad phi_j)_K,
+/// into A of a P1 vector space (not finished). Shared with the unified continuum's mesh motion.
+void assemble_mesh_stiffness(const Mesh& mesh, const Assembler& assembler, la::FECrsMatrix& A);
+
 class LinearSmoother {
  public:
   /// `fixed`: marked facets that do not move. The mesh's current coordinates are the reference.

@@ -1,0 +1,22 @@
+// The case-file keys of the unified continuum solver (unified/unified_continuum.hpp): its
+// section of the schema. The method is DESIGN §3.4; the case's fluid, solid and coupling
+// sections (regions, interface, fixed facets) are shared with the partitioned solver.
+#include "core/case_schema.hpp"
+
+namespace fsilab {
+
+void add_unified_keys(Schema& s) {
+  s.section("unified").only_when("problem", {"fsi"}).describe("the monolithic unified-continuum solver (strategy unified)");
+  s.number("unified.tolerance")
+      .default_to(1e-6)
+      .greater_than(0)
+      .describe("relative increments of velocity and pressure at which a step's iteration stops");
+  s.integer("unified.max_iterations").default_to(25).at_least(1).describe("nonlinear iterations per step before a cut-back");
+  s.integer("unified.max_cut_backs")
+      .default_to(3)
+      .at_least(0)
+      .at_most(10)
+      .describe("halvings of a step that failed to converge, before the run stops as diverged");
+}
+
+}  // namespace fsilab

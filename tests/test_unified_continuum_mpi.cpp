@@ -1,0 +1,149 @@
+// The unified continuum solver on small problems, on 1 and 2 ranks:
+// * with every cell given the fluid phase (the solid region made fluid), it is the fluid
+//   solver: the same cells, boundary data and Newton iteration, solved for increments
+//   instead of iterates — the two agree to solver round-off, forces included;
+// * a solid block under a prescribed homogeneous simple shear, x = (I + t A) X with A
+//   nilpotent: the exact motion has zero acceleration and a uniform stress, so the solver
+//   must reproduce it; its stress state F equals I + t A and the mesh's own gradient, and the
+//   neo-Hookean Cauchy stress of that F equals the paper's rate form (7) integrated along the
+//   same motion (both exact for a constant nilpotent velocity gradient).
+#include "core/gmsh_io.hpp"
+#include "core/partition.hpp"
+#include "fluid/navier_stokes.hpp"
+#include "solid/material.hpp"
+#include "unified/solid_stress.hpp"
+#include "unified/unified_continuum.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fsilab;
+
+namespace {
+
+Mesh square(double h) {
+  GlobalMesh global;
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0) global = unit_box_mesh(2, h, 0);
+  return distribute(global, MPI_COMM_WORLD);
+}
+
+Teuchos::ParameterList direct() {
+  Teuchos::ParameterList p;
+  p.set("type", "direct");
+  return p;
+}
+
+double max_abs(const std::vector<double>& v, MPI_Comm comm) {
+  double local = 0.0, global = 0.0;
+  for (double x : v) local = std::max(local, std::abs(x));
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return global;
+}
+
+}  // namespace
+
+TEST(UnifiedContinuum, AllFluidPhaseIsTheFluidSolver) {
+  Mesh mesh_f = square(0.1), mesh_u = square(0.1);
+  fluid::FluidParameters p;
+  p.rho = 1.0;
+  p.mu = 0.01;
+  p.nonlinear.tolerance = 1e-11;
+  // Channel flow: a ramped parabola in on the left, walls top and bottom, free outflow right.
+  const fluid::VelocityCondition inflow{{mesh_f.names.facet_tag("left")},
+                                        [](const std::array<double, 3>& x, double t) {
+                                          return std::array<double, 3>{4 * x[1] * (1 - x[1]) * std::min(1.0, t), 0, 0};
+                                        }};
+  const fluid::VelocityCondition walls{
+      {mesh_f.names.facet_tag("bottom"), mesh_f.names.facet_tag("top")},
+      [](const std::array<double, 3>&, double) { return std::array<double, 3>{0, 0, 0}; }};
+  fluid::NavierStokes ns(mesh_f, p, direct());
+  ns.add_velocity_condition(inflow);
+  ns.add_velocity_condition(walls);
+  unified::UnifiedSettings settings;
+  settings.tolerance = 1e-11;
+  const std::vector<int> fixed = {mesh_u.names.facet_tag("left"), mesh_u.names.facet_tag("right"),
+                                  mesh_u.names.facet_tag("bottom"), mesh_u.names.facet_tag("top")};
+  unified::UnifiedContinuum uc(mesh_u, std::vector<char>(mesh_u.num_cells(), 0), p,
+                               {solid::make_material("stvk", 1.0, 1.0), 1.0, {}}, settings, fixed, direct());
+  uc.add_velocity_condition(inflow);
+  uc.add_velocity_condition(walls);
+
+  const double k = 0.1;
+  for (int n = 1; n <= 5; ++n) {
+    ns.step(n * k, k);
+    uc.step(n * k, k);
+  }
+  std::vector<double> diff;
+  auto a = ns.solution().getData(0);
+  auto b = uc.solution().getData(0);
+  for (int i = 0; i < ns.space().num_owned_dofs(); ++i) diff.push_back(a[i] - b[i]);
+  const double scale = ns.solution().normInf();
+  EXPECT_GT(scale, 0.5);
+  EXPECT_LT(max_abs(diff, MPI_COMM_WORLD), 1e-8 * scale);
+  const auto fa = ns.force_on({mesh_f.names.facet_tag("bottom")});
+  const auto fb = uc.force_on({mesh_u.names.facet_tag("bottom")});
+  std::printf("  wall force: fluid solver (%.10e, %.10e), unified (%.10e, %.10e)\n", fa[0], fa[1], fb[0], fb[1]);
+  EXPECT_GT(std::abs(fa[0]), 1e-3);
+  EXPECT_NEAR(fa[0], fb[0], 1e-8 * std::abs(fa[0]));
+  EXPECT_NEAR(fa[1], fb[1], 1e-8 * std::abs(fa[0]));
+  // No solid cell: the mesh must not have moved.
+  EXPECT_EQ(mesh_u.x, mesh_f.x);
+}
+
+TEST(UnifiedContinuum, SolidBlockUnderSimpleShearCarriesTheLawsStress) {
+  Mesh mesh = square(0.125);
+  const double gamma = 0.8, mu = 2.0, lambda = 3.0, rho = 5.0, k = 0.05;
+  Eigen::Matrix2d A;
+  A << 0.0, gamma, 0.0, 0.0;  // u = gamma X_2 e_1: simple shear, A^2 = 0
+  // The boundary data are given by the current position x; the shear moves no point in x_2,
+  // so the material point's X_2 (all the velocity A X needs) is the current x_2.
+  const fluid::VelocityCondition shear{
+      {mesh.names.facet_tag("left"), mesh.names.facet_tag("right"), mesh.names.facet_tag("bottom"),
+       mesh.names.facet_tag("top")},
+      [gamma](const std::array<double, 3>& x, double) {
+        return std::array<double, 3>{gamma * x[1], 0, 0};
+      }};
+  const solid::Material law = solid::make_material("neo-hookean", mu, lambda);
+  unified::UnifiedSettings settings;
+  settings.tolerance = 1e-12;
+  unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{},
+                               {law, rho, {}}, settings, {}, direct());
+  uc.add_velocity_condition(shear);
+  // Start from the exact velocity, so the step tests the balance rather than a start-up transient.
+  {
+    auto u = uc.solution().getDataNonConst(0);
+    for (int n = 0; n < uc.space().num_owned_nodes(); ++n) u[n * 3] = gamma * uc.space().node_coordinates(n)[1];
+  }
+  Eigen::Matrix2d tau = Eigen::Matrix2d::Zero();
+  const int steps = 10;
+  for (int n = 1; n <= steps; ++n) {
+    uc.step(n * k, k);
+    tau = unified::advance_rate_stress<2>(tau, A, mu, k);  // L = A (I + tA)^{-1} = A
+  }
+  const double t = steps * k;
+  const Eigen::Matrix2d F_exact = Eigen::Matrix2d::Identity() + t * A;
+  std::vector<double> f_error, stress_error, velocity_error;
+  for (int c = 0; c < mesh.num_cells(); ++c) {
+    const Eigen::Matrix2d F = uc.deformation_gradients()[c].topLeftCorner<2, 2>();
+    f_error.push_back((F - F_exact).cwiseAbs().maxCoeff());
+    const Eigen::Matrix2d sigma = unified::cauchy_stress<2>(law, F);
+    stress_error.push_back((sigma - tau).cwiseAbs().maxCoeff() / (mu * gamma * t));
+  }
+  auto u = uc.solution().getData(0);
+  for (int n = 0; n < uc.space().num_owned_nodes(); ++n) {
+    const auto x = uc.space().node_coordinates(n);
+    velocity_error.push_back(u[n * 3] - gamma * x[1]);
+    velocity_error.push_back(u[n * 3 + 1]);
+  }
+  const double ef = max_abs(f_error, MPI_COMM_WORLD), es = max_abs(stress_error, MPI_COMM_WORLD),
+               ev = max_abs(velocity_error, MPI_COMM_WORLD);
+  std::printf("  |F - (I + tA)| %.2e, |sigma(F) - tau_rate| / (mu gamma t) %.2e, velocity %.2e, drift %.2e\n", ef,
+              es, ev, uc.stress_state_drift());
+  EXPECT_LT(ef, 1e-10);
+  EXPECT_LT(es, 1e-10);
+  EXPECT_LT(ev, 1e-9);
+  EXPECT_LT(uc.stress_state_drift(), 1e-10);
+}

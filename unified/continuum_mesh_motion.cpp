@@ -1,0 +1,73 @@
+#include "unified/continuum_mesh_motion.hpp"
+
+#include "fluid/mesh_motion.hpp"
+
+namespace fsilab::unified {
+
+ContinuumMeshMotion::ContinuumMeshMotion(Mesh& mesh, const std::vector<char>& solid_vertex,
+                                         const std::vector<int>& fixed, const Teuchos::ParameterList& solver)
+    : mesh_(&mesh),
+      reference_(mesh.x),
+      space_(mesh, 1, mesh.dim),
+      assembler_(space_),
+      matrix_(assembler_.new_matrix()),
+      solver_(solver) {
+  const int d = mesh.dim;
+  fluid::assemble_mesh_stiffness(mesh, assembler_, *matrix_);
+  Assembler::finish(*matrix_);
+
+  // The solid wins over a fixed facet at a shared vertex (the flag's clamp touches the
+  // cylinder, which is fixed: both prescribe zero there, so the order is only for clarity).
+  std::vector<char> prescribed(space_.num_owned_dofs(), 0);
+  for (int n = 0; n < space_.num_owned_nodes(); ++n)
+    if (solid_vertex[space_.node_vertex(n)])
+      for (int a = 0; a < d; ++a) solid_dofs_.push_back(n * d + a), prescribed[n * d + a] = 1;
+  for (int dof : assembler_.boundary_dofs(fixed))
+    if (!prescribed[dof]) fixed_dofs_.push_back(dof);
+
+  DirichletBC bc;
+  for (int dof : solid_dofs_) bc.dofs.push_back(dof), bc.values.push_back(0.0);
+  for (int dof : fixed_dofs_) bc.dofs.push_back(dof), bc.values.push_back(0.0);
+  eliminated_ = Teuchos::rcp(new la::CrsMatrix(*matrix_, Teuchos::Copy));
+  la::Vector scratch(space_.owned_map());
+  Assembler::apply_dirichlet(*eliminated_, scratch, bc);
+  la::Vector diagonal(space_.owned_map());
+  eliminated_->getLocalDiagCopy(diagonal);
+  auto dv = diagonal.getData(0);
+  for (int dof : solid_dofs_) solid_diagonal_.push_back(dv[dof]);
+  solver_.set_operator(eliminated_);
+}
+
+void ContinuumMeshMotion::smooth() {
+  const int d = mesh_->dim;
+  // g: the solid displacements, zero elsewhere (the fixed facets are at zero too).
+  la::Vector g(space_.owned_map()), b(space_.owned_map()), displacement(space_.owned_map());
+  {
+    auto gv = g.getDataNonConst(0);
+    for (int dof : solid_dofs_) {
+      const std::size_t i = static_cast<std::size_t>(space_.node_vertex(dof / d)) * d + dof % d;
+      gv[dof] = mesh_->x[i] - reference_[i];
+    }
+  }
+  // The lifting of the symmetric elimination, b = -A g off the prescribed rows, and the
+  // prescribed rows' own scale on them (what apply_dirichlet would have produced).
+  matrix_->apply(g, b, Teuchos::NO_TRANS, -1.0, 0.0);
+  {
+    auto bv = b.getDataNonConst(0);
+    auto gv = g.getData(0);
+    for (int dof : fixed_dofs_) bv[dof] = 0.0;
+    for (std::size_t k = 0; k < solid_dofs_.size(); ++k) bv[solid_dofs_[k]] = solid_diagonal_[k] * gv[solid_dofs_[k]];
+  }
+  displacement.update(1.0, g, 0.0);
+  solver_.solve(b, displacement);
+
+  la::Vector ghosted(space_.overlap_map());
+  space_.to_ghosted(displacement, ghosted);
+  auto dv = ghosted.getData(0);
+  for (int n = 0; n < space_.num_nodes(); ++n) {
+    const std::size_t v = static_cast<std::size_t>(space_.node_vertex(n));
+    for (int a = 0; a < d; ++a) mesh_->x[v * d + a] = reference_[v * d + a] + dv[n * d + a];
+  }
+}
+
+}  // namespace fsilab::unified

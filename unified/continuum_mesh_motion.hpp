@@ -1,0 +1,48 @@
+#pragma once
+/// The mesh motion of the unified continuum (paper §3.5, DESIGN §3.4): every vertex of a solid
+/// cell moves with the material; the fluid part of the mesh follows by the linear smoother of
+/// fluid/mesh_motion.hpp — per component, -div(E grad d) = 0 with E = 1/|K| on the reference
+/// mesh — with the solid vertices' displacements and zero on the fixed facet groups as its
+/// Dirichlet data.
+///
+/// The set of prescribed vertices never changes, so the eliminated matrix is built and handed
+/// to the solver (a KLU2 factorization, or an AMG hierarchy) once; a move is then the lifting
+/// b = -A g and one solve. A step's nonlinear iteration moves the mesh at every iterate, which
+/// makes this the difference between one factorization per step and one per run.
+
+#include "core/assembler.hpp"
+#include "core/function_space.hpp"
+#include "core/linear_solver.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <vector>
+
+namespace fsilab::unified {
+
+class ContinuumMeshMotion {
+ public:
+  /// `solid_vertex`: per local vertex, whether it belongs to a solid cell. `fixed`: facet tags
+  /// that do not move. The mesh's current coordinates are the reference X.
+  ContinuumMeshMotion(Mesh& mesh, const std::vector<char>& solid_vertex, const std::vector<int>& fixed,
+                      const Teuchos::ParameterList& solver);
+
+  /// Moves every fluid vertex to X + d(X), d from the solid vertices' current displacements
+  /// x - X (which the caller has set); the solid vertices stay where they are. Collective.
+  void smooth();
+
+  const std::vector<double>& reference() const { return reference_; }
+
+ private:
+  Mesh* mesh_;
+  std::vector<double> reference_;  ///< X, Mesh::x layout
+  FunctionSpace space_;            ///< P1 vector
+  Assembler assembler_;
+  Teuchos::RCP<la::FECrsMatrix> matrix_;  ///< before elimination: the lifting needs it
+  Teuchos::RCP<la::CrsMatrix> eliminated_;
+  LinearSolver solver_;
+  std::vector<int> solid_dofs_, fixed_dofs_;  ///< owned dofs
+  std::vector<double> solid_diagonal_;        ///< the eliminated rows' diagonal (their scale)
+};
+
+}  // namespace fsilab::unified

@@ -1,0 +1,192 @@
+#include "unified/run_unified.hpp"
+
+#include "core/linear_solver.hpp"
+#include "core/mesh_source.hpp"
+#include "core/partition.hpp"
+#include "core/progress.hpp"
+#include "core/quantity.hpp"
+#include "core/xdmf_writer.hpp"
+#include "fluid/boundary_conditions.hpp"
+#include "fluid/mesh_quality.hpp"
+#include "solid/solid_case.hpp"
+#include "unified/unified_continuum.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+namespace fsilab::unified {
+
+namespace {
+
+using nlohmann::json;
+
+UnifiedSettings unified_settings(const json& u) {
+  UnifiedSettings s;
+  s.tolerance = u.at("tolerance");
+  s.max_iterations = u.at("max_iterations");
+  s.max_cut_backs = u.at("max_cut_backs");
+  return s;
+}
+
+/// Velocity, pressure, displacement and phase for ParaView, on the moving mesh.
+class FieldOutput {
+ public:
+  FieldOutput(const UnifiedContinuum& uc, const std::vector<double>& reference, const std::string& directory)
+      : uc_(&uc), reference_(reference), V_(uc.mesh(), 1, uc.dim()), Q_(uc.mesh(), 1, 1), u_(V_.owned_map()),
+        p_(Q_.owned_map()), d_(V_.owned_map()), writer_(uc.mesh(), directory) {
+    for (int c = 0; c < uc.mesh().num_cells(); ++c) phase_.push_back(uc.theta(c));
+  }
+  void write(double t) {
+    const int d = uc_->dim(), nc = d + 1;
+    auto x = uc_->solution().getData(0);
+    auto u = u_.getDataNonConst(0);
+    auto p = p_.getDataNonConst(0);
+    auto disp = d_.getDataNonConst(0);
+    const Mesh& mesh = uc_->mesh();
+    for (int n = 0; n < V_.num_owned_nodes(); ++n) {
+      const std::size_t v = static_cast<std::size_t>(V_.node_vertex(n));
+      const int m = uc_->space().vertex_node(static_cast<int>(v));
+      for (int k = 0; k < d; ++k) {
+        u[n * d + k] = x[m * nc + k];
+        disp[n * d + k] = mesh.x[v * d + k] - reference_[v * d + k];
+      }
+      p[n] = x[m * nc + d];
+    }
+    writer_.write(t, {XdmfWriter::Field::nodal("velocity", V_, u_), XdmfWriter::Field::nodal("pressure", Q_, p_),
+                      XdmfWriter::Field::nodal("displacement", V_, d_), XdmfWriter::Field::cell("phase", phase_)});
+  }
+
+ private:
+  const UnifiedContinuum* uc_;
+  std::vector<double> reference_, phase_;
+  FunctionSpace V_, Q_;
+  la::Vector u_, p_, d_;
+  XdmfWriter writer_;
+};
+
+}  // namespace
+
+void run_unified(const CaseFile& case_file, RunRecord& record) {
+  const json& settings = case_file.settings;
+  const json& cs = settings.at("coupling");
+  Mesh mesh;
+  {
+    auto timer = record.phase("mesh");
+    json geometry = settings.at("geometry");
+    geometry.erase("regions");  // the continuum is the whole mesh
+    mesh = load_mesh(geometry, record.comm());
+  }
+  const int d = mesh.dim;
+  std::vector<int> solid_tags;
+  for (const auto& name : cs.at("solid_regions").get<std::vector<std::string>>())
+    solid_tags.push_back(mesh.names.cell_tag(name));
+  std::vector<char> solid_cell(mesh.num_cells(), 0);
+  for (int c = 0; c < mesh.num_cells(); ++c)
+    solid_cell[c] = std::find(solid_tags.begin(), solid_tags.end(), mesh.cell_marker[c]) != solid_tags.end();
+
+  const fluid::FluidParameters fp = fluid::fluid_parameters_from_json(settings.at("fluid"));
+  const solid::SolidCase sc = solid::read_solid_case(settings);
+  if (sc.degree != 1 && mesh.rank() == 0)
+    std::cout << fmt::format("  unified: the continuum is P1; fem.degree = {} applies to the partitioned solid only\n",
+                             sc.degree);
+  const Teuchos::ParameterList solver_list = solver_parameters_from_json(settings.value("solver", json::object()));
+  const std::vector<int> fixed = fluid::facet_tags(mesh, cs.at("fixed").get<std::vector<std::string>>());
+  const std::vector<double> reference_x = mesh.x;
+  UnifiedContinuum uc(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, unified_settings(settings.at("unified")),
+                      fixed, solver_list);
+  uc.add_velocity_condition(fluid::inflow_condition(mesh, fp.inflow));
+  // The solid's clamped edge is a no-slip wall of the continuum.
+  std::vector<std::string> walls = fp.no_slip;
+  for (const auto& c : sc.clamped) walls.push_back(c);
+  uc.add_velocity_condition(fluid::no_slip_condition(mesh, walls));
+  const std::vector<int> body = fluid::facet_tags(mesh, fp.body);
+
+  long long solid_cells = 0, local = std::count(solid_cell.begin(), solid_cell.end(), 1);
+  MPI_Allreduce(&local, &solid_cells, 1, MPI_LONG_LONG, MPI_SUM, mesh.comm);
+  record.set_mesh(mesh.num_global_cells, mesh.num_global_vertices,
+                  {{"u", mesh.num_global_vertices * d}, {"p", mesh.num_global_vertices}, {"solid_cells", solid_cells}});
+  if (mesh.rank() == 0)
+    std::cout << fmt::format("  unified continuum: {} cells ({} solid), {} dofs, {}\n", mesh.num_global_cells,
+                             solid_cells, uc.space().num_global_dofs(), uc.solver_description());
+
+  const bool write_fields = settings.at("output").at("fields").get<bool>();
+  const int interval = settings.at("output").at("interval");
+  std::unique_ptr<FieldOutput> output;
+  if (write_fields) output = std::make_unique<FieldOutput>(uc, reference_x, record.directory().string());
+  if (output) output->write(0.0);
+
+  const double dt = sc.dt;
+  long steps = std::lround(sc.end_time / dt);
+  if (sc.max_steps > 0) steps = std::min(steps, sc.max_steps);
+  Progress progress(mesh.comm, sc.end_time, steps);
+  std::array<double, 3> probe{0, 0, 0};
+  for (std::size_t a = 0; a < sc.probe.size() && a < 3; ++a) probe[a] = sc.probe[a];
+  long total_nonlinear = 0, max_nonlinear = 0, total_cut_backs = 0;
+  std::vector<std::pair<std::string, double>> last;
+
+  for (long n = 1; n <= steps; ++n) {
+    const double t = n * dt;
+    UnifiedStepResult r;
+    try {
+      r = uc.step(t, dt);
+    } catch (const Diverged& e) {
+      if (output) output->write(t - dt);  // the last accepted state, for the post-mortem
+      throw Diverged(fmt::format("step {} (t = {}): {}", n, t, e.what()));
+    }
+    record.add_phase_seconds("assembly", r.assembly_seconds);
+    record.add_phase_seconds("solve", r.solve_seconds);
+    record.add_phase_seconds("mesh_motion", r.mesh_seconds);
+    total_nonlinear += r.iterations;
+    max_nonlinear = std::max<long>(max_nonlinear, r.iterations);
+    total_cut_backs += r.cut_backs;
+    const fluid::MeshQuality quality = fluid::mesh_quality(mesh);
+
+    StepReport row;
+    row.step = n;
+    row.time = t;
+    row.iterations.nonlinear = r.iterations;
+    row.iterations.linear = r.linear_iterations;
+    last.clear();
+    if (!sc.probe.empty()) {
+      const auto u = uc.displacement_at(probe);
+      last.push_back({"ux_A", u[0]});
+      last.push_back({"uy_A", u[1]});
+    }
+    const auto f = uc.force_on(body);
+    last.push_back({"drag", f[0]});
+    last.push_back({"lift", f[1]});
+    row.values = last;
+    row.values.push_back({"residual", r.residual_norm});
+    row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
+    row.values.push_back({"min_quality", quality.min_quality});
+    record.end_step(row);
+    progress.update(row);
+    if (output && n % interval == 0) {
+      auto timer = record.phase("output");
+      output->write(t);
+    }
+  }
+
+  // FSI1 is steady: the quantities are the values at the end of the window.
+  const json reference = cs.value("reference", json::object());
+  for (const auto& [name, v] : last) {
+    json q = compared_value(v, reference.value(name, json()));
+    if (q.contains("reference") && cs.contains("reference_source")) q["reference"]["source"] = cs.at("reference_source");
+    record.set_quantity(name, q);
+  }
+  const double mean = steps > 0 ? static_cast<double>(total_nonlinear) / static_cast<double>(steps) : 0.0;
+  record.set_quantity("nonlinear_iterations", {{"total", total_nonlinear}, {"mean", mean}, {"max", max_nonlinear}});
+  record.set_quantity("cut_backs", {{"total", total_cut_backs}});
+  record.set_quantity("stress_state_drift", {{"value", uc.stress_state_drift()}});
+  if (mesh.rank() == 0) {
+    std::string line;
+    for (const auto& [name, v] : last) line += fmt::format("  {} {:.6e}", name, v);
+    std::cout << line << fmt::format("\n  nonlinear iterations: mean {:.2f}, max {}\n", mean, max_nonlinear);
+  }
+}
+
+}  // namespace fsilab::unified

@@ -1,0 +1,390 @@
+#include "unified/unified_continuum.hpp"
+
+#include "core/lagrange.hpp"
+#include "core/run_record.hpp"
+#include "fluid/gls_cell.hpp"
+#include "unified/solid_cell.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace fsilab::unified {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Per local vertex: does any cell with `flag(c)` touch it, on any rank? A rank holds only
+/// some of a vertex's cells, so the marks are summed into the owners and sent back.
+template <class Flag>
+std::vector<char> vertices_of_cells(const Mesh& mesh, Flag&& flag) {
+  const FunctionSpace scalar(mesh, 1, 1);
+  la::Vector shared(scalar.overlap_map()), owned(scalar.owned_map()), back(scalar.overlap_map());
+  {
+    auto mark = shared.getDataNonConst(0);
+    for (int c = 0; c < mesh.num_cells(); ++c)
+      if (flag(c))
+        for (int i = 0; i <= mesh.dim; ++i) mark[scalar.vertex_node(mesh.cell_vertices(c)[i])] = 1.0;
+  }
+  owned.doExport(shared, la::Export(scalar.overlap_map(), scalar.owned_map()), Tpetra::ADD);
+  scalar.to_ghosted(owned, back);
+  auto b = back.getData(0);
+  std::vector<char> result(mesh.num_vertices(), 0);
+  for (int v = 0; v < mesh.num_vertices(); ++v) result[v] = b[scalar.vertex_node(v)] > 0.0;
+  return result;
+}
+
+bool any_rank(bool local, MPI_Comm comm) {
+  int l = local ? 1 : 0, g = 0;
+  MPI_Allreduce(&l, &g, 1, MPI_INT, MPI_MAX, comm);
+  return g != 0;
+}
+
+}  // namespace
+
+UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, const fluid::FluidParameters& fluid,
+                                   SolidMaterial solid, UnifiedSettings settings, const std::vector<int>& fixed,
+                                   const Teuchos::ParameterList& solver)
+    : mesh_(&mesh),
+      solid_cell_(std::move(solid_cell)),
+      solid_vertex_(vertices_of_cells(mesh, [this](int c) { return solid_cell_[c] != 0; })),
+      fluid_(fluid),
+      solid_(std::move(solid)),
+      settings_(settings),
+      space_(mesh, 1, mesh.dim + 1),
+      assembler_(space_),
+      solver_(solver),
+      motion_(mesh, solid_vertex_, fixed, solver),
+      solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
+      fluid_residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
+      mesh_velocity_(mesh.x.size(), 0.0),
+      F_(mesh.num_cells(), Eigen::Matrix3d::Identity()),
+      G0_inv_(mesh.num_cells(), Eigen::Matrix3d::Identity()) {
+  if (static_cast<int>(solid_cell_.size()) != mesh.num_cells())
+    throw std::invalid_argument("unified: the phase must have one entry per local cell");
+  const int d = mesh.dim;
+  for (int c = 0; c < mesh.num_cells(); ++c) {
+    const int* v = mesh.cell_vertices(c);
+    Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+    for (int j = 0; j < d; ++j)
+      for (int a = 0; a < d; ++a) J(a, j) = mesh.vertex(v[j + 1])[a] - mesh.vertex(v[0])[a];
+    G0_inv_[c] = J.inverse();
+  }
+  // The pressure is the fluid's: zero where no fluid cell reaches.
+  const std::vector<char> fluid_vertex = vertices_of_cells(mesh, [this](int c) { return solid_cell_[c] == 0; });
+  for (int n = 0; n < space_.num_owned_nodes(); ++n)
+    if (!fluid_vertex[space_.node_vertex(n)]) solid_pressure_dofs_.push_back(n * (d + 1) + d);
+  condition_offsets_.push_back(0);
+}
+
+void UnifiedContinuum::add_velocity_condition(fluid::VelocityCondition condition) {
+  const int nc = dim() + 1;
+  for (int dof : assembler_.boundary_dofs(condition.markers))
+    if (dof % nc < dim()) condition_dofs_.push_back(dof);
+  condition_offsets_.push_back(condition_dofs_.size());
+  conditions_.push_back(std::move(condition));
+}
+
+DirichletBC UnifiedContinuum::dirichlet(double t, double k) const {
+  std::map<int, double> values;  // later conditions win at shared nodes, as in the fluid solver
+  const int nc = dim() + 1;
+  for (std::size_t c = 0; c < conditions_.size(); ++c)
+    for (std::size_t i = condition_offsets_[c]; i < condition_offsets_[c + 1]; ++i) {
+      const int dof = condition_dofs_[i];
+      const auto x = space_.node_coordinates(dof / nc);
+      values[dof] = 0.5 * (conditions_[c].value(x, t)[dof % nc] + conditions_[c].value(x, t - k)[dof % nc]);
+    }
+  for (int dof : solid_pressure_dofs_) values[dof] = 0.0;
+  DirichletBC bc;
+  for (const auto& [dof, g] : values) bc.dofs.push_back(dof), bc.values.push_back(g);
+  return bc;
+}
+
+void UnifiedContinuum::move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k) {
+  const int d = dim(), nc = d + 1;
+  auto w = w_ghosted.getData(0);
+  for (int v = 0; v < mesh_->num_vertices(); ++v)
+    if (solid_vertex_[v])
+      for (int a = 0; a < d; ++a) {
+        const std::size_t i = static_cast<std::size_t>(v) * d + a;
+        mesh_->x[i] = x_old[i] + k * w[space_.vertex_node(v) * nc + a];
+      }
+  motion_.smooth();
+  for (std::size_t i = 0; i < mesh_->x.size(); ++i) mesh_velocity_[i] = (mesh_->x[i] - x_old[i]) / k;
+}
+
+template <int D>
+bool UnifiedContinuum::assemble(la::FECrsMatrix& J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
+                                const la::Vector& w_ghosted, const la::Vector& old_ghosted, double k) const {
+  constexpr int Nodes = D + 1, C = D + 1, N = Nodes * C;
+  const fluid::GlsCoefficients co = fluid::gls_coefficients(fluid_, k, false);
+  const ReferenceTabulation tab(D, 1, 2);
+  const auto w_values = w_ghosted.getData(0);
+  const auto old_values = old_ghosted.getData(0);
+  auto rhs_values = rhs.getDataNonConst(0);
+  auto r_values = fluid_residual.getDataNonConst(0);
+  Eigen::Matrix<double, D, 1> gravity = Eigen::Matrix<double, D, 1>::Zero();
+  for (int a = 0; a < D && a < static_cast<int>(solid_.gravity.size()); ++a) gravity[a] = solid_.gravity[a];
+  const Mesh& mesh = *mesh_;
+  bool inverted = false;
+
+  assembler_.add_cells<N>(J, [&](int c, ElementMatrix<N>& Ae) {
+    const int* v = mesh.cell_vertices(c);
+    const int* dofs = assembler_.cell_dofs(c);
+    ElementVector<N> be = ElementVector<N>::Zero();
+    if (solid_cell_[c]) {
+      SolidCellData<D> cell;
+      const Eigen::Matrix<double, D, D> J0_inv = G0_inv_[c].template topLeftCorner<D, D>();
+      cell.G0 = p1_gradients<D>(J0_inv.transpose());
+      double volume0 = 1.0 / std::abs(J0_inv.determinant());
+      for (int d = 2; d <= D; ++d) volume0 /= d;
+      cell.volume0 = volume0;
+      cell.F_old = F_[c].template topLeftCorner<D, D>();
+      for (int i = 0; i < Nodes; ++i)
+        for (int a = 0; a < D; ++a) {
+          cell.w(i, a) = w_values[dofs[i * C + a]];
+          cell.u_old(i, a) = old_values[dofs[i * C + a]];
+        }
+      if (!add_solid_cell<D>(cell, solid_.law, solid_.rho, k, gravity, Ae, be)) inverted = true;
+      for (int i = 0; i < N; ++i) rhs_values[dofs[i]] += be[i];
+      return;
+    }
+    const AffineMap<D> map([&](int i) { return mesh.vertex(v[i]); });
+    if (map.det <= 0.0) inverted = true;
+    fluid::FluidCellData<D> cell;
+    cell.G = p1_gradients<D>(map.J_inv_T);
+    cell.abs_det = std::abs(map.det);
+    cell.h = mesh.cell_diameter(c);
+    ElementVector<N> we;
+    for (int i = 0; i < Nodes; ++i) {
+      for (int a = 0; a < D; ++a) {
+        cell.w(i, a) = w_values[dofs[i * C + a]];
+        cell.u_old(i, a) = old_values[dofs[i * C + a]];
+        cell.m(i, a) = mesh_velocity_[static_cast<std::size_t>(v[i]) * D + a];
+      }
+      for (int a = 0; a < C; ++a) we[i * C + a] = w_values[dofs[i * C + a]];
+    }
+    fluid::add_gls_cell<D>(cell, co, tab, Ae, be);
+    // The fluid kernel gives A(w) and b(w) with A(w) w - b(w) its residual; the continuum
+    // solves for the increment, J dw = -r.
+    const ElementVector<N> re = Ae * we - be;
+    for (int i = 0; i < N; ++i) {
+      rhs_values[dofs[i]] -= re[i];
+      r_values[dofs[i]] += re[i];
+    }
+  });
+  return !inverted;
+}
+
+UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
+  UnifiedStepResult result;
+  const int nc = dim() + 1;
+  const DirichletBC bc = dirichlet(t, k);
+  const std::vector<double> x_old = mesh_->x;
+
+  la::Vector old_ghosted(space_.overlap_map()), w_ghosted(space_.overlap_map());
+  space_.to_ghosted(*solution_, old_ghosted);
+  la::Vector w(*solution_, Teuchos::Copy), dw(space_.owned_map());
+  {
+    auto wv = w.getDataNonConst(0);
+    for (std::size_t i = 0; i < bc.dofs.size(); ++i) wv[bc.dofs[i]] = bc.values[i];
+  }
+  DirichletBC homogeneous = bc;  // the increments vanish on the Dirichlet dofs
+  std::fill(homogeneous.values.begin(), homogeneous.values.end(), 0.0);
+  std::vector<char> is_dirichlet(space_.num_owned_dofs(), 0);
+  for (int dof : bc.dofs) is_dirichlet[dof] = 1;
+
+  for (int it = 0;; ++it) {
+    auto t0 = Clock::now();
+    space_.to_ghosted(w, w_ghosted);
+    move_mesh(w_ghosted, x_old, k);
+    result.mesh_seconds += seconds_since(t0);
+
+    t0 = Clock::now();
+    auto J = assembler_.new_matrix();
+    auto rhs_fe = assembler_.new_rhs();
+    auto r_fe = assembler_.new_rhs();
+    const bool valid = dim() == 2 ? assemble<2>(*J, *rhs_fe, *r_fe, w_ghosted, old_ghosted, k)
+                                  : assemble<3>(*J, *rhs_fe, *r_fe, w_ghosted, old_ghosted, k);
+    Assembler::finish(*J);
+    auto rhs = Assembler::finish(*rhs_fe);
+    fluid_residual_ = Assembler::finish(*r_fe);
+    {
+      auto r = rhs->getData(0);
+      double local = 0.0, global = 0.0;
+      for (int i = 0; i < space_.num_owned_dofs(); ++i)
+        if (!is_dirichlet[i]) local += r[i] * r[i];
+      MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh_->comm);
+      result.residual_norm = std::sqrt(global);
+    }
+    result.assembly_seconds += seconds_since(t0);
+    if (any_rank(!valid, mesh_->comm))
+      throw Diverged(fmt::format("unified: a cell inverted at t = {} (iteration {}, step {:.3e})", t, it, k));
+
+    const bool converged =
+        it > 0 && result.velocity_increment < settings_.tolerance && result.pressure_increment < settings_.tolerance;
+    if (converged) break;
+    if (!std::isfinite(result.residual_norm) || it >= settings_.max_iterations)
+      throw Diverged(fmt::format(
+          "unified: the nonlinear iteration at t = {} (step {:.3e}) did not converge in {} iterations (relative "
+          "increments velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
+          t, k, it, result.velocity_increment, result.pressure_increment, settings_.tolerance, result.residual_norm));
+
+    t0 = Clock::now();
+    Assembler::apply_dirichlet(*J, *rhs, homogeneous);
+    solver_.set_operator(J);
+    dw.putScalar(0.0);
+    const SolveStats stats = solver_.solve(*rhs, dw);
+    result.solve_seconds += seconds_since(t0);
+    result.linear_iterations += stats.iterations;
+    ++result.iterations;
+    if (!stats.converged)
+      throw Diverged(fmt::format("unified: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
+                                 stats.relative_residual, stats.message));
+    w.update(1.0, dw, 1.0);
+
+    // Relative increments of velocity and pressure apart; the pressure's scale at least the
+    // dynamic pressure rho U_rms^2 (as in the fluid solver).
+    double local[4] = {0, 0, 0, 0}, global[4];
+    {
+      auto a = dw.getData(0);
+      auto n = w.getData(0);
+      for (int i = 0; i < space_.num_owned_dofs(); ++i) {
+        const int s = i % nc == dim() ? 2 : 0;
+        local[s] += a[i] * a[i];
+        local[s + 1] += n[i] * n[i];
+      }
+    }
+    MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, mesh_->comm);
+    const double nodes = static_cast<double>(space_.num_global_nodes());
+    const double dynamic = fluid_.rho * global[1] / (dim() * nodes);
+    result.velocity_increment = std::sqrt(global[0] / std::max(global[1], 1e-300));
+    result.pressure_increment = std::sqrt(global[2] / std::max({global[3], dynamic * dynamic * nodes, 1e-300}));
+  }
+
+  // Accept: U^n = 2 Ū - U^{n-1}, P^n as solved, F^n of the solid cells from Ū.
+  space_.to_ghosted(w, w_ghosted);
+  {
+    const int d = dim();
+    auto wv = w_ghosted.getData(0);
+    for (int c = 0; c < mesh_->num_cells(); ++c) {
+      if (!solid_cell_[c]) continue;
+      const int* dofs = assembler_.cell_dofs(c);
+      Eigen::Matrix3d gradX = Eigen::Matrix3d::Zero();  // grad_X Ū = sum_i Ū_i (G0_i)^T
+      Eigen::Matrix3d J0_inv_T = G0_inv_[c].transpose();
+      for (int i = 0; i <= d; ++i) {
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        if (i == 0) {
+          for (int j = 0; j < d; ++j) g -= J0_inv_T.col(j);
+        } else {
+          g = J0_inv_T.col(i - 1);
+        }
+        for (int a = 0; a < d; ++a)
+          for (int b = 0; b < d; ++b) gradX(a, b) += wv[dofs[i * nc + a]] * g[b];
+      }
+      F_[c].topLeftCorner(d, d) += k * gradX.topLeftCorner(d, d);
+    }
+  }
+  auto u = solution_->getDataNonConst(0);
+  auto wv = w.getData(0);
+  for (int i = 0; i < space_.num_owned_dofs(); ++i) u[i] = i % nc == dim() ? wv[i] : 2.0 * wv[i] - u[i];
+  return result;
+}
+
+UnifiedStepResult UnifiedContinuum::step(double t, double k) {
+  // The state a failed attempt is rewound to.
+  const la::Vector u_saved(*solution_, Teuchos::Copy);
+  const std::vector<double> x_saved = mesh_->x, m_saved = mesh_velocity_;
+  const std::vector<Eigen::Matrix3d> F_saved = F_;
+  std::function<UnifiedStepResult(double, double, int)> advance = [&](double t_end, double dt, int depth) {
+    const la::Vector u0(*solution_, Teuchos::Copy);
+    const std::vector<double> x0 = mesh_->x, m0 = mesh_velocity_;
+    const std::vector<Eigen::Matrix3d> F0 = F_;
+    try {
+      return attempt(t_end, dt);
+    } catch (const Diverged& e) {
+      solution_->assign(u0);
+      mesh_->x = x0;
+      mesh_velocity_ = m0;
+      F_ = F0;
+      if (depth >= settings_.max_cut_backs)
+        throw Diverged(fmt::format("{} — after {} cut-backs of the step to {:.3e}", e.what(), depth, dt));
+      UnifiedStepResult first = advance(t_end - 0.5 * dt, 0.5 * dt, depth + 1);
+      UnifiedStepResult second = advance(t_end, 0.5 * dt, depth + 1);
+      second.iterations += first.iterations;
+      second.linear_iterations += first.linear_iterations;
+      second.sub_steps += first.sub_steps;
+      second.cut_backs = std::max(first.cut_backs, second.cut_backs);
+      second.cut_backs = std::max(second.cut_backs, depth + 1);
+      second.assembly_seconds += first.assembly_seconds;
+      second.solve_seconds += first.solve_seconds;
+      second.mesh_seconds += first.mesh_seconds;
+      return second;
+    }
+  };
+  try {
+    return advance(t, k, 0);
+  } catch (...) {
+    solution_->assign(u_saved);
+    mesh_->x = x_saved;
+    mesh_velocity_ = m_saved;
+    F_ = F_saved;
+    throw;
+  }
+}
+
+std::array<double, 3> UnifiedContinuum::force_on(const std::vector<int>& markers) const {
+  const int nc = dim() + 1;
+  double local[3] = {0, 0, 0}, global[3] = {0, 0, 0};
+  auto r = fluid_residual_->getData(0);
+  for (int dof : assembler_.boundary_dofs(markers))
+    if (dof % nc < dim()) local[dof % nc] -= r[dof];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, mesh_->comm);
+  return {global[0], global[1], global[2]};
+}
+
+std::array<double, 3> UnifiedContinuum::displacement_at(const std::array<double, 3>& X) const {
+  const int d = dim();
+  const std::vector<double>& ref = motion_.reference();
+  double best = std::numeric_limits<double>::max();
+  int best_vertex = -1;
+  for (int v = 0; v < mesh_->num_owned_vertices; ++v) {
+    double d2 = 0.0;
+    for (int a = 0; a < d; ++a) d2 += std::pow(ref[static_cast<std::size_t>(v) * d + a] - X[a], 2);
+    if (d2 < best) best = d2, best_vertex = v;
+  }
+  struct { double d; int rank; } local{best, mesh_->rank()}, global{};
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, mesh_->comm);
+  std::array<double, 3> u{0, 0, 0};
+  if (global.rank == mesh_->rank())
+    for (int a = 0; a < d; ++a) {
+      const std::size_t i = static_cast<std::size_t>(best_vertex) * d + a;
+      u[a] = mesh_->x[i] - ref[i];
+    }
+  MPI_Bcast(u.data(), 3, MPI_DOUBLE, global.rank, mesh_->comm);
+  return u;
+}
+
+double UnifiedContinuum::stress_state_drift() const {
+  const int d = dim();
+  double drift = 0.0;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    if (!solid_cell_[c]) continue;
+    const int* v = mesh_->cell_vertices(c);
+    Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+    for (int j = 0; j < d; ++j)
+      for (int a = 0; a < d; ++a) J(a, j) = mesh_->vertex(v[j + 1])[a] - mesh_->vertex(v[0])[a];
+    const Eigen::Matrix3d F_geometry = J * G0_inv_[c];
+    drift = std::max(drift, (F_geometry - F_[c]).topLeftCorner(d, d).cwiseAbs().maxCoeff());
+  }
+  double global = 0.0;
+  MPI_Allreduce(&drift, &global, 1, MPI_DOUBLE, MPI_MAX, mesh_->comm);
+  return global;
+}
+
+}  // namespace fsilab::unified

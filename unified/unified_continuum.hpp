@@ -1,0 +1,123 @@
+#pragma once
+/// The unified continuum (paper §3.3–3.5, DESIGN §3.4): one P1 velocity/pressure field over
+/// fluid and solid on one moving mesh, a phase per cell (theta = 1 fluid, 0 solid).
+///
+/// Per step t^{n-1} -> t^n, in the midpoint velocity Ū (as the fluid solver, fluid/gls_cell.hpp):
+///  * fluid cells: the fluid's P1–P1 GLS cG(1)cG(0) cell, on the mesh at t^n, with the mesh
+///    velocity M of the step;
+///  * solid cells: the solid's momentum balance on the reference cell with the stress state
+///    F (unified/solid_cell.hpp); the mesh moves with the material, x^n = x^{n-1} + k Ū at
+///    every vertex of a solid cell (so M = Ū there, and U − M = 0 on the interface);
+///  * the fluid part of the mesh follows by the linear smoother (continuum_mesh_motion.hpp).
+/// One nonlinear iteration per step treats all three at once: Newton in (Ū, P) with the
+/// solid's consistent tangent and the fluid's Newton (or Picard) convection, the mesh moved
+/// from each iterate (a fixed point in the geometry, which the tangent leaves out); it stops
+/// when the relative increments of velocity and pressure both fall below the tolerance. The
+/// pressure is the fluid's: its equation holds on the fluid cells, and at a vertex with no
+/// fluid cell it is zero — the solid's volumetric response is its law's.
+///
+/// A step that does not converge (or inverts a cell) is redone as two half steps, down to
+/// `max_cut_backs` halvings; then the run stops with the cause (Diverged). Never accepted
+/// silently.
+///
+/// Forces on a body: minus the fluid cells' residual summed over the velocity rows of the
+/// body's vertices — the same residual form as the fluid solver's and the partitioned
+/// coupling's interface forces, so that every strategy measures drag and lift alike.
+
+#include "core/assembler.hpp"
+#include "core/function_space.hpp"
+#include "core/linear_solver.hpp"
+#include "fluid/fluid_parameters.hpp"
+#include "fluid/navier_stokes.hpp"
+#include "solid/material.hpp"
+#include "unified/continuum_mesh_motion.hpp"
+
+#include <Eigen/Dense>
+#include <Teuchos_ParameterList.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace fsilab::unified {
+
+struct UnifiedSettings {
+  double tolerance = 1e-6;  ///< relative increments of velocity and pressure
+  int max_iterations = 25;
+  int max_cut_backs = 3;    ///< halvings of a failed step before the run stops
+};
+
+struct SolidMaterial {
+  solid::Material law;
+  double rho = 1000.0;
+  std::vector<double> gravity;  ///< per unit mass; empty: none
+};
+
+/// What one step did (summed over its cut-back sub-steps).
+struct UnifiedStepResult {
+  int iterations = 0;  ///< nonlinear iterations
+  long linear_iterations = 0;
+  int sub_steps = 1;   ///< 2^cuts when the step was cut back
+  int cut_backs = 0;
+  double velocity_increment = 0.0, pressure_increment = 0.0, residual_norm = 0.0;
+  double assembly_seconds = 0.0, solve_seconds = 0.0, mesh_seconds = 0.0;
+};
+
+class UnifiedContinuum {
+ public:
+  /// `solid_cell`: per local cell, 1 for solid (theta = 0). `fixed`: facet tags the mesh does
+  /// not move (the channel's walls, the cylinder). The current coordinates are the reference.
+  UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, const fluid::FluidParameters& fluid,
+                   SolidMaterial solid, UnifiedSettings settings, const std::vector<int>& fixed,
+                   const Teuchos::ParameterList& solver);
+
+  const FunctionSpace& space() const { return space_; }  ///< P1, (u, p) per vertex
+  const Mesh& mesh() const { return *mesh_; }
+  int dim() const { return mesh_->dim; }
+  double theta(int cell) const { return solid_cell_[cell] ? 0.0 : 1.0; }
+
+  la::Vector& solution() { return *solution_; }
+  const la::Vector& solution() const { return *solution_; }
+
+  void add_velocity_condition(fluid::VelocityCondition condition);
+
+  /// Advances from t - k to t, cutting the step back if it must. Throws Diverged.
+  UnifiedStepResult step(double t, double k);
+
+  /// Force of the fluid on the facets of `markers` (collective).
+  std::array<double, 3> force_on(const std::vector<int>& markers) const;
+  /// Displacement x - X of the vertex nearest to `X` in the reference configuration (collective).
+  std::array<double, 3> displacement_at(const std::array<double, 3>& X) const;
+  /// Largest |F^n - F(geometry)| over the solid cells: the state and the mesh agree (collective).
+  double stress_state_drift() const;
+  const std::vector<Eigen::Matrix3d>& deformation_gradients() const { return F_; }
+  std::string solver_description() const { return solver_.description(); }
+
+ private:
+  UnifiedStepResult attempt(double t, double k);
+  template <int D>
+  bool assemble(la::FECrsMatrix& J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
+                const la::Vector& w_ghosted, const la::Vector& old_ghosted, double k) const;
+  void move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k);
+  DirichletBC dirichlet(double t, double k) const;
+
+  Mesh* mesh_;
+  std::vector<char> solid_cell_, solid_vertex_;
+  fluid::FluidParameters fluid_;
+  SolidMaterial solid_;
+  UnifiedSettings settings_;
+  FunctionSpace space_;
+  Assembler assembler_;
+  LinearSolver solver_;
+  ContinuumMeshMotion motion_;
+  Teuchos::RCP<la::Vector> solution_, fluid_residual_;
+  std::vector<double> mesh_velocity_;
+  std::vector<Eigen::Matrix3d> F_;       ///< per local cell (identity in fluid cells), top-left D x D used
+  std::vector<Eigen::Matrix3d> G0_inv_;  ///< reference J^{-1} per cell, for the geometric F check
+  std::vector<fluid::VelocityCondition> conditions_;
+  std::vector<int> condition_dofs_;
+  std::vector<std::size_t> condition_offsets_;
+  std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
+};
+
+}  // namespace fsilab::unified
