@@ -1,5 +1,7 @@
 #include "core/quantity.hpp"
 
+#include "core/time_series.hpp"
+
 #include <cmath>
 
 namespace fsilab {
@@ -29,6 +31,24 @@ json compared_periodic(double mean, double amplitude, double frequency, const js
     q["reference"] = reference;
     q["error"] = error;  // relative, per entry
   }
+  return q;
+}
+
+json series_quantity(const std::vector<double>& t, const std::vector<double>& y, const json& reference) {
+  if (y.empty()) return json::object();
+  if (reference.is_number()) return compared_value(y.back(), reference);
+  const bool periodic_reference = reference.is_array() && reference.size() == 3;
+  const PeriodicStats s = last_period(t, y);
+  if (s.found) {
+    json ref = periodic_reference ? json{{"mean", reference[0]}, {"amplitude", reference[1]}, {"frequency", reference[2]}}
+                                  : json();
+    json q = compared_periodic(s.mean, s.amplitude, s.frequency, ref);
+    q["periods"] = s.periods;
+    q["final"] = y.back();
+    return q;
+  }
+  json q = compared_value(y.back(), json());
+  if (periodic_reference) q["periodic"] = false;
   return q;
 }
 

@@ -8,7 +8,7 @@
 /// move is one solve. The mesh velocity is M = (x^n - x^{n-1}) / k, exactly the discrete rate
 /// of the vertex positions, so that the sum of k M over the steps is the displacement.
 ///
-/// Not implemented yet: the nonlinear quality-based smoother of §3.5.2.
+/// The nonlinear quality-based smoother of §3.5.2 is fluid/quality_smoother.hpp.
 
 #include "core/assembler.hpp"
 #include "core/function_space.hpp"

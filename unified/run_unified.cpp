@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
 
 namespace fsilab::unified {
@@ -127,6 +128,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   for (std::size_t a = 0; a < sc.probe.size() && a < 3; ++a) probe[a] = sc.probe[a];
   long total_nonlinear = 0, max_nonlinear = 0, total_cut_backs = 0;
   std::vector<std::pair<std::string, double>> last;
+  std::vector<double> times;
+  std::map<std::string, std::vector<double>> series;
 
   for (long n = 1; n <= steps; ++n) {
     const double t = n * dt;
@@ -160,6 +163,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     last.push_back({"drag", f[0]});
     last.push_back({"lift", f[1]});
     row.values = last;
+    times.push_back(t);
+    for (const auto& [name, v] : last) series[name].push_back(v);
     row.values.push_back({"residual", r.residual_norm});
     row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
     row.values.push_back({"min_quality", quality.min_quality});
@@ -171,10 +176,10 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     }
   }
 
-  // FSI1 is steady: the quantities are the values at the end of the window.
+  // Steady (FSI1) or periodic (FSI2, FSI3), as the reference says.
   const json reference = cs.value("reference", json::object());
   for (const auto& [name, v] : last) {
-    json q = compared_value(v, reference.value(name, json()));
+    json q = series_quantity(times, series.at(name), reference.value(name, json()));
     if (q.contains("reference") && cs.contains("reference_source")) q["reference"]["source"] = cs.at("reference_source");
     record.set_quantity(name, q);
   }

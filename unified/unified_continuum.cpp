@@ -349,24 +349,40 @@ std::array<double, 3> UnifiedContinuum::force_on(const std::vector<int>& markers
 }
 
 std::array<double, 3> UnifiedContinuum::displacement_at(const std::array<double, 3>& X) const {
+  // The material point X is found in the reference cells (the mesh moves, X does not) and its
+  // displacement interpolated there: the P1 interpolant of x - X, as a solid solver's probe.
   const int d = dim();
   const std::vector<double>& ref = motion_.reference();
-  double best = std::numeric_limits<double>::max();
-  int best_vertex = -1;
-  for (int v = 0; v < mesh_->num_owned_vertices; ++v) {
-    double d2 = 0.0;
-    for (int a = 0; a < d; ++a) d2 += std::pow(ref[static_cast<std::size_t>(v) * d + a] - X[a], 2);
-    if (d2 < best) best = d2, best_vertex = v;
+  int cell = -1;
+  Eigen::Vector3d lambda = Eigen::Vector3d::Zero();
+  for (int c = 0; c < mesh_->num_cells() && cell < 0; ++c) {
+    const int* v = mesh_->cell_vertices(c);
+    Eigen::Vector3d r = Eigen::Vector3d::Zero();
+    for (int a = 0; a < d; ++a) r[a] = X[a] - ref[static_cast<std::size_t>(v[0]) * d + a];
+    const Eigen::Vector3d xi = G0_inv_[c] * r;  // reference-simplex coordinates
+    double sum = 0.0, low = 0.0;
+    for (int a = 0; a < d; ++a) sum += xi[a], low = std::min(low, xi[a]);
+    if (low >= -1e-12 && sum <= 1.0 + 1e-12) cell = c, lambda = xi;
   }
-  struct { double d; int rank; } local{best, mesh_->rank()}, global{};
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, mesh_->comm);
+  // Of several ranks holding the point (on a partition boundary) the lowest evaluates.
+  const int mine = cell >= 0 ? mesh_->rank() : std::numeric_limits<int>::max();
+  int owner = 0;
+  MPI_Allreduce(&mine, &owner, 1, MPI_INT, MPI_MIN, mesh_->comm);
+  if (owner == std::numeric_limits<int>::max()) throw std::runtime_error("unified: the probe point lies outside the mesh");
   std::array<double, 3> u{0, 0, 0};
-  if (global.rank == mesh_->rank())
-    for (int a = 0; a < d; ++a) {
-      const std::size_t i = static_cast<std::size_t>(best_vertex) * d + a;
-      u[a] = mesh_->x[i] - ref[i];
+  if (owner == mesh_->rank()) {
+    const int* v = mesh_->cell_vertices(cell);
+    double w0 = 1.0;
+    for (int a = 0; a < d; ++a) w0 -= lambda[a];
+    for (int i = 0; i <= d; ++i) {
+      const double w = i == 0 ? w0 : lambda[i - 1];
+      for (int a = 0; a < d; ++a) {
+        const std::size_t k = static_cast<std::size_t>(v[i]) * d + a;
+        u[a] += w * (mesh_->x[k] - ref[k]);
+      }
     }
-  MPI_Bcast(u.data(), 3, MPI_DOUBLE, global.rank, mesh_->comm);
+  }
+  MPI_Bcast(u.data(), 3, MPI_DOUBLE, owner, mesh_->comm);
   return u;
 }
 

@@ -86,7 +86,7 @@ class UnifiedContinuum {
 
   /// Force of the fluid on the facets of `markers` (collective).
   std::array<double, 3> force_on(const std::vector<int>& markers) const;
-  /// Displacement x - X of the vertex nearest to `X` in the reference configuration (collective).
+  /// Displacement of the material point X (reference configuration), interpolated (collective).
   std::array<double, 3> displacement_at(const std::array<double, 3>& X) const;
   /// Largest |F^n - F(geometry)| over the solid cells: the state and the mesh agree (collective).
   double stress_state_drift() const;

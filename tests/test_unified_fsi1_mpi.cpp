@@ -1,0 +1,79 @@
+// Turek–Hron FSI1 under the unified continuum solver, through the whole pipeline (case file,
+// one mesh with a phase per cell, problem fsi with strategy unified), on the case's level-0
+// mesh, time-marched with dt = 0.25 s to t = 12 s (the inflow ramp ends at 2 s):
+// * on one rank, it reaches the same steady state as the partitioned Aitken coupling with a
+//   P1 solid on the same mesh and time step — the two strategies discretize the same
+//   equations, so they may differ only by the coupling tolerance and the partitioned
+//   solver's lumped interface traction (measured: drag 3e-6, lift 3e-4, uy_A 3e-3, ux_A 4e-4);
+// * against the benchmark, the level-0 drag within 5 % (measured +4.7 %; the lift and uy_A
+//   of this coarse wake are far off — benchmarks/RESULTS.md has the mesh study);
+// * on two ranks, the quantities equal those of the same run on one rank to solver tolerance.
+#include "core/case_file.hpp"
+#include "core/run_record.hpp"
+#include "coupling/partitioned_fsi.hpp"
+#include "unified/run_unified.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fsilab;
+
+namespace {
+
+nlohmann::json run(const std::string& strategy, MPI_Comm comm, const std::string& tag) {
+  const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/fsi1-" + strategy + "-" + tag;
+  const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml",
+                               {{"strategy", strategy, "test"},
+                                {"time.dt", "0.25", "test"},
+                                {"time.end", "12", "test"},
+                                {"fem.degree", "1", "test"},
+                                {"coupling.convergence.relative_tolerance", "1e-7", "test"},
+                                {"output.fields", "false", "test"},
+                                {"output.directory", dir, "test"}});
+  RunRecord record(comm, dir);
+  if (strategy == "unified") unified::run_unified(c, record);
+  else coupling::run_fsi(c, record);
+  nlohmann::json q = record.summary(RunStatus::completed, "")["quantities"];
+  record.finish(RunStatus::completed);
+  return q;
+}
+
+int ranks() {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
+
+}  // namespace
+
+TEST(UnifiedFsi1, SameSteadyStateAsThePartitionedCoupling) {
+  if (ranks() > 1) GTEST_SKIP() << "the partitioned interface map is serial";
+  const auto u = run("unified", MPI_COMM_WORLD, "np1"), p = run("aitken", MPI_COMM_WORLD, "np1");
+  const std::pair<const char*, double> tolerance[] = {{"drag", 1e-4}, {"lift", 2e-3}, {"uy_A", 1e-2}, {"ux_A", 1e-2}};
+  for (const auto& [name, tol] : tolerance) {
+    const double vu = u[name]["value"], vp = p[name]["value"];
+    std::printf("  %s: unified %.7e, aitken %.7e (relative difference %.1e)\n", name, vu, vp, std::abs(vu - vp) / std::abs(vp));
+    EXPECT_NEAR(vu, vp, tol * std::abs(vp)) << name;
+  }
+  const double drag_error = u["drag"]["error"]["relative"];
+  EXPECT_LT(std::abs(drag_error), 0.05);
+  EXPECT_LE(u["nonlinear_iterations"]["max"].get<int>(), 10);
+}
+
+TEST(UnifiedFsi1, TwoRanksGiveTheOneRankResult) {
+  if (ranks() == 1) GTEST_SKIP() << "needs two ranks";
+  const auto world = run("unified", MPI_COMM_WORLD, "np2");
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  // Rank 0 alone repeats the run on a one-rank communicator.
+  if (rank == 0) {
+    const auto serial = run("unified", MPI_COMM_SELF, "np1-on-rank0");
+    for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
+      const double a = world[name]["value"], b = serial[name]["value"];
+      std::printf("  %s: 2 ranks %.12e, 1 rank %.12e\n", name, a, b);
+      EXPECT_NEAR(a, b, 1e-8 * std::abs(b)) << name;
+    }
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
