@@ -17,6 +17,13 @@ void add_unified_keys(Schema& s) {
       .at_least(0)
       .at_most(10)
       .describe("halvings of a step that failed to converge, before the run stops as diverged");
+  s.integer("unified.checkpoint_interval")
+      .default_to(0)
+      .at_least(0)
+      .describe("write <output>/checkpoint.h5 every this many steps (0: at the end only)");
+  s.string("unified.restart")
+      .optional()
+      .describe("resume from this checkpoint.h5 (relative to the working directory); the case must be the same");
 }
 
 }  // namespace fsilab

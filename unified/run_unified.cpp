@@ -120,18 +120,46 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   if (write_fields) output = std::make_unique<FieldOutput>(uc, reference_x, record.directory().string());
   if (output) output->write(0.0);
 
+  const json& us = settings.at("unified");
   const double dt = sc.dt;
+  long first_step = 1;
+  long total_nonlinear = 0, max_nonlinear = 0, total_cut_backs = 0;
+  std::vector<double> times;
+  std::map<std::string, std::vector<double>> series;
+  if (us.contains("restart")) {
+    // The run goes on from the checkpoint's step, with the counters and the series it had.
+    const std::string path = us.at("restart");
+    const CheckpointState state = uc.read_checkpoint(path);
+    const json& m = state.metadata;
+    if (std::abs(m.at("dt").get<double>() - dt) > 1e-14 * dt)
+      throw std::runtime_error(fmt::format("unified.restart: {} was written with dt = {}, the case has dt = {}", path,
+                                           m.at("dt").get<double>(), dt));
+    first_step = state.step + 1;
+    total_nonlinear = m.at("total_nonlinear");
+    max_nonlinear = m.at("max_nonlinear");
+    total_cut_backs = m.at("total_cut_backs");
+    times = m.at("times").get<std::vector<double>>();
+    series = m.at("series").get<std::map<std::string, std::vector<double>>>();
+    if (mesh.rank() == 0) std::cout << fmt::format("  resumed from {} at step {} (t = {})\n", path, state.step, state.time);
+  }
+  const int checkpoint_interval = us.at("checkpoint_interval");
+  auto checkpoint = [&](long n, double t) {
+    auto timer = record.phase("checkpoint");
+    CheckpointState state;
+    state.time = t;
+    state.step = n;
+    state.metadata = {{"dt", dt}, {"total_nonlinear", total_nonlinear}, {"max_nonlinear", max_nonlinear},
+                      {"total_cut_backs", total_cut_backs}, {"times", times}, {"series", series}};
+    uc.write_checkpoint((record.directory() / "checkpoint.h5").string(), state);
+  };
   long steps = std::lround(sc.end_time / dt);
   if (sc.max_steps > 0) steps = std::min(steps, sc.max_steps);
   Progress progress(mesh.comm, sc.end_time, steps);
   std::array<double, 3> probe{0, 0, 0};
   for (std::size_t a = 0; a < sc.probe.size() && a < 3; ++a) probe[a] = sc.probe[a];
-  long total_nonlinear = 0, max_nonlinear = 0, total_cut_backs = 0;
   std::vector<std::pair<std::string, double>> last;
-  std::vector<double> times;
-  std::map<std::string, std::vector<double>> series;
 
-  for (long n = 1; n <= steps; ++n) {
+  for (long n = first_step; n <= steps; ++n) {
     const double t = n * dt;
     UnifiedStepResult r;
     try {
@@ -174,12 +202,14 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
       auto timer = record.phase("output");
       output->write(t);
     }
+    if (checkpoint_interval > 0 && n % checkpoint_interval == 0) checkpoint(n, t);
   }
+  if (checkpoint_interval == 0 || steps % checkpoint_interval != 0) checkpoint(steps, steps * dt);
 
   // Steady (FSI1) or periodic (FSI2, FSI3), as the reference says.
   const json reference = cs.value("reference", json::object());
-  for (const auto& [name, v] : last) {
-    json q = series_quantity(times, series.at(name), reference.value(name, json()));
+  for (const auto& [name, y] : series) {
+    json q = series_quantity(times, y, reference.value(name, json()));
     if (q.contains("reference") && cs.contains("reference_source")) q["reference"]["source"] = cs.at("reference_source");
     record.set_quantity(name, q);
   }
@@ -189,7 +219,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   record.set_quantity("stress_state_drift", {{"value", uc.stress_state_drift()}});
   if (mesh.rank() == 0) {
     std::string line;
-    for (const auto& [name, v] : last) line += fmt::format("  {} {:.6e}", name, v);
+    for (const auto& [name, y] : series) line += fmt::format("  {} {:.6e}", name, y.back());
     std::cout << line << fmt::format("\n  nonlinear iterations: mean {:.2f}, max {}\n", mean, max_nonlinear);
   }
 }

@@ -386,6 +386,31 @@ std::array<double, 3> UnifiedContinuum::displacement_at(const std::array<double,
   return u;
 }
 
+void UnifiedContinuum::write_checkpoint(const std::string& path, const CheckpointState& state) const {
+  std::vector<double> F, phase;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    for (int i = 0; i < 9; ++i) F.push_back(F_[c](i / 3, i % 3));
+    phase.push_back(theta(c));
+  }
+  fsilab::write_checkpoint(path, *mesh_, state, {{"solution", &space_, solution_.get()}},
+                           {{"deformation_gradient", &F, 9}, {"phase", &phase, 1}});
+}
+
+CheckpointState UnifiedContinuum::read_checkpoint(const std::string& path) {
+  std::vector<double> F, phase;
+  const CheckpointState state = fsilab::read_checkpoint(path, *mesh_, {{"solution", &space_, solution_.get()}},
+                                                        {{"deformation_gradient", &F, 9}, {"phase", &phase, 1}});
+  bool same_phase = true;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    same_phase = same_phase && phase[c] == theta(c);
+    for (int i = 0; i < 9; ++i) F_[c](i / 3, i % 3) = F[static_cast<std::size_t>(c) * 9 + i];
+  }
+  if (any_rank(!same_phase, mesh_->comm))
+    throw std::runtime_error(path + ": the checkpoint's phase (fluid/solid cells) is not this case's");
+  std::fill(mesh_velocity_.begin(), mesh_velocity_.end(), 0.0);  // recomputed by the next step's first move
+  return state;
+}
+
 double UnifiedContinuum::stress_state_drift() const {
   const int d = dim();
   double drift = 0.0;

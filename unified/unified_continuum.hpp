@@ -25,6 +25,7 @@
 /// coupling's interface forces, so that every strategy measures drag and lift alike.
 
 #include "core/assembler.hpp"
+#include "core/checkpoint.hpp"
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
 #include "fluid/fluid_parameters.hpp"
@@ -92,6 +93,14 @@ class UnifiedContinuum {
   double stress_state_drift() const;
   const std::vector<Eigen::Matrix3d>& deformation_gradients() const { return F_; }
   std::string solver_description() const { return solver_.description(); }
+
+  /// Everything a step needs (DESIGN §7): U and P, the mesh coordinates, F per cell, the
+  /// phase; `state` carries time, step and the caller's counters. The reference coordinates
+  /// are the mesh this solver was built on, so a restart builds it from the same case first.
+  void write_checkpoint(const std::string& path, const CheckpointState& state) const;
+  /// Restores what write_checkpoint saved (on any rank count); throws naming the file if its
+  /// phase is not this case's.
+  CheckpointState read_checkpoint(const std::string& path);
 
  private:
   UnifiedStepResult attempt(double t, double k);

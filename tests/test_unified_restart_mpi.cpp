@@ -1,0 +1,71 @@
+// Restart of the unified continuum solver (DESIGN §7: "restart is broken in almost every
+// peer"): Turek–Hron FSI1 on the level-0 mesh during the inflow ramp, where every step
+// changes the state. N steps in one run must equal N/2 steps, a checkpoint, and N/2 more
+// steps resumed from it — to round-off on the same rank count, and to solver tolerance when
+// the second half runs on another rank count (2 ranks written, 1 rank resumed).
+#include "core/case_file.hpp"
+#include "core/run_record.hpp"
+#include "unified/run_unified.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace fsilab;
+
+namespace {
+
+const char* names[] = {"ux_A", "uy_A", "drag", "lift"};
+
+std::vector<double> run(const std::string& tag, const std::string& end, MPI_Comm comm,
+                        const std::string& restart = "") {
+  const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag;
+  std::vector<Override> overrides = {{"strategy", "unified", "test"},
+                                     {"time.dt", "0.25", "test"},
+                                     {"time.end", end, "test"},
+                                     {"output.fields", "false", "test"},
+                                     {"output.directory", dir, "test"}};
+  if (!restart.empty()) overrides.push_back({"unified.restart", restart, "test"});
+  const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);
+  RunRecord record(comm, dir);
+  unified::run_unified(c, record);
+  const nlohmann::json s = record.summary(RunStatus::completed, "");
+  record.finish(RunStatus::completed);
+  std::vector<double> values;
+  for (const char* name : names) values.push_back(s["quantities"][name]["value"]);
+  values.push_back(s["quantities"]["nonlinear_iterations"]["total"]);
+  return values;
+}
+
+int rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+}  // namespace
+
+TEST(UnifiedRestart, HalfRunCheckpointAndResumeEqualsTheWholeRun) {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const std::string np = "np" + std::to_string(size);
+  const auto whole = run(np + "-whole", "2", MPI_COMM_WORLD);
+  run(np + "-first-half", "1", MPI_COMM_WORLD);
+  const std::string checkpoint = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + np + "-first-half/checkpoint.h5";
+  const auto resumed = run(np + "-resumed", "2", MPI_COMM_WORLD, checkpoint);
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    const char* name = i < 4 ? names[i] : "nonlinear iterations";
+    if (rank() == 0) std::printf("  %s: whole %.15e, resumed %.15e\n", name, whole[i], resumed[i]);
+    EXPECT_NEAR(whole[i], resumed[i], 1e-12 * std::abs(whole[i])) << name;
+  }
+  if (size > 1 && rank() == 0) {
+    // The 2-rank checkpoint resumed on one rank: the same state up to the solver's round-off.
+    const auto serial = run("np1-resumed-from-np2", "2", MPI_COMM_SELF, checkpoint);
+    for (std::size_t i = 0; i < 4; ++i) {
+      std::printf("  %s: 2 ranks throughout %.15e, resumed on 1 rank %.15e\n", names[i], whole[i], serial[i]);
+      EXPECT_NEAR(whole[i], serial[i], 1e-9 * std::abs(whole[i])) << names[i];
+    }
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
