@@ -17,6 +17,13 @@ void add_unified_keys(Schema& s) {
       .at_least(0)
       .at_most(10)
       .describe("halvings of a step that failed to converge, before the run stops as diverged");
+  s.number("unified.quality_threshold")
+      .default_to(0.0)
+      .at_least(0)
+      .below(1)
+      .describe("run the nonlinear quality smoother when the fluid cells' minimum quality falls below this "
+                "fraction of its initial value (0: never; Unicorn uses 0.75)");
+  s.integer("unified.quality_steps").default_to(2).at_least(1).describe("pseudo-time steps of the nonlinear smoother");
   s.integer("unified.checkpoint_interval")
       .default_to(0)
       .at_least(0)

@@ -30,6 +30,8 @@ UnifiedSettings unified_settings(const json& u) {
   s.tolerance = u.at("tolerance");
   s.max_iterations = u.at("max_iterations");
   s.max_cut_backs = u.at("max_cut_backs");
+  s.quality_threshold = u.at("quality_threshold");
+  s.quality_steps = u.at("quality_steps");
   return s;
 }
 
@@ -174,7 +176,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     total_nonlinear += r.iterations;
     max_nonlinear = std::max<long>(max_nonlinear, r.iterations);
     total_cut_backs += r.cut_backs;
-    const fluid::MeshQuality quality = fluid::mesh_quality(mesh);
+    const double fluid_quality = uc.fluid_min_quality();
 
     StepReport row;
     row.step = n;
@@ -195,7 +197,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     for (const auto& [name, v] : last) series[name].push_back(v);
     row.values.push_back({"residual", r.residual_norm});
     row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
-    row.values.push_back({"min_quality", quality.min_quality});
+    row.values.push_back({"min_quality", fluid_quality});
+    row.values.push_back({"quality_smoothings", static_cast<double>(uc.quality_smoothings())});
     record.end_step(row);
     progress.update(row);
     if (output && n % interval == 0) {
@@ -216,6 +219,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   const double mean = steps > 0 ? static_cast<double>(total_nonlinear) / static_cast<double>(steps) : 0.0;
   record.set_quantity("nonlinear_iterations", {{"total", total_nonlinear}, {"mean", mean}, {"max", max_nonlinear}});
   record.set_quantity("cut_backs", {{"total", total_cut_backs}});
+  record.set_quantity("quality_smoothings", {{"total", uc.quality_smoothings()}});
   record.set_quantity("stress_state_drift", {{"value", uc.stress_state_drift()}});
   if (mesh.rank() == 0) {
     std::string line;

@@ -3,6 +3,7 @@
 #include "core/lagrange.hpp"
 #include "core/run_record.hpp"
 #include "fluid/gls_cell.hpp"
+#include "fluid/mesh_quality.hpp"
 #include "unified/solid_cell.hpp"
 
 #include <fmt/format.h>
@@ -80,6 +81,21 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
   for (int n = 0; n < space_.num_owned_nodes(); ++n)
     if (!fluid_vertex[space_.node_vertex(n)]) solid_pressure_dofs_.push_back(n * (d + 1) + d);
   condition_offsets_.push_back(0);
+  initial_fluid_quality_ = fluid_min_quality();
+  if (settings_.quality_threshold > 0.0) {
+    std::vector<int> held;
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      if (solid_vertex_[v]) held.push_back(v);
+    quality_smoother_ = std::make_unique<fluid::QualitySmoother>(mesh, fixed, held);
+  }
+}
+
+double UnifiedContinuum::fluid_min_quality() const {
+  double local = 1.0, global = 1.0;
+  for (int c = 0; c < mesh_->num_cells(); ++c)
+    if (!solid_cell_[c]) local = std::min(local, fluid::cell_quality(*mesh_, c));
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, mesh_->comm);
+  return global;
 }
 
 void UnifiedContinuum::add_velocity_condition(fluid::VelocityCondition condition) {
@@ -115,6 +131,10 @@ void UnifiedContinuum::move_mesh(const la::Vector& w_ghosted, const std::vector<
         mesh_->x[i] = x_old[i] + k * w[space_.vertex_node(v) * nc + a];
       }
   motion_.smooth();
+  if (quality_smoother_ && fluid_min_quality() < settings_.quality_threshold * initial_fluid_quality_) {
+    quality_smoother_->smooth(settings_.quality_steps);
+    ++quality_smoothings_;
+  }
   for (std::size_t i = 0; i < mesh_->x.size(); ++i) mesh_velocity_[i] = (mesh_->x[i] - x_old[i]) / k;
 }
 

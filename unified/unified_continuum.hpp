@@ -30,6 +30,7 @@
 #include "core/linear_solver.hpp"
 #include "fluid/fluid_parameters.hpp"
 #include "fluid/navier_stokes.hpp"
+#include "fluid/quality_smoother.hpp"
 #include "solid/material.hpp"
 #include "unified/continuum_mesh_motion.hpp"
 
@@ -37,6 +38,7 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,11 @@ struct UnifiedSettings {
   double tolerance = 1e-6;  ///< relative increments of velocity and pressure
   int max_iterations = 25;
   int max_cut_backs = 3;    ///< halvings of a failed step before the run stops
+  /// The nonlinear quality smoother (paper §3.5.2) runs `quality_steps` pseudo-steps after the
+  /// linear one whenever the fluid cells' minimum quality has fallen below this fraction of
+  /// its initial value (Unicorn: 0.75, with 2 steps); 0 leaves it off.
+  double quality_threshold = 0.0;
+  int quality_steps = 2;
 };
 
 struct SolidMaterial {
@@ -127,6 +134,15 @@ class UnifiedContinuum {
   std::vector<int> condition_dofs_;
   std::vector<std::size_t> condition_offsets_;
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
+  std::unique_ptr<fluid::QualitySmoother> quality_smoother_;  ///< when quality_threshold > 0
+  double initial_fluid_quality_ = 1.0;
+  long quality_smoothings_ = 0;
+
+ public:
+  /// Times the nonlinear smoother ran (over all iterations of all steps so far).
+  long quality_smoothings() const { return quality_smoothings_; }
+  /// Minimum quality of the fluid cells (collective).
+  double fluid_min_quality() const;
 };
 
 }  // namespace fsilab::unified
