@@ -3,12 +3,34 @@
 /// compare_command.cpp expands the grid and runs it, one `fsilab run` child per point, each in
 /// DIR/runs/<hash of its resolved settings>; compare_table.cpp gathers what the runs left into
 /// DIR/table.csv and DIR/table.md, which the chart scripts in benchmarks/charts/ read.
+/// `fsilab run` without a case is a sweep too (quick_command.cpp), so the sweep is public here.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace fsilab::app::compare {
+
+/// What a sweep runs: the fields of the command line (or of a sweep file).
+struct Options {
+  std::string case_name, sweep_file, output;
+  std::vector<std::string> strategies, levels, dts, sets;  // as text: the schema checks them
+  int jobs = 0;                                            // 0: not given
+  bool no_charts = false;
+  bool print_table = true;  ///< table.md on stdout at the end (a caller may print its own)
+  bool charts_log = false;  ///< the chart scripts' output to DIR/charts.log, not stdout
+};
+
+struct Sweep {
+  int code = 0;               ///< the command's exit code: 1 when the charts were not drawn
+  std::filesystem::path dir;  ///< the output directory, absolute
+  std::vector<std::filesystem::path> runs;  ///< this grid's run directories (DIR may hold more)
+};
+
+/// Expands, runs (reusing finished runs), tabulates and charts a sweep. Throws std::exception
+/// for bad arguments or an unwritable directory, before any run starts.
+Sweep run_sweep(Options options);
 
 /// Written by compare beside each run it launches, so that the table can say what was asked
 /// for even when the run failed before recording its settings:
@@ -23,5 +45,11 @@ std::string settings_hash(nlohmann::json settings);
 /// earlier sweeps into DIR included), and returns the Markdown. Throws std::runtime_error when
 /// a table cannot be written.
 std::string write_tables(const std::filesystem::path& dir);
+
+/// A Markdown table narrow enough for a terminal, of the same rows as write_tables: strategy,
+/// level, time step, status, steps, iterations per step and wall seconds, then each of
+/// `quantities` as "value (relative error)". Reasons of runs that did not complete follow it.
+std::string brief_table(const std::filesystem::path& dir,
+                        const std::vector<std::string>& quantities);
 
 }  // namespace fsilab::app::compare

@@ -37,12 +37,7 @@ using nlohmann::json;
 
 namespace {
 
-struct CompareOptions {
-  std::string case_name, sweep_file, output;
-  std::vector<std::string> strategies, levels, dts, sets;  // as text: the schema checks them
-  int jobs = 0;                                            // 0: not given
-  bool no_charts = false;
-};
+using CompareOptions = compare::Options;
 
 CompareOptions& options() {
   static CompareOptions o;
@@ -339,10 +334,15 @@ void run_all(const std::vector<const Run*>& todo, int jobs, const CompareOptions
       write_request(run, o.case_name, case_file);
       std::string error;
       const pid_t pid = spawn(argv, log, error);
-      if (pid < 0)
+      if (pid < 0) {
         report(run, "failed: " + error);
-      else
+      } else {
+        // A run may take minutes and prints nothing here until it ends: say where it reports.
+        std::cout << fmt::format("fsilab compare: started {} (progress in {})\n", run.label,
+                                 display_path(log))
+                  << std::flush;
         running.push_back({&run, pid});
+      }
     }
     // Poll rather than block on one run, so that a short run frees its slot at once.
     bool reaped = false;
@@ -379,7 +379,9 @@ fs::path charts_script() {
   return fs::path(FSILAB_CASES_DIR).parent_path() / "charts" / "compare_charts.py";
 }
 
-int run_sweep(CompareOptions o) {
+}  // namespace
+
+compare::Sweep compare::run_sweep(Options o) {
   if (!o.sweep_file.empty()) read_sweep_file(o);
   if (o.case_name.empty())
     throw UsageError("expected a case (argument or the sweep file's 'case')");
@@ -390,6 +392,7 @@ int run_sweep(CompareOptions o) {
   const fs::path dir =
       fs::absolute(o.output.empty() ? fs::path("out") / "compare" / fs::path(o.case_name).stem()
                                     : fs::path(o.output));
+  Sweep sweep{exit_completed, dir, {}};
   std::vector<const Run*> todo;
   for (Run& run : grid) {
     run.dir = dir / "runs" / run.hash;
@@ -397,37 +400,41 @@ int run_sweep(CompareOptions o) {
     fs::create_directories(run.dir, ec);
     if (ec) throw UsageError(fmt::format("cannot create {}: {}", run.dir.string(), ec.message()));
     if (!finished_here(run)) todo.push_back(&run);
+    sweep.runs.push_back(run.dir);
   }
   const std::size_t reused = grid.size() - todo.size();
-  const std::string file = case_file.string() == o.case_name ? "" : " (" + case_file.string() + ")";
+  const std::string file =
+      case_file.string() == o.case_name ? "" : " (" + display_path(case_file) + ")";
   std::cout << fmt::format("fsilab compare: {}{}, {} run{} in {}: {} to run, {} already done\n",
                            o.case_name, file, grid.size(), grid.size() == 1 ? "" : "s",
-                           dir.string(), todo.size(), reused)
+                           display_path(dir), todo.size(), reused)
             << std::flush;
   run_all(todo, o.jobs, o, case_file, fs::read_symlink("/proc/self/exe"));
 
   const std::string table = compare::write_tables(dir);
-  int code = exit_completed;
   if (!o.no_charts) {
     std::string error;
+    const fs::path log = o.charts_log ? dir / "charts.log" : fs::path();
+    if (!log.empty()) fs::remove(log);
     const pid_t pid =
-        spawn({"/usr/bin/python3", charts_script().string(), dir.string()}, "", error);
+        spawn({"/usr/bin/python3", charts_script().string(), dir.string()}, log, error);
     const int rc = pid < 0 ? -1 : wait_for(pid);
     if (rc != 0) {
-      report_error(error.empty() ? fmt::format("the charts were not drawn ({} exited with {}); the "
-                                               "tables are written (--no-charts skips the charts)",
-                                               charts_script().string(), rc)
-                                 : error);
-      code = exit_failed;
+      const std::string see = log.empty() ? "" : ", see " + display_path(log);
+      report_error(error.empty()
+                       ? fmt::format("the charts were not drawn ({} exited with {}{}); the "
+                                     "tables are written (--no-charts skips the charts)",
+                                     charts_script().string(), rc, see)
+                       : error);
+      sweep.code = exit_failed;
     }
   }
-  std::cout << fmt::format("fsilab compare: reused {} of {} runs, ran {}; table in {}\n\n", reused,
-                           grid.size(), todo.size(), (dir / "table.md").string())
-            << table << std::flush;
-  return code;
+  std::cout << fmt::format("fsilab compare: reused {} of {} runs, ran {}; table in {}\n", reused,
+                           grid.size(), todo.size(), display_path(dir / "table.md"));
+  if (o.print_table) std::cout << "\n" << table;
+  std::cout << std::flush;
+  return sweep;
 }
-
-}  // namespace
 
 CLI::App* add_compare_command(CLI::App& app) {
   CompareOptions& o = options();
@@ -467,7 +474,7 @@ int run_compare() {
     return exit_failed;
   }
   try {
-    return run_sweep(options());
+    return compare::run_sweep(options()).code;
   } catch (const std::exception& e) {  // bad arguments (UsageError, CaseError), or DIR unwritable
     report_error(e.what());
     return exit_failed;

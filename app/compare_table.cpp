@@ -256,15 +256,13 @@ void write_atomically(const fs::path& file, const std::string& text) {
   if (ec) throw std::runtime_error("cannot write " + file.string() + ": " + ec.message());
 }
 
-}  // namespace
-
-std::string write_tables(const fs::path& dir) {
+// Rows in the order a reader scans them: by case, variant and strategy, then finer meshes
+// and, within a mesh, smaller time steps.
+std::vector<Row> sorted_rows(const fs::path& dir) {
   const std::vector<RunFiles> runs = read_runs(dir / "runs");
   const std::set<std::string> keys = variant_keys(runs);
   std::vector<Row> rows;
   for (const RunFiles& run : runs) rows.push_back(make_row(run, keys));
-  // Rows in the order a reader scans them: by case, variant and strategy, then finer meshes
-  // and, within a mesh, smaller time steps.
   const auto key = [](const Row& r) {
     const auto num = [](const json& j) { return j.is_number() ? j.get<double>() : -1.0; };
     return std::make_tuple(csv_cell(r.at("case")), csv_cell(r.at("variant")),
@@ -272,12 +270,31 @@ std::string write_tables(const fs::path& dir) {
                            r.at("run").get<std::string>());
   };
   std::sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) { return key(a) < key(b); });
-  const std::vector<std::string> columns = columns_of(rows);
+  return rows;
+}
 
-  const auto cell = [](const Row& row, const std::string& column) {
-    const auto it = row.find(column);
-    return it == row.end() ? json() : it->second;
-  };
+json cell(const Row& row, const std::string& column) {
+  const auto it = row.find(column);
+  return it == row.end() ? json() : it->second;
+}
+
+// The runs that did not complete, with their reasons, as a list under a Markdown table.
+std::string reasons_list(const std::vector<Row>& rows) {
+  std::string reasons;
+  for (const Row& row : rows)
+    if (cell(row, "status") != "completed" && cell(row, "reason").is_string())
+      reasons += fmt::format("* `{}` {}: {}\n", csv_cell(row.at("run")), csv_cell(row.at("status")),
+                             markdown_cell(row.at("reason")));
+  return reasons.empty()
+             ? ""
+             : "\nNot completed (runs/<run>/run.log has the run's output):\n\n" + reasons;
+}
+
+}  // namespace
+
+std::string write_tables(const fs::path& dir) {
+  const std::vector<Row> rows = sorted_rows(dir);
+  const std::vector<std::string> columns = columns_of(rows);
   std::string csv, md;
   for (std::size_t i = 0; i < columns.size(); ++i) csv += (i ? "," : "") + columns[i];
   csv += "\n";
@@ -295,18 +312,77 @@ std::string write_tables(const fs::path& dir) {
   md += "|\n";
   for (std::size_t i = 0; i < md_columns.size(); ++i) md += "|---";
   md += "|\n";
-  std::string reasons;
   for (const Row& row : rows) {
     for (const std::string& c : md_columns) md += "| " + markdown_cell(cell(row, c)) + " ";
     md += "|\n";
-    if (cell(row, "status") != "completed" && cell(row, "reason").is_string())
-      reasons += fmt::format("* `{}` {}: {}\n", csv_cell(row.at("run")), csv_cell(row.at("status")),
-                             markdown_cell(row.at("reason")));
   }
-  if (!reasons.empty())
-    md += "\nNot completed (runs/<run>/run.log has the run's output):\n\n" + reasons;
+  md += reasons_list(rows);
   write_atomically(dir / "table.md", md);
   return md;
+}
+
+std::string brief_table(const fs::path& dir, const std::vector<std::string>& quantities) {
+  std::vector<Row> rows = sorted_rows(dir);
+  if (rows.empty()) return "(no runs)\n";
+  // The monolithic solver first, then the schemes from the weakest coupling to the strongest,
+  // as the charts list them (benchmarks/charts/table.py).
+  static const std::vector<std::string> order = {"unified", "explicit", "constant",
+                                                 "aitken",  "iqn-ils",  "anderson"};
+  const auto rank = [](const Row& r) {
+    const json s = cell(r, "strategy");
+    return std::find(order.begin(), order.end(), s.is_string() ? s.get<std::string>() : "") -
+           order.begin();
+  };
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](const Row& a, const Row& b) { return rank(a) < rank(b); });
+  const auto filled = [&](const std::string& column) {
+    return std::any_of(rows.begin(), rows.end(),
+                       [&](const Row& r) { return !cell(r, column).is_null(); });
+  };
+  const bool variants = std::any_of(rows.begin(), rows.end(), [&](const Row& r) {
+    return cell(r, "variant") != cell(rows.front(), "variant");
+  });
+  struct Column {
+    std::string title, key;
+    bool quantity = false;
+  };
+  std::vector<Column> columns = {{"strategy", "strategy"}, {"level", "level"}};
+  if (filled("dt")) columns.push_back({"dt", "dt"});
+  if (variants) columns.push_back({"variant", "variant"});
+  columns.push_back({"status", "status"});
+  columns.push_back({"steps", "steps"});
+  // Both counts: a partitioned scheme's cost is its coupling iterations, and its nonlinear
+  // ones (the fluid's and solid's Newton iterations, summed) are not the monolithic solver's.
+  if (filled("nonlinear_per_step"))
+    columns.push_back({"nonlinear its/step", "nonlinear_per_step"});
+  if (filled("coupling_per_step")) columns.push_back({"coupling its/step", "coupling_per_step"});
+  columns.push_back({"wall [s]", "wall_seconds"});
+  for (const std::string& q : quantities) columns.push_back({q + " (error)", q + ".value", true});
+
+  std::string md;
+  for (const Column& c : columns) md += "| " + c.title + " ";
+  md += "|\n";
+  for (const Column& c : columns)
+    md += c.key == "strategy" || c.key == "status" ? "|---" : "|---:";  // numbers to the right
+  md += "|\n";
+  for (const Row& row : rows) {
+    for (const Column& c : columns) {
+      const json value = cell(row, c.key);
+      std::string text = value.is_null() ? "–" : markdown_cell(value);
+      if (value.is_number() && (c.key == "wall_seconds" || c.key == "nonlinear_per_step" ||
+                                c.key == "coupling_per_step"))
+        text = fmt::format("{:.1f}", value.get<double>());
+      if (value == 0 && c.key == "coupling_per_step") text = "–";  // the monolithic solver
+      if (value.is_number() && c.quantity) {
+        text = fmt::format("{:.4g}", value.get<double>());
+        const json error = cell(row, c.key + ".rel_error");
+        if (error.is_number()) text += fmt::format(" ({:+.1f} %)", 100.0 * error.get<double>());
+      }
+      md += "| " + text + " ";
+    }
+    md += "|\n";
+  }
+  return md + reasons_list(rows);
 }
 
 }  // namespace fsilab::app::compare

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   CLI::App app{"fsilab: monolithic and partitioned fluid-structure interaction, side by side"};
   app.require_subcommand(1);
   RunOptions run_options;
+  run_options.program = argv[0];
   CLI::App* run = add_run_command(app, run_options);
   CLI::App* cases = add_cases_command(app);
   CLI::App* keys = add_keys_command(app);
@@ -60,7 +61,8 @@ int main(int argc, char** argv) {
     report_error(std::string(e.what()) + " (see 'fsilab --help')");
     return exit_failed;
   }
-  if (*run) return run_case(run_options);
+  if (*run) return run_options.case_name.empty() ? run_quick_comparison(run_options)
+                                                 : run_case(run_options);
   if (*cases) return list_builtin_cases();
   if (*keys) return list_case_keys();
   if (*compare) return run_compare();

@@ -1,4 +1,5 @@
-// `fsilab run [CASE] [options]`: load and validate the case, run its problem, record the run.
+// `fsilab run [CASE] [options]`: load and validate the case, run its problem, record the run
+// (without a case: the quick comparison of quick_command.cpp).
 // Every way a run can end leaves a summary.json: completed, diverged, or failed with a reason
 // (bad input included, so that a sweep over many runs sees every one of them).
 #include "app/commands.hpp"
@@ -81,9 +82,14 @@ int exit_code(RunStatus status) {
 }  // namespace
 
 CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
-  CLI::App* run = app.add_subcommand("run", "run a case: a YAML file or a built-in case name");
-  run->add_option("case", o.case_name, "case file, or built-in case name (see 'fsilab cases')")
-      ->capture_default_str();
+  CLI::App* run = app.add_subcommand(
+      "run", "run a case (a YAML file or a built-in case name); without one, the quick comparison");
+  run->add_option("case", o.case_name,
+                  "case file, or built-in case name (see 'fsilab cases'). Left out: the quick "
+                  "comparison, Turek-Hron FSI1 on the coarse level-0 mesh under the unified "
+                  "solver and Aitken coupling (about a minute on two cores; a table and a chart in "
+                  "out/quick-compare). The options below then change it: --strategy a,b, "
+                  "--level, --dt, --end (default 12), --set, -o");
   run->add_option("--strategy", o.strategy,
                   "unified, explicit, constant, aitken, iqn-ils or anderson (sets strategy)")
       ->type_name("NAME");

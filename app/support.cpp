@@ -13,6 +13,13 @@ std::filesystem::path cases_directory() {
   return FSILAB_CASES_DIR;
 }
 
+std::string display_path(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::path relative = std::filesystem::relative(path, ec);
+  if (ec || relative.empty() || *relative.begin() == "..") return path.string();
+  return relative.string();
+}
+
 void report_error(const std::string& message) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

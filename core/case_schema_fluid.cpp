@@ -53,7 +53,7 @@ void add_fluid_keys(Schema& s) {
       .default_to(25)
       .describe("a step that has not converged by then stops the run as diverged");
 
-  s.section("fluid.inflow").require().describe("Dirichlet inflow u = profile(x) waveform(t) e_x");
+  s.section("fluid.inflow").optional().describe("Dirichlet inflow u = profile(x) waveform(t) e_x");
   s.string_list("fluid.inflow.boundaries").require().describe("facet groups of the inlet");
   s.string("fluid.inflow.profile")
       .default_to("parabolic")
@@ -66,7 +66,39 @@ void add_fluid_keys(Schema& s) {
       .describe("cosine-ramp: (1 - cos(pi t/T))/2 for t < T, then 1; sine: sin(pi t/T)");
   s.number("fluid.inflow.period").greater_than(0).default_to(2.0).in_unit("s").describe("T of the waveform");
 
+  s.section("fluid.traction")
+      .optional()
+      .describe(
+          "pressure-driven boundary: the traction -p(t) n (n outward), i.e. sigma n = -p n with "
+          "the symmetric viscous form, mu du/dn - p n = -p n with the laplacian one");
+  s.string_list("fluid.traction.boundaries").require().describe("facet groups where the pressure acts");
+  s.number("fluid.traction.pressure").require().in_unit("Pa").describe("p while the pulse is on");
+  s.string("fluid.traction.waveform")
+      .default_to("constant")
+      .one_of({"constant", "step"})
+      .describe("constant: p; step: p for t <= duration, then linearly to 0 over ramp, then 0");
+  s.number("fluid.traction.duration")
+      .at_least(0)
+      .require_when("fluid.traction.waveform", {"step"})
+      .in_unit("s")
+      .describe("step: how long the full pressure acts");
+  s.number("fluid.traction.ramp")
+      .at_least(0)
+      .default_to(0.0)
+      .in_unit("s")
+      .describe("step: duration of the linear ramp down after it (0: a jump)");
+
   s.string_list("fluid.no_slip").require().describe("facet groups with u = 0 (walls, body)");
+  s.string_list("fluid.symmetry")
+      .default_to(json::array())
+      .describe(
+          "symmetry lines (planes): straight facet groups normal to a coordinate axis, where "
+          "u.n = 0 and the tangential traction is zero");
+  s.string_list("fluid.flow_rate")
+      .default_to(json::array())
+      .describe(
+          "facet groups whose volume flow rate int u.n ds (n outward: an inlet's is negative; "
+          "per unit depth in 2D) is reported as Q_<group>");
   s.string_list("fluid.outflow")
       .default_to(json::array())
       .describe("do-nothing (natural) boundaries; listed so that a misspelt group is caught");
@@ -74,9 +106,10 @@ void add_fluid_keys(Schema& s) {
       .default_to(json::array())
       .describe("facet groups of the body whose force (drag, lift) is reported, by the residual form");
   s.number("fluid.body_diameter")
+      .only_when("fluid.inflow")
       .greater_than(0)
       .in_unit("m")
-      .describe("D, for the coefficients c_D = 2 F_D/(rho Ubar^2 D), c_L (reported when given)");
+      .describe("D, for the coefficients c_D = 2 F_D/(rho Ubar^2 D), c_L (reported when given; Ubar is the inflow's)");
   s.number_list("fluid.pressure_points")
       .describe("x1 y1 [z1] x2 y2 [z2]: report dp = p(x1) - p(x2)");
   s.free_section("fluid.reference")

@@ -17,6 +17,10 @@ void add_unified_keys(Schema& s) {
       .at_least(0)
       .at_most(10)
       .describe("halvings of a step that failed to converge, before the run stops as diverged");
+  s.string("unified.iteration")
+      .default_to("coupled")
+      .one_of({"coupled", "split"})
+      .describe("per nonlinear iteration one coupled (U, P) solve, or Unicorn's split: pressure, then momentum");
   s.number("unified.quality_threshold")
       .default_to(0.0)
       .at_least(0)

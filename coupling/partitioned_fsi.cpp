@@ -7,6 +7,7 @@
 #include "core/probe.hpp"
 #include "core/progress.hpp"
 #include "core/quantity.hpp"
+#include "core/time_series.hpp"
 #include "coupling/factory.hpp"
 #include "coupling/interface_map.hpp"
 #include "coupling/predictor.hpp"
@@ -85,6 +86,8 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
                                return it->second;
                              }});
   const std::vector<int> body = tags_of(fluid_mesh, fp.body);
+  std::vector<std::pair<std::string, std::vector<int>>> flow_rates;  // Q_<group>
+  for (const std::string& g : fp.flow_rate) flow_rates.push_back({"Q_" + g, tags_of(fluid_mesh, {g})});
   // Mesh motion: the interface moves by x, the other marked boundaries stay.
   std::map<Key, Key> interface_displacement;  // by reference position
   std::vector<std::string> fixed_names = cs.at("fixed").get<std::vector<std::string>>();
@@ -143,7 +146,16 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   la::Vector traction(op.space().owned_map());
   predictor.push(InterfaceVector(fluid_mesh.comm, n_if));
   long total_coupling = 0, max_coupling = 0, total_fluid = 0, total_solid = 0;
-  std::vector<double> last;  // ux_A, uy_A, drag, lift of the last step
+  // The quantities of the case, one series each: the probe's displacement (ux_A, uy_A), the
+  // force on the body (drag, lift), the flow rates, and the largest interface displacement
+  // (what an unstable coupling makes grow) with the reference x of the vertex that has it.
+  std::vector<double> times;
+  std::vector<std::pair<std::string, std::vector<double>>> series;
+  auto record_value = [&series](StepReport& row, std::size_t& k, const std::string& name, double v) {
+    if (k == series.size()) series.push_back({name, {}});
+    series[k++].second.push_back(v);
+    row.values.push_back({name, v});
+  };
 
   for (long n = 1; n <= steps; ++n) {
     const double t = n * dt;
@@ -225,20 +237,28 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
     row.iterations.coupling = report.iterations;
     row.iterations.nonlinear = fluid_iterations + solid_iterations;
     row.iterations.linear = linear_iterations;
-    last.clear();
+    times.push_back(t);
+    std::size_t k = 0;
     if (probe) {
       op.space().to_ghosted(solid.displacement(), solid_ghosted);
       const auto a = probe->evaluate(solid_ghosted);
-      row.values.push_back({"ux_A", a[0]});
-      row.values.push_back({"uy_A", a[1]});
-      last.push_back(a[0]);
-      last.push_back(a[1]);
+      record_value(row, k, "ux_A", a[0]);
+      record_value(row, k, "uy_A", a[1]);
     }
-    const auto f = ns.force_on(body);
-    row.values.push_back({"drag", f[0]});
-    row.values.push_back({"lift", f[1]});
-    last.push_back(f[0]);
-    last.push_back(f[1]);
+    if (!body.empty()) {
+      const auto f = ns.force_on(body);
+      record_value(row, k, "drag", f[0]);
+      record_value(row, k, "lift", f[1]);
+    }
+    for (const auto& [name, tags] : flow_rates) record_value(row, k, name, ns.flow_rate(tags));
+    double largest = -1.0;
+    int at = 0;
+    for (int i = 0; i < imap.size(); ++i) {
+      const double u = x.local().segment(i * d, d).norm();
+      if (u > largest) largest = u, at = i;
+    }
+    record_value(row, k, "u_interface_max", largest);
+    record_value(row, k, "x_interface_max", reference_positions[at][0]);  // where: a travelling bulge moves
     row.values.push_back({"fluid_newton", static_cast<double>(fluid_iterations)});
     row.values.push_back({"solid_newton", static_cast<double>(solid_iterations)});
     row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});
@@ -250,14 +270,21 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
     progress.update(row);
   }
 
-  // FSI1 is steady: the quantities are the values at the end of the window.
+  // The value at the end of the window (FSI1 is steady there) against the reference, and the
+  // extremes of the whole run (a transient such as the pressure wave).
   const json reference = cs.value("reference", json::object());
-  const char* names[4] = {"ux_A", "uy_A", "drag", "lift"};
-  const std::size_t offset = probe ? 0 : 2;
-  for (std::size_t k = 0; k < last.size(); ++k) {
-    json q = compared_value(last[k], reference.value(names[k + offset], json()));
+  for (const auto& [name, y] : series) {
+    json q = compared_value(y.back(), reference.value(name, json()));
     if (q.contains("reference") && cs.contains("reference_source")) q["reference"]["source"] = cs.at("reference_source");
-    record.set_quantity(names[k + offset], q);
+    const Maximum high = maximum(times, y);
+    std::vector<double> negated(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) negated[i] = -y[i];
+    const Maximum low = maximum(times, negated);
+    q["max"] = high.value;
+    q["t_max"] = high.time;
+    q["min"] = -low.value;
+    q["t_min"] = low.time;
+    record.set_quantity(name, q);
   }
   const double mean_coupling = steps > 0 ? static_cast<double>(total_coupling) / static_cast<double>(steps) : 0.0;
   record.set_quantity("coupling_iterations", {{"total", total_coupling}, {"mean", mean_coupling}, {"max", max_coupling}});
@@ -266,7 +293,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   record.set_quantity("coupling_scheme", {{"name", scheme->name()}, {"settings", scheme->settings()}});
   if (fluid_mesh.rank() == 0) {
     std::string line;
-    for (std::size_t k = 0; k < last.size(); ++k) line += fmt::format("  {} {:.6e}", names[k + offset], last[k]);
+    for (const auto& [name, y] : series) line += fmt::format("  {} {:.6e}", name, y.back());
     std::cout << line << fmt::format("\n  coupling iterations: mean {:.2f}, max {}\n", mean_coupling, max_coupling);
   }
 }

@@ -15,6 +15,11 @@
 /// Newton iterations (summed into "nonlinear", and separately as columns), the final coupling
 /// residual, Aitken's last ω, and wall time per sub-solver (phases fluid, mesh_motion, solid,
 /// acceleration). A step whose coupling does not converge ends the run as diverged.
+/// The quantities are those the case defines: ux_A, uy_A where solid.probe is given, drag and
+/// lift where fluid.body is, Q_<group> for each fluid.flow_rate group, and always the largest
+/// interface displacement u_interface_max with the reference x of its vertex
+/// (x_interface_max); each in summary.json with its value at the end of the window (against
+/// coupling.reference) and its max/min over the run.
 ///
 /// Serial only for now (interface_map.hpp).
 

@@ -1,6 +1,7 @@
 #pragma once
-/// The velocity conditions of a case from its facet groups: the benchmark inflow (parabolic
-/// or plug, with a time waveform) and no-slip walls.
+/// The boundary conditions of a case from its facet groups: the benchmark inflow (parabolic
+/// or plug, with a time waveform), symmetry lines, no-slip walls and a pressure-driven
+/// (traction) boundary.
 
 #include "fluid/navier_stokes.hpp"
 
@@ -16,7 +17,16 @@ VelocityCondition inflow_condition(const Mesh& mesh, const InflowSettings& inflo
 /// u = 0 on the given groups.
 VelocityCondition no_slip_condition(const Mesh& mesh, const std::vector<std::string>& groups);
 
-/// The conditions of FluidParameters (inflow, then no-slip, which wins at shared corners).
+/// The coordinate axis a straight facet group is normal to (found from its vertices;
+/// collective), so that u.n = 0 there is that one velocity component; throws naming the group
+/// if it is no such line (plane).
+int symmetry_axis(const Mesh& mesh, const std::string& group);
+
+/// The traction -p(t) n of the settings on their groups.
+TractionCondition traction_condition(const Mesh& mesh, const TractionSettings& traction);
+
+/// The conditions of FluidParameters: inflow, symmetry, then no-slip (which wins at shared
+/// corners), and the traction.
 void add_case_conditions(NavierStokes& ns);
 
 }  // namespace fsilab::fluid

@@ -30,6 +30,23 @@ struct InflowSettings {
   double value(double t) const;          ///< waveform(t)
 };
 
+/// Time dependence of a prescribed pressure: p(t) = pressure * shape(t).
+enum class PulseShape {
+  constant,  ///< 1
+  step,      ///< 1 for t <= duration, linearly down to 0 by duration + ramp, then 0
+};
+
+/// A pressure-driven boundary: the traction -p(t) n on its facets (n the outward normal), the
+/// natural condition of the viscous form (navier_stokes.hpp, add_traction_condition).
+struct TractionSettings {
+  std::vector<std::string> boundaries;  ///< facet groups; empty: none
+  double pressure = 0.0;                ///< p [Pa]
+  PulseShape shape = PulseShape::constant;
+  double duration = 0.0;  ///< step: how long the full pressure acts [s]
+  double ramp = 0.0;      ///< step: the linear ramp down after it [s]; 0 is a jump
+  double value(double t) const;  ///< p(t)
+};
+
 /// The simplified GLS stabilization of the paper, eq. (14):
 ///   delta1 = kappa1 / rho * (k^-2 + |U - M|^2 h^-2 + (kappa_nu nu h^-2)^2)^(-1/2),
 ///   delta2 = kappa2 rho h |U|.
@@ -64,8 +81,13 @@ struct FluidParameters {
   ViscousForm viscous_form = ViscousForm::symmetric;
   Stabilization stabilization;
   NonlinearSettings nonlinear;
-  InflowSettings inflow;
+  InflowSettings inflow;                  ///< no boundaries: no inflow condition
+  TractionSettings traction;              ///< no boundaries: none
   std::vector<std::string> no_slip;       ///< facet groups with u = 0
+  /// Straight facet groups normal to a coordinate axis (a symmetry line): u.n = 0, and the
+  /// tangential traction is left natural (zero).
+  std::vector<std::string> symmetry;
+  std::vector<std::string> flow_rate;     ///< facet groups whose flow rate is reported (Q_<group>)
   std::vector<std::string> body;          ///< facet groups whose force is reported (drag/lift)
   std::vector<std::string> outflow;       ///< do-nothing boundaries (nothing to impose; listed for checks)
   /// Steady mode: solve the steady equations directly (Newton); `steady_k` is the time step

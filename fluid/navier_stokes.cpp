@@ -1,6 +1,7 @@
 #include "fluid/navier_stokes.hpp"
 
 #include "core/lagrange.hpp"
+#include "fluid/gls_cell.hpp"
 #include "core/quadrature.hpp"
 #include "core/run_record.hpp"
 
@@ -19,6 +20,37 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+/// The outward normal of boundary facet f scaled by its measure, from the current coordinates;
+/// outward is away from the facet's cell's opposite vertex.
+std::array<double, 3> area_normal(const Mesh& mesh, int f) {
+  const int d = mesh.dim;
+  const int* v = mesh.cell_vertices(mesh.facet_cell[f]);
+  const int opposite = mesh.facet_local_index[f];
+  const double* p[3];
+  int n = 0;
+  for (int j = 0; j <= d; ++j)
+    if (j != opposite) p[n++] = mesh.vertex(v[j]);
+  std::array<double, 3> a{0, 0, 0};
+  if (d == 2) {
+    a = {p[1][1] - p[0][1], p[0][0] - p[1][0], 0.0};
+  } else {
+    const double e[2][3] = {{p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]},
+                            {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]}};
+    a = {0.5 * (e[0][1] * e[1][2] - e[0][2] * e[1][1]), 0.5 * (e[0][2] * e[1][0] - e[0][0] * e[1][2]),
+         0.5 * (e[0][0] * e[1][1] - e[0][1] * e[1][0])};
+  }
+  const double* q = mesh.vertex(v[opposite]);
+  double inward = 0.0;
+  for (int k = 0; k < d; ++k) inward += a[k] * (q[k] - p[0][k]);
+  if (inward > 0.0)
+    for (double& x : a) x = -x;
+  return a;
+}
+
+bool marked(const std::vector<int>& markers, int tag) {
+  return std::find(markers.begin(), markers.end(), tag) != markers.end();
+}
+
 }  // namespace
 
 NavierStokes::NavierStokes(Mesh& mesh, const FluidParameters& parameters, const Teuchos::ParameterList& solver)
@@ -33,13 +65,16 @@ NavierStokes::NavierStokes(Mesh& mesh, const FluidParameters& parameters, const 
   condition_offsets_.push_back(0);
 }
 
-void NavierStokes::add_velocity_condition(VelocityCondition condition) {
+void NavierStokes::add_velocity_condition(VelocityCondition condition, const std::vector<int>& only) {
   const int nc = dim() + 1;
   for (int dof : assembler_.boundary_dofs(condition.markers))
-    if (dof % nc < dim()) condition_dofs_.push_back(dof);
+    if (dof % nc < dim() && (only.empty() || std::find(only.begin(), only.end(), dof % nc) != only.end()))
+      condition_dofs_.push_back(dof);
   condition_offsets_.push_back(condition_dofs_.size());
   conditions_.push_back(std::move(condition));
 }
+
+void NavierStokes::add_traction_condition(TractionCondition condition) { tractions_.push_back(std::move(condition)); }
 
 void NavierStokes::pin_pressure(const std::array<double, 3>& point, double value) {
   // The owned vertex nearest to the point, then the nearest over the ranks (lowest rank on ties).
@@ -83,11 +118,7 @@ template <int D>
 void NavierStokes::assemble(la::FECrsMatrix& A, la::FEMultiVector& b, const la::Vector& w_ghosted,
                             const la::Vector& old_ghosted, double k, bool steady) const {
   constexpr int Nodes = D + 1, C = D + 1, N = Nodes * C;
-  const FluidParameters& p = parameters_;
-  const double rho = p.rho, mu = p.mu;
-  const double mass = steady ? 0.0 : 2.0 * rho / k;  // rho (U^n - U^{n-1})/k = 2 rho/k (Ū - U^{n-1})
-  const double k_delta = steady ? p.steady_k : k;
-  const bool newton = p.nonlinear.newton, symmetric = p.viscous_form == ViscousForm::symmetric;
+  const GlsCoefficients co = gls_coefficients(parameters_, k, steady);
   const ReferenceTabulation tab(D, 1, 2);
   const auto w_values = w_ghosted.getData(0);
   const auto old_values = old_ghosted.getData(0);
@@ -98,78 +129,41 @@ void NavierStokes::assemble(la::FECrsMatrix& A, la::FEMultiVector& b, const la::
     const int* v = mesh.cell_vertices(c);
     const int* dofs = assembler_.cell_dofs(c);
     const AffineMap<D> map([&](int i) { return mesh.vertex(v[i]); });
-    const Eigen::Matrix<double, Nodes, D> G = p1_gradients<D>(map.J_inv_T);
-    double volume = std::abs(map.det);
-    for (int d = 2; d <= D; ++d) volume /= d;
-
-    // Nodal values: the iterate w (= Ū), the previous step U^{n-1}, the mesh velocity M.
-    Eigen::Matrix<double, Nodes, D> w, u_old, m;
+    FluidCellData<D> cell;
+    cell.G = p1_gradients<D>(map.J_inv_T);
+    cell.abs_det = std::abs(map.det);
+    cell.h = mesh.cell_diameter(c);
     for (int i = 0; i < Nodes; ++i)
       for (int a = 0; a < D; ++a) {
-        w(i, a) = w_values[dofs[i * C + a]];
-        u_old(i, a) = old_values[dofs[i * C + a]];
-        m(i, a) = mesh_velocity_[static_cast<std::size_t>(v[i]) * D + a];
+        cell.w(i, a) = w_values[dofs[i * C + a]];
+        cell.u_old(i, a) = old_values[dofs[i * C + a]];
+        cell.m(i, a) = mesh_velocity_[static_cast<std::size_t>(v[i]) * D + a];
       }
-    // Stabilization parameters from the cell means (eq. 14): from U^{n-1} when marching in
-    // time, as the paper does (explicit in delta); from the iterate in the steady mode.
-    const Eigen::Matrix<double, 1, D> u_delta = (steady ? w : u_old).colwise().mean();
-    const Eigen::Matrix<double, 1, D> beta_delta = u_delta - m.colwise().mean();
-    const double h = mesh.cell_diameter(c);
-    const double viscous = p.stabilization.kappa_nu * mu / (rho * h * h);
-    const double delta1 = p.stabilization.kappa1 / rho /
-                          std::sqrt(1.0 / (k_delta * k_delta) + beta_delta.squaredNorm() / (h * h) + viscous * viscous);
-    const double delta2 = p.stabilization.kappa2 * rho * h * u_delta.norm();
-    const Eigen::Matrix<double, D, D> grad_w = w.transpose() * G;  // (grad w)_ab = d w_a / d x_b
-
-    // Terms constant over the cell: viscosity, grad-div.
-    const Eigen::Matrix<double, Nodes, Nodes> GG = G * G.transpose();
-    for (int i = 0; i < Nodes; ++i)
-      for (int j = 0; j < Nodes; ++j)
-        for (int a = 0; a < D; ++a) {
-          Ae(i * C + a, j * C + a) += volume * mu * GG(i, j);
-          for (int e = 0; e < D; ++e)
-            Ae(i * C + a, j * C + e) += volume * ((symmetric ? mu * G(j, a) * G(i, e) : 0.0) + delta2 * G(i, a) * G(j, e));
-        }
-
     ElementVector<N> be = ElementVector<N>::Zero();
-    for (int q = 0; q < tab.rule->size(); ++q) {
-      const double wq = tab.rule->weights[q] * std::abs(map.det);
-      Eigen::Matrix<double, Nodes, 1> phi;
-      for (int i = 0; i < Nodes; ++i) phi[i] = tab.value(q, i);
-      const Eigen::Matrix<double, 1, D> w_q = phi.transpose() * w;
-      const Eigen::Matrix<double, 1, D> beta = w_q - phi.transpose() * m;  // Ū - M
-      const Eigen::Matrix<double, 1, D> u_old_q = phi.transpose() * u_old;
-      const Eigen::Matrix<double, Nodes, 1> bG = G * beta.transpose();     // beta . grad phi_i
-      const Eigen::Matrix<double, D, 1> conv_w = grad_w * w_q.transpose();  // (w . grad) w
-      for (int i = 0; i < Nodes; ++i) {
-        for (int a = 0; a < D; ++a) {
-          be[i * C + a] += wq * mass * phi[i] * u_old_q[a];
-          if (newton) be[i * C + a] += wq * rho * conv_w[a] * (phi[i] + delta1 * rho * bG[i]);
-        }
-        if (newton) be[i * C + D] += wq * delta1 * rho * G.row(i).dot(conv_w);
-        for (int j = 0; j < Nodes; ++j) {
-          // Momentum rows: mass, Picard convection, GLS convection-convection, pressure.
-          const double uu = mass * phi[i] * phi[j] + rho * phi[i] * bG[j] + delta1 * rho * rho * bG[i] * bG[j];
-          for (int a = 0; a < D; ++a) {
-            Ae(i * C + a, j * C + a) += wq * uu;
-            Ae(i * C + a, j * C + D) += wq * (-phi[j] * G(i, a) + delta1 * rho * bG[i] * G(j, a));
-            // Continuity row: div Ū, and the PSPG part of the GLS term.
-            Ae(i * C + D, j * C + a) += wq * (phi[i] * G(j, a) + delta1 * rho * G(i, a) * bG[j]);
-          }
-          Ae(i * C + D, j * C + D) += wq * delta1 * GG(i, j);
-          if (newton) {
-            // (delta_u . grad) w in the Galerkin term and in the GLS residual.
-            for (int a = 0; a < D; ++a)
-              for (int e = 0; e < D; ++e)
-                Ae(i * C + a, j * C + e) += wq * rho * phi[j] * grad_w(a, e) * (phi[i] + delta1 * rho * bG[i]);
-            for (int e = 0; e < D; ++e)
-              Ae(i * C + D, j * C + e) += wq * delta1 * rho * phi[j] * G.row(i).dot(grad_w.col(e));
-          }
-        }
-      }
-    }
+    add_gls_cell<D>(cell, co, tab, Ae, be);
     for (int i = 0; i < N; ++i) b_values[dofs[i]] += be[i];
   });
+}
+
+void NavierStokes::add_tractions(double* b, double t, double k, bool steady) const {
+  const Mesh& mesh = *mesh_;
+  const int d = dim(), nc = d + 1;
+  for (const TractionCondition& tc : tractions_) {
+    // The time mean over the step, as the Dirichlet data: the momentum equation is tested at
+    // the midpoint Ū.
+    const double p = steady ? tc.pressure(t) : 0.5 * (tc.pressure(t) + tc.pressure(t - k));
+    if (p == 0.0) continue;
+    for (int f = 0; f < mesh.num_facets(); ++f) {
+      if (!marked(tc.markers, mesh.facet_marker[f])) continue;
+      const std::array<double, 3> a = area_normal(mesh, f);
+      const int c = mesh.facet_cell[f];
+      const int* dofs = assembler_.cell_dofs(c);
+      // A P1 test function integrates to |facet| / d over the facet.
+      for (int j = 0; j <= d; ++j)
+        if (j != mesh.facet_local_index[f])
+          for (int e = 0; e < d; ++e) b[dofs[j * nc + e]] -= p * a[e] / d;
+    }
+  }
 }
 
 StepResult NavierStokes::iterate(double t, double k, bool steady) {
@@ -196,6 +190,7 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
     auto b_fe = assembler_.new_rhs();
     if (dim() == 2) assemble<2>(*A, *b_fe, w_ghosted, old_ghosted, k, steady);
     else assemble<3>(*A, *b_fe, w_ghosted, old_ghosted, k, steady);
+    if (!tractions_.empty()) add_tractions(b_fe->getDataNonConst(0).getRawPtr(), t, k, steady);
     Assembler::finish(*A);
     auto b = Assembler::finish(*b_fe);
     // r = A(w) w - b(w): the nonlinear residual at w (exact for Picard and Newton alike).
@@ -275,6 +270,26 @@ std::array<double, 3> NavierStokes::force_on(const std::vector<int>& markers) co
     if (dof % nc < dim()) local[dof % nc] -= r[dof];
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, mesh_->comm);
   return {global[0], global[1], global[2]};
+}
+
+double NavierStokes::flow_rate(const std::vector<int>& markers) const {
+  const Mesh& mesh = *mesh_;
+  const int d = dim(), nc = d + 1;
+  la::Vector ghosted(space_.overlap_map());
+  space_.to_ghosted(*solution_, ghosted);
+  auto u = ghosted.getData(0);
+  double local = 0.0, global = 0.0;
+  for (int f = 0; f < mesh.num_facets(); ++f) {
+    if (!marked(markers, mesh.facet_marker[f])) continue;
+    const std::array<double, 3> a = area_normal(mesh, f);
+    const int* dofs = assembler_.cell_dofs(mesh.facet_cell[f]);
+    // U is linear on the flat facet: its mean is the mean of the facet's vertex values.
+    for (int j = 0; j <= d; ++j)
+      if (j != mesh.facet_local_index[f])
+        for (int e = 0; e < d; ++e) local += u[dofs[j * nc + e]] * a[e] / d;
+  }
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh.comm);
+  return global;
 }
 
 }  // namespace fsilab::fluid

@@ -26,8 +26,13 @@
 /// one mesh configuration to the next unchanged (the ALE map), which with M entering only
 /// through U - M makes a uniform flow stay uniform under any mesh motion.
 ///
-/// Not implemented yet: body forces, traction (pressure) boundary conditions, the split
-/// (pressure / momentum) iteration of Unicorn.
+/// A prescribed pressure p on a boundary enters as the traction -p n (add_traction_condition):
+/// the facet term -(p n, v)_Gamma on the right-hand side, p taken as the mean of p(t - k) and
+/// p(t) like the Dirichlet data. It is the natural condition of the viscous form, so with the
+/// symmetric form it means sigma n = -p n and with the laplacian form mu du/dn - p n = -p n;
+/// a do-nothing boundary is p = 0.
+///
+/// Not implemented yet: body forces, the split (pressure / momentum) iteration of Unicorn.
 
 #include "core/assembler.hpp"
 #include "core/function_space.hpp"
@@ -44,10 +49,17 @@
 
 namespace fsilab::fluid {
 
-/// u = value(x, t) on the facets of `markers` (all velocity components).
+/// u = value(x, t) on the facets of `markers`.
 struct VelocityCondition {
   std::vector<int> markers;
   std::function<std::array<double, 3>(const std::array<double, 3>& x, double t)> value;
+};
+
+/// The traction -pressure(t) n on the facets of `markers` (n the outward normal of the current
+/// configuration).
+struct TractionCondition {
+  std::vector<int> markers;
+  std::function<double(double t)> pressure;
 };
 
 /// What one step (or the steady solve) did.
@@ -74,7 +86,9 @@ class NavierStokes {
   /// Mesh velocity M at each local vertex (dim values per vertex, Mesh::x layout); zero unless set.
   std::vector<double>& mesh_velocity() { return mesh_velocity_; }
 
-  void add_velocity_condition(VelocityCondition condition);
+  /// Imposes the listed velocity components of the condition (all when empty).
+  void add_velocity_condition(VelocityCondition condition, const std::vector<int>& components = {});
+  void add_traction_condition(TractionCondition condition);
   /// Fixes P at the mesh vertex nearest to `point` (for enclosed flows, where P is otherwise
   /// determined only up to a constant).
   void pin_pressure(const std::array<double, 3>& point, double value);
@@ -89,6 +103,9 @@ class NavierStokes {
   /// Force exerted by the fluid on the facets of `markers`: minus the residual summed over the
   /// rows of their velocity dofs (the residual form with v = 1 on the body). Collective.
   std::array<double, 3> force_on(const std::vector<int>& markers) const;
+  /// Volume flow rate of U^n through the facets of `markers`: int U.n ds with n outward, on
+  /// the current configuration (per unit depth in 2D). Collective.
+  double flow_rate(const std::vector<int>& markers) const;
   /// The solver's description ("direct KLU2"), for summaries.
   std::string solver_description() const { return solver_.description(); }
 
@@ -98,6 +115,8 @@ class NavierStokes {
   template <int D>
   void assemble(la::FECrsMatrix& A, la::FEMultiVector& b, const la::Vector& iterate_ghosted,
                 const la::Vector& previous_ghosted, double k, bool steady) const;
+  /// Adds -(p n, v) over the traction facets to b (local values, owned + shared).
+  void add_tractions(double* b, double t, double k, bool steady) const;
 
   Mesh* mesh_;
   FluidParameters parameters_;
@@ -107,6 +126,7 @@ class NavierStokes {
   Teuchos::RCP<la::Vector> solution_, residual_;
   std::vector<double> mesh_velocity_;
   std::vector<VelocityCondition> conditions_;
+  std::vector<TractionCondition> tractions_;
   std::vector<int> condition_dofs_;  ///< per condition, flattened with offsets below
   std::vector<std::size_t> condition_offsets_;
   int pinned_dof_ = -1;  ///< owned local dof of the pinned pressure, or -1

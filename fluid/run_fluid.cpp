@@ -24,12 +24,14 @@ namespace {
 
 using nlohmann::json;
 
-/// The quantities measured after every step: drag, lift, and where the case asks, c_D, c_L, dp.
+/// The quantities measured after every step: drag, lift, and where the case asks, c_D, c_L,
+/// the flow rates Q_<group>, dp.
 class Quantities {
  public:
   Quantities(const NavierStokes& ns, const json& fluid) : ns_(&ns) {
     const FluidParameters& p = ns.parameters();
     if (!p.body.empty()) body_ = facet_tags(ns.mesh(), p.body);
+    for (const std::string& group : p.flow_rate) flow_rate_.push_back({"Q_" + group, facet_tags(ns.mesh(), {group})});
     if (fluid.contains("body_diameter"))
       coefficient_ = 2.0 / (p.rho * p.inflow.mean_velocity * p.inflow.mean_velocity * fluid.at("body_diameter").get<double>());
     if (fluid.contains("pressure_points")) {
@@ -55,6 +57,7 @@ class Quantities {
         v.push_back({"c_L", coefficient_ * f[1]});
       }
     }
+    for (const auto& [name, tags] : flow_rate_) v.push_back({name, ns_->flow_rate(tags)});
     if (!probes_.empty()) {
       la::Vector ghosted(ns_->space().overlap_map());
       ns_->space().to_ghosted(ns_->solution(), ghosted);
@@ -67,6 +70,7 @@ class Quantities {
  private:
   const NavierStokes* ns_;
   std::vector<int> body_;
+  std::vector<std::pair<std::string, std::vector<int>>> flow_rate_;  ///< Q_<group>, its tags
   double coefficient_ = 0.0;
   std::vector<PointProbe> probes_;
 };

@@ -88,6 +88,8 @@ TEST(Cli, HelpSucceeds) {
   EXPECT_EQ(r.code, 0) << r.err;
   expect_contains(r.out, {"--strategy", "--level", "--dt", "--end", "--set", "-o"});
   EXPECT_EQ(r.out.find("kokkos"), std::string::npos);  // fsilab's help, not Kokkos'
+  // Without a case, run is the README's quick comparison (run end to end in test_compare).
+  expect_contains(r.out, {"Left out: the quick comparison", "FSI1", "out/quick-compare"});
 }
 
 TEST(Cli, BadCaseExitsOneAndStillWritesAFailedSummary) {

@@ -1,8 +1,9 @@
-// `fsilab compare` end to end, on the verification cases so that no FSI solver is needed: a
+// `fsilab compare` end to end, mostly on the verification cases, which need no FSI solver: a
 // small grid is run, tabulated and charted; a rerun reuses every finished run; a sweep file
 // names the same runs as the command line; a failed run is a row, not the end; bad arguments
-// fail before any run starts. The chart scripts are also run on a synthetic sweep (stability
-// map, time series), since the verification cases have no history or coupling to draw.
+// fail before any run starts. `fsilab run` without a case is such a sweep of FSI1, cut short.
+// The chart scripts are also run on a synthetic sweep (stability map, time series), since the
+// verification cases have no history or coupling to draw.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -236,6 +237,34 @@ TEST(Compare, BadArgumentsFailBeforeAnyRun) {
   fails("verification/poisson-2d --set output.directory=elsewhere", "bad_set", {"compare chooses"});
   fails("no-such-case", "bad_case", {"no-such-case", "not found"});
   fails("verification/poisson-2d -j 0", "bad_jobs", {"--jobs", "at least 1"});
+}
+
+// `fsilab run` without a case, the README's first command, cut to one time step (its full
+// two minutes are too long for the suite): the FSI1 sweep of both strategies, the short table,
+// the warning about the coarse mesh, the chart, and the runs reused on a second call.
+TEST(Compare, RunWithoutACaseIsTheQuickComparison) {
+  const fs::path dir = output_dir / "quick";
+  fs::remove_all(dir);
+  const Result r = fsilab("run --end 0.25 -o quick", "quick");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  expect_contains(r.out, {"quick comparison", "reused 0 of 2 runs, ran 2",
+                          "| strategy | level | dt | status | steps |", "| unified | 0 | 0.25 |",
+                          "| aitken | 0 | 0.25 |", "coupling its/step", "uy_A (error)",
+                          "drag (error)", "Level 0 is a coarse mesh", "run --level 1 --end 0.25",
+                          "accuracy_vs_cost.png"});
+  const Table rows = read_csv(dir / "table.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("status"), "completed") << row.at("strategy");
+    EXPECT_EQ(row.at("case"), "fsi1");
+    EXPECT_EQ(row.at("steps"), "1");
+    EXPECT_EQ(row.at("variant"), "fem.degree=1 time.end=0.25");
+  }
+  EXPECT_TRUE(is_png(dir / "accuracy_vs_cost.png"));
+
+  const Result again = fsilab("run --end 0.25 -o quick", "quick_again");
+  ASSERT_EQ(again.code, 0) << again.err;
+  expect_contains(again.out, {"reused 2 of 2 runs, ran 0"});
 }
 
 TEST(Compare, ChartScriptsDrawASyntheticSweep) {

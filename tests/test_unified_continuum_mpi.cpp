@@ -147,3 +147,41 @@ TEST(UnifiedContinuum, SolidBlockUnderSimpleShearCarriesTheLawsStress) {
   EXPECT_LT(ev, 1e-9);
   EXPECT_LT(uc.stress_state_drift(), 1e-10);
 }
+
+TEST(UnifiedContinuum, SplitIterationReachesTheCoupledSolution) {
+  // The channel flow of the first test, with all cells fluid, by both iterations.
+  fluid::FluidParameters p;
+  p.rho = 1.0;
+  p.mu = 0.01;
+  std::vector<la::Vector> results;
+  std::vector<int> iterations;
+  for (bool split : {false, true}) {
+    Mesh mesh = square(0.1);
+    const fluid::VelocityCondition inflow{{mesh.names.facet_tag("left")}, [](const std::array<double, 3>& x, double t) {
+                                            return std::array<double, 3>{4 * x[1] * (1 - x[1]) * std::min(1.0, t), 0, 0};
+                                          }};
+    const fluid::VelocityCondition walls{{mesh.names.facet_tag("bottom"), mesh.names.facet_tag("top")},
+                                         [](const std::array<double, 3>&, double) { return std::array<double, 3>{0, 0, 0}; }};
+    unified::UnifiedSettings settings;
+    settings.tolerance = 1e-10;
+    settings.max_iterations = 200;
+    settings.max_cut_backs = 0;
+    settings.split = split;
+    const std::vector<int> fixed = {mesh.names.facet_tag("left"), mesh.names.facet_tag("right"),
+                                    mesh.names.facet_tag("bottom"), mesh.names.facet_tag("top")};
+    unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 0), p,
+                                 {solid::make_material("stvk", 1.0, 1.0), 1.0, {}}, settings, fixed, direct());
+    uc.add_velocity_condition(inflow);
+    uc.add_velocity_condition(walls);
+    uc.set_outflow({mesh.names.facet_tag("right")});
+    int its = 0;
+    for (int n = 1; n <= 3; ++n) its += uc.step(n * 0.1, 0.1).iterations;
+    results.emplace_back(uc.solution(), Teuchos::Copy);
+    iterations.push_back(its);
+  }
+  results[1].update(-1.0, results[0], 1.0);
+  const double difference = results[1].normInf() / results[0].normInf();
+  std::printf("  coupled %d iterations, split %d; relative difference %.2e\n", iterations[0], iterations[1], difference);
+  EXPECT_LT(difference, 1e-7);
+  EXPECT_GT(iterations[1], iterations[0]);
+}

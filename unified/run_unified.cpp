@@ -32,6 +32,7 @@ UnifiedSettings unified_settings(const json& u) {
   s.max_cut_backs = u.at("max_cut_backs");
   s.quality_threshold = u.at("quality_threshold");
   s.quality_steps = u.at("quality_steps");
+  s.split = u.at("iteration") == "split";
   return s;
 }
 
@@ -106,6 +107,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   std::vector<std::string> walls = fp.no_slip;
   for (const auto& c : sc.clamped) walls.push_back(c);
   uc.add_velocity_condition(fluid::no_slip_condition(mesh, walls));
+  uc.set_outflow(fluid::facet_tags(mesh, fp.outflow));
   const std::vector<int> body = fluid::facet_tags(mesh, fp.body);
 
   long long solid_cells = 0, local = std::count(solid_cell.begin(), solid_cell.end(), 1);

@@ -82,6 +82,7 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
     if (!fluid_vertex[space_.node_vertex(n)]) solid_pressure_dofs_.push_back(n * (d + 1) + d);
   condition_offsets_.push_back(0);
   initial_fluid_quality_ = fluid_min_quality();
+  if (settings_.split) split_ = std::make_unique<SplitIteration>(space_, solver);
   if (settings_.quality_threshold > 0.0) {
     std::vector<int> held;
     for (int v = 0; v < mesh.num_vertices(); ++v)
@@ -104,6 +105,10 @@ void UnifiedContinuum::add_velocity_condition(fluid::VelocityCondition condition
     if (dof % nc < dim()) condition_dofs_.push_back(dof);
   condition_offsets_.push_back(condition_dofs_.size());
   conditions_.push_back(std::move(condition));
+}
+
+void UnifiedContinuum::set_outflow(const std::vector<int>& markers) {
+  outflow_pressure_dofs_ = assembler_.boundary_dofs(markers, dim());
 }
 
 DirichletBC UnifiedContinuum::dirichlet(double t, double k) const {
@@ -256,10 +261,15 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
           t, k, it, result.velocity_increment, result.pressure_increment, settings_.tolerance, result.residual_norm));
 
     t0 = Clock::now();
-    Assembler::apply_dirichlet(*J, *rhs, homogeneous);
-    solver_.set_operator(J);
     dw.putScalar(0.0);
-    const SolveStats stats = solver_.solve(*rhs, dw);
+    SolveStats stats;
+    if (split_) {
+      stats = split_->solve(*J, *rhs, bc.dofs, outflow_pressure_dofs_, dw);
+    } else {
+      Assembler::apply_dirichlet(*J, *rhs, homogeneous);
+      solver_.set_operator(J);
+      stats = solver_.solve(*rhs, dw);
+    }
     result.solve_seconds += seconds_since(t0);
     result.linear_iterations += stats.iterations;
     ++result.iterations;

@@ -33,6 +33,7 @@
 #include "fluid/quality_smoother.hpp"
 #include "solid/material.hpp"
 #include "unified/continuum_mesh_motion.hpp"
+#include "unified/split_iteration.hpp"
 
 #include <Eigen/Dense>
 #include <Teuchos_ParameterList.hpp>
@@ -53,6 +54,9 @@ struct UnifiedSettings {
   /// its initial value (Unicorn: 0.75, with 2 steps); 0 leaves it off.
   double quality_threshold = 0.0;
   int quality_steps = 2;
+  /// Each nonlinear iteration one coupled (U, P) solve, or Unicorn's split: pressure, then
+  /// momentum (split_iteration.hpp).
+  bool split = false;
 };
 
 struct SolidMaterial {
@@ -88,6 +92,9 @@ class UnifiedContinuum {
   const la::Vector& solution() const { return *solution_; }
 
   void add_velocity_condition(fluid::VelocityCondition condition);
+  /// The do-nothing outflow boundaries, where the split iteration anchors its pressure block
+  /// (alone a Neumann problem); the coupled solve does not need them.
+  void set_outflow(const std::vector<int>& markers);
 
   /// Advances from t - k to t, cutting the step back if it must. Throws Diverged.
   UnifiedStepResult step(double t, double k);
@@ -134,7 +141,9 @@ class UnifiedContinuum {
   std::vector<int> condition_dofs_;
   std::vector<std::size_t> condition_offsets_;
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
-  std::unique_ptr<fluid::QualitySmoother> quality_smoother_;  ///< when quality_threshold > 0
+  std::vector<int> outflow_pressure_dofs_;
+  std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
+  std::unique_ptr<SplitIteration> split_;  ///< when settings_.split  ///< when quality_threshold > 0
   double initial_fluid_quality_ = 1.0;
   long quality_smoothings_ = 0;
 

@@ -35,6 +35,16 @@ def error_columns(rows):
     return sorted(columns)
 
 
+def at_least_a_decade(values):
+    """Log-axis limits around values, a decade wide at least: the axis would otherwise zoom in
+    on a spread of 0.01 % (two strategies that agree) until it looks like a factor of two."""
+    lo, hi = min(values), max(values)
+    if hi / lo >= 10:
+        return None
+    middle = math.sqrt(lo * hi)
+    return middle / 10 ** 0.6, middle * 10 ** 0.6
+
+
 def draw(rows, path):
     """Writes the chart to path; returns False (writing nothing) if no run has an error."""
     # A diverged or failed run has no accuracy to speak of; the stability map shows those.
@@ -67,6 +77,12 @@ def draw(rows, path):
                    edgecolors="k", label="Pareto front")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        points = [p for pts in curves.values() for p in pts]
+        for limits, values in ((ax.set_xlim, [p[0] for p in points if p[0] > 0]),
+                               (ax.set_ylim, [p[1] for p in points])):
+            wide = at_least_a_decade(values) if values else None
+            if wide:
+                limits(*wide)
         ax.set_title(column[: -len(".rel_error")].replace(".value", ""))
         ax.set_xlabel("CPU seconds")
         ax.set_ylabel("|relative error|")

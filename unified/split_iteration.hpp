@@ -1,0 +1,52 @@
+#pragma once
+/// The split iteration of Unicorn's unified solver (DESIGN §7): inside each nonlinear
+/// iteration the pressure is solved first with the velocity held, then the momentum (with the
+/// solid stress, whose tangent it carries) with the new pressure — one block Gauss–Seidel
+/// sweep on the step's Newton system
+///   [J_uu J_up] [du]   [-r_u]        J_pp dp = -r_p,
+///   [J_pu J_pp] [dp] = [-r_p]   as   J_uu du = -r_u - J_up dp.
+/// The pressure block is the PSPG term (delta1 grad p, grad q): with delta1 ~ k/rho it is the
+/// pressure Poisson equation of a projection step, which is why the split converges at all.
+/// It trades one coupled saddle-point solve for two smaller, better-conditioned ones (an
+/// elliptic pressure, a momentum block), at the price of more nonlinear iterations; the
+/// unified solver offers both so that the difference can be measured. Measured so far: on a
+/// channel flow the split reaches the coupled solution in about 5 times the iterations
+/// (tests/test_unified_continuum_mpi.cpp); on Turek–Hron FSI1 its sweep diverges in the
+/// first step even at k = 0.01 s, where the coupled solve takes 3 iterations (RESULTS.md).
+
+#include "core/function_space.hpp"
+#include "core/linear_solver.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <vector>
+
+namespace fsilab::unified {
+
+class SplitIteration {
+ public:
+  /// `mixed`: the continuum's (u, p) space, dof = node * (d+1) + component.
+  /// `pressure_first`: Unicorn's order; otherwise momentum, then the pressure.
+  SplitIteration(const FunctionSpace& mixed, const Teuchos::ParameterList& solver, bool pressure_first = true);
+
+  /// dw from one sweep, given the assembled (not yet eliminated) Jacobian J, rhs = -r and the
+  /// owned Dirichlet dofs of the mixed space, where dw = 0. `anchored`: owned pressure dofs
+  /// (the do-nothing outflow) whose diagonal is doubled in the pressure block — the block
+  /// alone is a Neumann problem, singular; a changed block changes the sweep's contraction,
+  /// never its fixed point r = 0, so the split converges to the coupled solve's solution.
+  /// Returns the two solves' stats summed (converged only if both did).
+  SolveStats solve(const la::CrsMatrix& J, const la::Vector& rhs, const std::vector<int>& dirichlet,
+                   const std::vector<int>& anchored, la::Vector& dw);
+
+ private:
+  Teuchos::RCP<la::CrsMatrix> block(const la::CrsMatrix& J, bool pressure, const std::vector<char>& anchored) const;
+  int sub_dof(int mixed_local, bool pressure) const;
+
+  const FunctionSpace* mixed_;
+  int d_, nc_;
+  bool pressure_first_;
+  Teuchos::RCP<const la::Map> velocity_map_, pressure_map_;
+  LinearSolver momentum_solver_, pressure_solver_;
+};
+
+}  // namespace fsilab::unified
