@@ -2,6 +2,7 @@
 
 #include "core/lagrange.hpp"
 #include "fluid/gls_cell.hpp"
+#include "fluid/nonlinear_measures.hpp"
 #include "core/quadrature.hpp"
 #include "core/run_record.hpp"
 
@@ -196,14 +197,7 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
     // r = A(w) w - b(w): the nonlinear residual at w (exact for Picard and Newton alike).
     A->apply(w, *residual_);
     residual_->update(-1.0, *b, 1.0);
-    {
-      auto r = residual_->getData(0);
-      double local = 0.0, global = 0.0;
-      for (int i = 0; i < space_.num_owned_dofs(); ++i)
-        if (!is_dirichlet[i]) local += r[i] * r[i];
-      MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh_->comm);
-      result.residual_norm = std::sqrt(global);
-    }
+    result.residual_norm = free_norm(*residual_, is_dirichlet, mesh_->comm);
     result.assembly_seconds += seconds_since(t0);
 
     const bool converged = it > 0 && result.velocity_increment < nl.tolerance && result.pressure_increment < nl.tolerance;
@@ -226,24 +220,12 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
       throw Diverged(fmt::format("fluid: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
                                  stats.relative_residual, stats.message));
 
-    // Relative increments of velocity and pressure, measured apart (their scales differ).
-    // The pressure's scale is at least the dynamic pressure rho U_rms^2, so that a flow whose
-    // pressure is nearly zero (uniform flow) does not measure round-off against round-off.
-    double local[4] = {0, 0, 0, 0}, global[4];
-    {
-      auto a = w.getData(0);
-      auto n = w_new.getData(0);
-      for (int i = 0; i < space_.num_owned_dofs(); ++i) {
-        const int s = i % nc == dim() ? 2 : 0;
-        local[s] += (n[i] - a[i]) * (n[i] - a[i]);
-        local[s + 1] += n[i] * n[i];
-      }
-    }
-    MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, mesh_->comm);
-    const double nodes = static_cast<double>(space_.num_global_nodes());
-    const double dynamic = parameters_.rho * global[1] / (dim() * nodes);  // rho U_rms^2
-    result.velocity_increment = std::sqrt(global[0] / std::max(global[1], 1e-300));
-    result.pressure_increment = std::sqrt(global[2] / std::max({global[3], dynamic * dynamic * nodes, 1e-300}));
+    la::Vector increment(w_new, Teuchos::Copy);
+    increment.update(-1.0, w, 1.0);
+    const RelativeIncrements inc = relative_increments(increment, w_new, dim(), parameters_.rho,
+                                                       static_cast<double>(space_.num_global_nodes()), mesh_->comm);
+    result.velocity_increment = inc.velocity;
+    result.pressure_increment = inc.pressure;
     w.update(1.0, w_new, 0.0);
   }
 

@@ -4,6 +4,7 @@
 #include "core/run_record.hpp"
 #include "fluid/gls_cell.hpp"
 #include "fluid/mesh_quality.hpp"
+#include "fluid/nonlinear_measures.hpp"
 #include "unified/solid_cell.hpp"
 
 #include <fmt/format.h>
@@ -239,14 +240,7 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
     Assembler::finish(*J);
     auto rhs = Assembler::finish(*rhs_fe);
     fluid_residual_ = Assembler::finish(*r_fe);
-    {
-      auto r = rhs->getData(0);
-      double local = 0.0, global = 0.0;
-      for (int i = 0; i < space_.num_owned_dofs(); ++i)
-        if (!is_dirichlet[i]) local += r[i] * r[i];
-      MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh_->comm);
-      result.residual_norm = std::sqrt(global);
-    }
+    result.residual_norm = fluid::free_norm(*rhs, is_dirichlet, mesh_->comm);
     result.assembly_seconds += seconds_since(t0);
     if (any_rank(!valid, mesh_->comm))
       throw Diverged(fmt::format("unified: a cell inverted at t = {} (iteration {}, step {:.3e})", t, it, k));
@@ -278,23 +272,10 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
                                  stats.relative_residual, stats.message));
     w.update(1.0, dw, 1.0);
 
-    // Relative increments of velocity and pressure apart; the pressure's scale at least the
-    // dynamic pressure rho U_rms^2 (as in the fluid solver).
-    double local[4] = {0, 0, 0, 0}, global[4];
-    {
-      auto a = dw.getData(0);
-      auto n = w.getData(0);
-      for (int i = 0; i < space_.num_owned_dofs(); ++i) {
-        const int s = i % nc == dim() ? 2 : 0;
-        local[s] += a[i] * a[i];
-        local[s + 1] += n[i] * n[i];
-      }
-    }
-    MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, mesh_->comm);
-    const double nodes = static_cast<double>(space_.num_global_nodes());
-    const double dynamic = fluid_.rho * global[1] / (dim() * nodes);
-    result.velocity_increment = std::sqrt(global[0] / std::max(global[1], 1e-300));
-    result.pressure_increment = std::sqrt(global[2] / std::max({global[3], dynamic * dynamic * nodes, 1e-300}));
+    const fluid::RelativeIncrements inc = fluid::relative_increments(
+        dw, w, dim(), fluid_.rho, static_cast<double>(space_.num_global_nodes()), mesh_->comm);
+    result.velocity_increment = inc.velocity;
+    result.pressure_increment = inc.pressure;
   }
 
   // Accept: U^n = 2 Ū - U^{n-1}, P^n as solved, F^n of the solid cells from Ū.

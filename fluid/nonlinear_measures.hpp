@@ -1,0 +1,50 @@
+#pragma once
+/// The two measures by which the fluid and the unified solvers judge a nonlinear iteration,
+/// written once so that both stop by the same rule.
+
+#include "core/linalg.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace fsilab::fluid {
+
+/// ||r|| over the owned dofs that are not Dirichlet (collective).
+inline double free_norm(const la::Vector& r, const std::vector<char>& is_dirichlet, MPI_Comm comm) {
+  auto v = r.getData(0);
+  double local = 0.0, global = 0.0;
+  for (std::size_t i = 0; i < is_dirichlet.size(); ++i)
+    if (!is_dirichlet[i]) local += v[i] * v[i];
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, comm);
+  return std::sqrt(global);
+}
+
+struct RelativeIncrements {
+  double velocity = 0.0, pressure = 0.0;
+};
+
+/// Relative increments of velocity and pressure of a mixed (u, p) vector, dof = node * (dim+1)
+/// + component, measured apart (their scales differ). The pressure's scale is at least the
+/// dynamic pressure rho U_rms^2, so that a flow whose pressure is nearly zero (uniform flow)
+/// does not measure round-off against round-off. Collective.
+inline RelativeIncrements relative_increments(const la::Vector& increment, const la::Vector& iterate, int dim,
+                                              double rho, double global_nodes, MPI_Comm comm) {
+  const int nc = dim + 1;
+  double local[4] = {0, 0, 0, 0}, global[4];
+  auto a = increment.getData(0);
+  auto n = iterate.getData(0);
+  for (std::size_t i = 0; i < iterate.getLocalLength(); ++i) {
+    const int s = static_cast<int>(i) % nc == dim ? 2 : 0;
+    local[s] += a[i] * a[i];
+    local[s + 1] += n[i] * n[i];
+  }
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, comm);
+  const double dynamic = rho * global[1] / (dim * global_nodes);  // rho U_rms^2
+  return {std::sqrt(global[0] / std::max(global[1], 1e-300)),
+          std::sqrt(global[2] / std::max({global[3], dynamic * dynamic * global_nodes, 1e-300}))};
+}
+
+}  // namespace fsilab::fluid
