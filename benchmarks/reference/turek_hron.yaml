@@ -16,3 +16,8 @@ inflow:
 CFD1: {rho_f: 1000, nu_f: 1.0e-3, Ubar: 0.2, Re: 20, drag: 14.29, lift: 1.119}     # featflow finest: 1.42929e+01, 1.11905e+00
 CFD2: {rho_f: 1000, nu_f: 1.0e-3, Ubar: 1.0, Re: 100, drag: 136.7, lift: 10.53}    # featflow finest: 1.36700e+02, 1.05343e+01
 CFD3: {rho_f: 1000, nu_f: 1.0e-3, Ubar: 2.0, Re: 200, drag: [439.45, 5.6183, 4.3956], lift: [-11.893, 437.81, 4.3956]}
+# FSI (same source; materials in the shared file): steady values for FSI1, [mean, amplitude,
+# frequency_Hz] for FSI2 and FSI3; the benchmark cases under benchmarks/cases/turek-hron/ copy them.
+FSI1: {ux_A: 0.0227e-3, uy_A: 0.8209e-3, drag: 14.295, lift: 0.7638}
+FSI2: {ux_A: [-14.58e-3, 12.44e-3, 3.8], uy_A: [1.23e-3, 80.6e-3, 2.0], drag: [208.83, 73.75, 3.8], lift: [0.88, 234.2, 2.0]}
+FSI3: {ux_A: [-2.69e-3, 2.53e-3, 10.9], uy_A: [1.48e-3, 34.38e-3, 5.3], drag: [457.3, 22.66, 10.9], lift: [2.22, 149.78, 5.3]}
