@@ -440,26 +440,13 @@ RCP<la::CrsMatrix> GatheredDirectSolver::renumbered(const la::CrsMatrix& gathere
   if (serial_map_.is_null())
     serial_map_ = Teuchos::rcp(
         new la::Map(gather_map_->getGlobalNumElements(), 0, la::make_comm(MPI_COMM_SELF)));
-  const auto& columns = *gathered.getColMap();
-  const LO rows = static_cast<LO>(gathered.getNodeNumRows());
-  Teuchos::ArrayRCP<size_t> offsets(rows + 1, 0);
-  Teuchos::ArrayRCP<LO> indices(gathered.getNodeNumEntries());
-  Teuchos::ArrayRCP<la::Scalar> values(gathered.getNodeNumEntries());
-  std::vector<std::pair<LO, la::Scalar>> row;
-  for (LO i = 0; i < rows; ++i) {
-    la::CrsMatrix::local_inds_host_view_type cols;
-    la::CrsMatrix::values_host_view_type vals;
-    gathered.getLocalRowView(i, cols, vals);
-    row.clear();
-    for (std::size_t k = 0; k < cols.extent(0); ++k)
-      row.emplace_back(gather_map_->getLocalElement(columns.getGlobalElement(cols(k))), vals(k));
-    std::sort(row.begin(), row.end());
-    offsets[i + 1] = offsets[i] + row.size();
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      indices[offsets[i] + k] = row[k].first;
-      values[offsets[i] + k] = row[k].second;
-    }
-  }
+  const SerialCsr csr = serial_csr(gathered);
+  Teuchos::ArrayRCP<size_t> offsets(csr.row_begin.size());
+  Teuchos::ArrayRCP<LO> indices(csr.columns.size());
+  Teuchos::ArrayRCP<la::Scalar> values(csr.values.size());
+  std::copy(csr.row_begin.begin(), csr.row_begin.end(), offsets.begin());
+  std::copy(csr.columns.begin(), csr.columns.end(), indices.begin());
+  std::copy(csr.values.begin(), csr.values.end(), values.begin());
   auto serial = Teuchos::rcp(new la::CrsMatrix(serial_map_, serial_map_, offsets, indices, values));
   serial->expertStaticFillComplete(serial_map_, serial_map_);
   return serial;
