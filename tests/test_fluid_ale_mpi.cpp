@@ -11,6 +11,8 @@
 #include "fluid/mesh_quality.hpp"
 #include "fluid/navier_stokes.hpp"
 
+#include "support/distributed_square.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,19 +22,8 @@ using namespace fsilab::fluid;
 
 namespace {
 
-Mesh square(double h) {
-  GlobalMesh global;
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0) global = unit_box_mesh(2, h, 0);
-  return distribute(global, MPI_COMM_WORLD);
-}
-
-Teuchos::ParameterList direct() {
-  Teuchos::ParameterList p;
-  p.set("type", "direct");
-  return p;
-}
+Mesh square(double h) { return test::distributed_square(h); }
+Teuchos::ParameterList direct() { return test::direct_solver(); }
 
 // The top wall moves up and down as a sine bump of amplitude `a`; the other sides stay.
 LinearSmoother waving_top(Mesh& mesh, double a) {

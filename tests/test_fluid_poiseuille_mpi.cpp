@@ -20,6 +20,8 @@
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/navier_stokes.hpp"
 
+#include "support/distributed_square.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,11 +44,7 @@ Mesh channel(double height, double h) {
   return distribute(global, MPI_COMM_WORLD);
 }
 
-Teuchos::ParameterList direct() {
-  Teuchos::ParameterList p;
-  p.set("type", "direct");
-  return p;
-}
+Teuchos::ParameterList direct() { return test::direct_solver(); }
 
 FluidParameters parameters(ViscousForm form) {
   FluidParameters p;

@@ -14,6 +14,8 @@
 #include "unified/solid_stress.hpp"
 #include "unified/unified_continuum.hpp"
 
+#include "support/distributed_square.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,19 +24,8 @@ using namespace fsilab;
 
 namespace {
 
-Mesh square(double h) {
-  GlobalMesh global;
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0) global = unit_box_mesh(2, h, 0);
-  return distribute(global, MPI_COMM_WORLD);
-}
-
-Teuchos::ParameterList direct() {
-  Teuchos::ParameterList p;
-  p.set("type", "direct");
-  return p;
-}
+Mesh square(double h) { return test::distributed_square(h); }
+Teuchos::ParameterList direct() { return test::direct_solver(); }
 
 double max_abs(const std::vector<double>& v, MPI_Comm comm) {
   double local = 0.0, global = 0.0;
