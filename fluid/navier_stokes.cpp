@@ -63,16 +63,10 @@ NavierStokes::NavierStokes(Mesh& mesh, const FluidParameters& parameters, const 
       solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       mesh_velocity_(static_cast<std::size_t>(mesh.num_vertices()) * mesh.dim, 0.0) {
-  condition_offsets_.push_back(0);
 }
 
 void NavierStokes::add_velocity_condition(VelocityCondition condition, const std::vector<int>& only) {
-  const int nc = dim() + 1;
-  for (int dof : assembler_.boundary_dofs(condition.markers))
-    if (dof % nc < dim() && (only.empty() || std::find(only.begin(), only.end(), dof % nc) != only.end()))
-      condition_dofs_.push_back(dof);
-  condition_offsets_.push_back(condition_dofs_.size());
-  conditions_.push_back(std::move(condition));
+  conditions_.add(assembler_, dim(), std::move(condition), only);
 }
 
 void NavierStokes::add_traction_condition(TractionCondition condition) { tractions_.push_back(std::move(condition)); }
@@ -94,18 +88,7 @@ void NavierStokes::pin_pressure(const std::array<double, 3>& point, double value
 }
 
 DirichletBC NavierStokes::dirichlet(double t, double k, bool steady) const {
-  // Later conditions win at shared nodes (a no-slip wall over the inlet's corner node).
-  std::map<int, double> values;
-  const int nc = dim() + 1;
-  for (std::size_t c = 0; c < conditions_.size(); ++c)
-    for (std::size_t i = condition_offsets_[c]; i < condition_offsets_[c + 1]; ++i) {
-      const int dof = condition_dofs_[i];
-      const auto x = space_.node_coordinates(dof / nc);
-      // The unknown is Ū = (U^n + U^{n-1})/2, so its data are the mean of the two times'.
-      const double g = steady ? conditions_[c].value(x, t)[dof % nc]
-                              : 0.5 * (conditions_[c].value(x, t)[dof % nc] + conditions_[c].value(x, t - k)[dof % nc]);
-      values[dof] = g;
-    }
+  std::map<int, double> values = conditions_.values(space_, t, k, steady);
   if (pinned_dof_ >= 0) values[pinned_dof_] = pinned_value_;
   DirichletBC bc;
   for (const auto& [dof, g] : values) {
@@ -245,13 +228,7 @@ StepResult NavierStokes::step(double t, double k) { return iterate(t, k, false);
 StepResult NavierStokes::solve_steady(double t) { return iterate(t, 0.0, true); }
 
 std::array<double, 3> NavierStokes::force_on(const std::vector<int>& markers) const {
-  const int nc = dim() + 1;
-  double local[3] = {0, 0, 0}, global[3] = {0, 0, 0};
-  auto r = residual_->getData(0);
-  for (int dof : assembler_.boundary_dofs(markers))
-    if (dof % nc < dim()) local[dof % nc] -= r[dof];
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, mesh_->comm);
-  return {global[0], global[1], global[2]};
+  return residual_force(assembler_, *residual_, markers, dim(), mesh_->comm);
 }
 
 double NavierStokes::flow_rate(const std::vector<int>& markers) const {

@@ -38,6 +38,7 @@
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
 #include "fluid/fluid_parameters.hpp"
+#include "fluid/velocity_conditions.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -49,11 +50,6 @@
 
 namespace fsilab::fluid {
 
-/// u = value(x, t) on the facets of `markers`.
-struct VelocityCondition {
-  std::vector<int> markers;
-  std::function<std::array<double, 3>(const std::array<double, 3>& x, double t)> value;
-};
 
 /// The traction -pressure(t) n on the facets of `markers` (n the outward normal of the current
 /// configuration).
@@ -125,10 +121,8 @@ class NavierStokes {
   LinearSolver solver_;
   Teuchos::RCP<la::Vector> solution_, residual_;
   std::vector<double> mesh_velocity_;
-  std::vector<VelocityCondition> conditions_;
+  VelocityConditions conditions_;
   std::vector<TractionCondition> tractions_;
-  std::vector<int> condition_dofs_;  ///< per condition, flattened with offsets below
-  std::vector<std::size_t> condition_offsets_;
   int pinned_dof_ = -1;  ///< owned local dof of the pinned pressure, or -1
   double pinned_value_ = 0.0;
 };

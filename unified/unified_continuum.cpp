@@ -41,6 +41,16 @@ std::vector<char> vertices_of_cells(const Mesh& mesh, Flag&& flag) {
   return result;
 }
 
+/// The map of cell c from the reference simplex, J = [x_1 - x_0, ..., x_d - x_0], in a 3 x 3
+/// matrix (identity outside the top-left d x d), at the mesh's current coordinates.
+Eigen::Matrix3d cell_jacobian(const Mesh& mesh, int c) {
+  const int* v = mesh.cell_vertices(c);
+  Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+  for (int j = 0; j < mesh.dim; ++j)
+    for (int a = 0; a < mesh.dim; ++a) J(a, j) = mesh.vertex(v[j + 1])[a] - mesh.vertex(v[0])[a];
+  return J;
+}
+
 bool any_rank(bool local, MPI_Comm comm) {
   int l = local ? 1 : 0, g = 0;
   MPI_Allreduce(&l, &g, 1, MPI_INT, MPI_MAX, comm);
@@ -70,18 +80,11 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
   if (static_cast<int>(solid_cell_.size()) != mesh.num_cells())
     throw std::invalid_argument("unified: the phase must have one entry per local cell");
   const int d = mesh.dim;
-  for (int c = 0; c < mesh.num_cells(); ++c) {
-    const int* v = mesh.cell_vertices(c);
-    Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
-    for (int j = 0; j < d; ++j)
-      for (int a = 0; a < d; ++a) J(a, j) = mesh.vertex(v[j + 1])[a] - mesh.vertex(v[0])[a];
-    G0_inv_[c] = J.inverse();
-  }
+  for (int c = 0; c < mesh.num_cells(); ++c) G0_inv_[c] = cell_jacobian(mesh, c).inverse();
   // The pressure is the fluid's: zero where no fluid cell reaches.
   const std::vector<char> fluid_vertex = vertices_of_cells(mesh, [this](int c) { return solid_cell_[c] == 0; });
   for (int n = 0; n < space_.num_owned_nodes(); ++n)
     if (!fluid_vertex[space_.node_vertex(n)]) solid_pressure_dofs_.push_back(n * (d + 1) + d);
-  condition_offsets_.push_back(0);
   initial_fluid_quality_ = fluid_min_quality();
   if (settings_.split) split_ = std::make_unique<SplitIteration>(space_, solver);
   if (settings_.quality_threshold > 0.0) {
@@ -101,11 +104,7 @@ double UnifiedContinuum::fluid_min_quality() const {
 }
 
 void UnifiedContinuum::add_velocity_condition(fluid::VelocityCondition condition) {
-  const int nc = dim() + 1;
-  for (int dof : assembler_.boundary_dofs(condition.markers))
-    if (dof % nc < dim()) condition_dofs_.push_back(dof);
-  condition_offsets_.push_back(condition_dofs_.size());
-  conditions_.push_back(std::move(condition));
+  conditions_.add(assembler_, dim(), std::move(condition));
 }
 
 void UnifiedContinuum::set_outflow(const std::vector<int>& markers) {
@@ -113,14 +112,7 @@ void UnifiedContinuum::set_outflow(const std::vector<int>& markers) {
 }
 
 DirichletBC UnifiedContinuum::dirichlet(double t, double k) const {
-  std::map<int, double> values;  // later conditions win at shared nodes, as in the fluid solver
-  const int nc = dim() + 1;
-  for (std::size_t c = 0; c < conditions_.size(); ++c)
-    for (std::size_t i = condition_offsets_[c]; i < condition_offsets_[c + 1]; ++i) {
-      const int dof = condition_dofs_[i];
-      const auto x = space_.node_coordinates(dof / nc);
-      values[dof] = 0.5 * (conditions_[c].value(x, t)[dof % nc] + conditions_[c].value(x, t - k)[dof % nc]);
-    }
+  std::map<int, double> values = conditions_.values(space_, t, k, false);
   for (int dof : solid_pressure_dofs_) values[dof] = 0.0;
   DirichletBC bc;
   for (const auto& [dof, g] : values) bc.dofs.push_back(dof), bc.values.push_back(g);
@@ -307,56 +299,50 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   return result;
 }
 
-UnifiedStepResult UnifiedContinuum::step(double t, double k) {
-  // The state a failed attempt is rewound to.
-  const la::Vector u_saved(*solution_, Teuchos::Copy);
-  const std::vector<double> x_saved = mesh_->x, m_saved = mesh_velocity_;
-  const std::vector<Eigen::Matrix3d> F_saved = F_;
-  std::function<UnifiedStepResult(double, double, int)> advance = [&](double t_end, double dt, int depth) {
-    const la::Vector u0(*solution_, Teuchos::Copy);
-    const std::vector<double> x0 = mesh_->x, m0 = mesh_velocity_;
-    const std::vector<Eigen::Matrix3d> F0 = F_;
-    try {
-      return attempt(t_end, dt);
-    } catch (const Diverged& e) {
-      solution_->assign(u0);
-      mesh_->x = x0;
-      mesh_velocity_ = m0;
-      F_ = F0;
-      if (depth >= settings_.max_cut_backs)
-        throw Diverged(fmt::format("{} — after {} cut-backs of the step to {:.3e}", e.what(), depth, dt));
-      UnifiedStepResult first = advance(t_end - 0.5 * dt, 0.5 * dt, depth + 1);
-      UnifiedStepResult second = advance(t_end, 0.5 * dt, depth + 1);
-      second.iterations += first.iterations;
-      second.linear_iterations += first.linear_iterations;
-      second.sub_steps += first.sub_steps;
-      second.cut_backs = std::max(first.cut_backs, second.cut_backs);
-      second.cut_backs = std::max(second.cut_backs, depth + 1);
-      second.assembly_seconds += first.assembly_seconds;
-      second.solve_seconds += first.solve_seconds;
-      second.mesh_seconds += first.mesh_seconds;
-      return second;
-    }
-  };
+UnifiedContinuum::Snapshot UnifiedContinuum::snapshot() const {
+  return {la::Vector(*solution_, Teuchos::Copy), mesh_->x, F_};
+}
+
+void UnifiedContinuum::restore(const Snapshot& s) {
+  // The mesh velocity is not part of it: every attempt recomputes it before it is used.
+  solution_->assign(s.u);
+  mesh_->x = s.x;
+  F_ = s.F;
+}
+
+UnifiedStepResult UnifiedContinuum::advance(double t_end, double dt, int depth, const Snapshot& start) {
   try {
-    return advance(t, k, 0);
+    return attempt(t_end, dt);
+  } catch (const Diverged& e) {
+    restore(start);
+    if (depth >= settings_.max_cut_backs)
+      throw Diverged(fmt::format("{} — after {} cut-backs of the step to {:.3e}", e.what(), depth, dt));
+    const UnifiedStepResult first = advance(t_end - 0.5 * dt, 0.5 * dt, depth + 1, start);
+    UnifiedStepResult second = advance(t_end, 0.5 * dt, depth + 1, snapshot());
+    second.iterations += first.iterations;
+    second.linear_iterations += first.linear_iterations;
+    second.sub_steps += first.sub_steps;
+    second.cut_backs = std::max({first.cut_backs, second.cut_backs, depth + 1});
+    second.assembly_seconds += first.assembly_seconds;
+    second.solve_seconds += first.solve_seconds;
+    second.mesh_seconds += first.mesh_seconds;
+    return second;
+  }
+}
+
+UnifiedStepResult UnifiedContinuum::step(double t, double k) {
+  // A failure below the first half of a cut-back leaves a half-advanced state: rewind it all.
+  const Snapshot start = snapshot();
+  try {
+    return advance(t, k, 0, start);
   } catch (...) {
-    solution_->assign(u_saved);
-    mesh_->x = x_saved;
-    mesh_velocity_ = m_saved;
-    F_ = F_saved;
+    restore(start);
     throw;
   }
 }
 
 std::array<double, 3> UnifiedContinuum::force_on(const std::vector<int>& markers) const {
-  const int nc = dim() + 1;
-  double local[3] = {0, 0, 0}, global[3] = {0, 0, 0};
-  auto r = fluid_residual_->getData(0);
-  for (int dof : assembler_.boundary_dofs(markers))
-    if (dof % nc < dim()) local[dof % nc] -= r[dof];
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, mesh_->comm);
-  return {global[0], global[1], global[2]};
+  return fluid::residual_force(assembler_, *fluid_residual_, markers, dim(), mesh_->comm);
 }
 
 std::array<double, 3> UnifiedContinuum::displacement_at(const std::array<double, 3>& X) const {
@@ -427,11 +413,7 @@ double UnifiedContinuum::stress_state_drift() const {
   double drift = 0.0;
   for (int c = 0; c < mesh_->num_cells(); ++c) {
     if (!solid_cell_[c]) continue;
-    const int* v = mesh_->cell_vertices(c);
-    Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
-    for (int j = 0; j < d; ++j)
-      for (int a = 0; a < d; ++a) J(a, j) = mesh_->vertex(v[j + 1])[a] - mesh_->vertex(v[0])[a];
-    const Eigen::Matrix3d F_geometry = J * G0_inv_[c];
+    const Eigen::Matrix3d F_geometry = cell_jacobian(*mesh_, c) * G0_inv_[c];
     drift = std::max(drift, (F_geometry - F_[c]).topLeftCorner(d, d).cwiseAbs().maxCoeff());
   }
   double global = 0.0;

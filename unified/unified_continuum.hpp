@@ -117,6 +117,16 @@ class UnifiedContinuum {
   CheckpointState read_checkpoint(const std::string& path);
 
  private:
+  /// What a failed attempt is rewound to.
+  struct Snapshot {
+    la::Vector u;
+    std::vector<double> x;
+    std::vector<Eigen::Matrix3d> F;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s);
+  /// attempt(), and on failure two half steps from `start`, recursively.
+  UnifiedStepResult advance(double t_end, double dt, int depth, const Snapshot& start);
   UnifiedStepResult attempt(double t, double k);
   template <int D>
   bool assemble(la::FECrsMatrix& J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
@@ -137,9 +147,7 @@ class UnifiedContinuum {
   std::vector<double> mesh_velocity_;
   std::vector<Eigen::Matrix3d> F_;       ///< per local cell (identity in fluid cells), top-left D x D used
   std::vector<Eigen::Matrix3d> G0_inv_;  ///< reference J^{-1} per cell, for the geometric F check
-  std::vector<fluid::VelocityCondition> conditions_;
-  std::vector<int> condition_dofs_;
-  std::vector<std::size_t> condition_offsets_;
+  fluid::VelocityConditions conditions_;
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
   std::vector<int> outflow_pressure_dofs_;
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
