@@ -189,8 +189,9 @@ std::vector<Run> expand_grid(const CompareOptions& o, const fs::path& case_file)
         run.settings = load_case(case_file, run.overrides).settings;
         run.hash = compare::settings_hash(run.settings);
         if (!hashes.insert(run.hash).second) continue;  // the same run named twice
-        run.label = fmt::format("{} level {}", run.settings.value("strategy", "?"),
-                                run.settings["geometry"].value("level", 0));
+        run.label = run.settings.value("strategy", "?");
+        if (run.settings.contains("geometry"))  // the added-mass model has no mesh
+          run.label += fmt::format(" level {}", run.settings["geometry"].value("level", 0));
         if (run.settings.contains("time"))
           run.label += fmt::format(" dt {}", run.settings["time"]["dt"].dump());
         grid.push_back(std::move(run));

@@ -2,6 +2,7 @@
 #include "app/problems.hpp"
 
 #include "coupling/partitioned_fsi.hpp"
+#include "coupling/run_added_mass_model.hpp"
 #include "fluid/run_fluid.hpp"
 #include "solid/run_solid.hpp"
 #include "unified/run_unified.hpp"
@@ -16,6 +17,8 @@ const std::map<std::string, ProblemFunction>& problems() {
       {"fluid", fluid::run_fluid},
       {"solid", solid::run_solid},
       // One case, every strategy: the monolithic solver or a partitioned coupling scheme.
+      // The added-mass model problem: a wall of sine modes over a potential flow.
+      {"added-mass-model", coupling::run_added_mass_model},
       {"fsi",
        [](const CaseFile& c, RunRecord& r) {
          if (c.settings.at("strategy") == "unified") unified::run_unified(c, r);

@@ -30,7 +30,7 @@ Schema build_case_schema() {
       .describe("one paragraph: what the case computes and checks");
   s.string("problem")
       .require()
-      .one_of({"poisson", "linear-elasticity", "fluid", "solid", "fsi"})
+      .one_of({"poisson", "linear-elasticity", "fluid", "solid", "fsi", "added-mass-model"})
       .describe("which equations are solved");
   s.string("strategy")
       .default_to("unified")
@@ -39,7 +39,10 @@ Schema build_case_schema() {
           "FSI solution strategy: monolithic 'unified' or a partitioned coupling scheme "
           "(unused by the verification problems)");
 
-  s.section("geometry").require().describe("the domain and its mesh");
+  s.section("geometry")
+      .require_when("problem", {"poisson", "linear-elasticity", "fluid", "solid", "fsi"})
+      .optional()
+      .describe("the domain and its mesh (the added-mass model has none)");
   s.string("geometry.generator")
       .one_of({"unit-box"})
       .describe("built-in parametric geometry (unit-box: [0,1]^dim)");
@@ -105,6 +108,7 @@ Schema build_case_schema() {
   add_solid_keys(s);
   add_coupling_keys(s);
   add_unified_keys(s);
+  add_model_keys(s);
 
   s.section("output").describe("what the run writes");
   s.string("output.directory")

@@ -112,6 +112,7 @@ void add_fluid_keys(Schema& schema);
 void add_solid_keys(Schema& schema);
 void add_coupling_keys(Schema& schema);
 void add_unified_keys(Schema& schema);
+void add_model_keys(Schema& schema);
 
 const Schema& case_schema();
 

@@ -8,7 +8,7 @@ namespace fsilab {
 void add_coupling_keys(Schema& s) {
   using nlohmann::json;
   s.section("coupling")
-      .only_when("problem", {"fsi"})
+      .only_when("problem", {"fsi", "added-mass-model"})
       .describe("partitioned Dirichlet-Neumann coupling of fluid and solid (the scheme is `strategy`)");
   s.string("coupling.interface").default_to("interface").describe("facet group of the wet interface (in both regions)");
   s.string_list("coupling.fluid_regions").default_to(json::array({"fluid"})).describe("cell groups of the fluid");

@@ -5,7 +5,8 @@
   strategy, the Pareto front marked (accuracy_cost.py);
 * timeseries_<quantity>.png and coupling_iterations.png, for runs with a history of several
   steps (time_series.py);
-* stability_dt.png (or stability_density_ratio.png) when the sweep varied that parameter
+* stability_dt.png (or stability_density_ratio.png) when the sweep varied that parameter,
+  and stability_density_ratio_dt.png, one panel per strategy, when it varied both
   (stability_map.py; run that script by hand to map over any other column or --set key).
 
 Usage: compare_charts.py DIR
@@ -37,11 +38,16 @@ def main():
     else:
         print("compare_charts.py: no completed run has a relative error: no accuracy chart")
     written += time_series.draw(rows, directory)
-    for x in ("density_ratio", "dt"):
-        if len({table.column_or_setting(r, x) for r in rows} - {None}) > 1:
-            path = os.path.join(directory, f"stability_{x}.png")
-            if stability_map.draw(rows, x, path):
-                written.append(path)
+    varied = [x for x in ("density_ratio", "dt")
+              if len({table.column_or_setting(r, x) for r in rows} - {None}) > 1]
+    for x in varied:
+        path = os.path.join(directory, f"stability_{x}.png")
+        if stability_map.draw(rows, x, path):
+            written.append(path)
+    if len(varied) == 2:  # both: the map over the plane, one panel per strategy
+        path = os.path.join(directory, "stability_density_ratio_dt.png")
+        if stability_map.draw_grid(rows, "density_ratio", "dt", path):
+            written.append(path)
     for path in written:
         print(f"compare_charts.py: wrote {path}")
 
