@@ -2,97 +2,255 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
-#include <limits>
 #include <map>
-#include <set>
 #include <stdexcept>
 
 namespace fsilab::coupling {
 
 namespace {
 
-std::set<int> tagged_vertices(const Mesh& mesh, int tag) {
-  std::set<int> v;
+template <class T>
+MPI_Datatype mpi_type();
+template <>
+MPI_Datatype mpi_type<int>() { return MPI_INT; }
+template <>
+MPI_Datatype mpi_type<long long>() { return MPI_LONG_LONG; }
+template <>
+MPI_Datatype mpi_type<double>() { return MPI_DOUBLE; }
+
+int comm_size(MPI_Comm comm) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  return size;
+}
+
+/// `counts[r]` values of every rank r, in rank order, on every rank.
+template <class T>
+std::vector<T> gather_with_counts(const T* local, const std::vector<int>& counts, MPI_Comm comm) {
+  std::vector<int> displacements(counts.size() + 1, 0);
+  for (std::size_t r = 0; r < counts.size(); ++r) displacements[r + 1] = displacements[r] + counts[r];
+  std::vector<T> all(static_cast<std::size_t>(displacements.back()));
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Allgatherv(local, counts[static_cast<std::size_t>(rank)], mpi_type<T>(), all.data(), counts.data(),
+                 displacements.data(), mpi_type<T>(), comm);
+  return all;
+}
+
+/// Every rank's `local`, concatenated in rank order, on every rank; `counts` gets the sizes.
+template <class T>
+std::vector<T> gather_to_all(const std::vector<T>& local, MPI_Comm comm, std::vector<int>* counts = nullptr) {
+  std::vector<int> n(static_cast<std::size_t>(comm_size(comm)));
+  const int mine = static_cast<int>(local.size());
+  MPI_Allgather(&mine, 1, MPI_INT, n.data(), 1, MPI_INT, comm);
+  std::vector<T> all = gather_with_counts(local.data(), n, comm);
+  if (counts) *counts = std::move(n);
+  return all;
+}
+
+/// Rank 0's `v` on every rank: the regions are cut on rank 0 only (build_global_mesh).
+std::vector<int> broadcast_from_root(std::vector<int> v, MPI_Comm comm) {
+  long long n = static_cast<long long>(v.size());
+  MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, comm);
+  v.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(v.data(), static_cast<int>(n), MPI_INT, 0, comm);
+  return v;
+}
+
+/// Throws on every rank when any rank found a problem (so that no rank waits in a collective).
+void agree_or_throw(bool bad_here, const std::string& what, MPI_Comm comm) {
+  int bad = bad_here ? 1 : 0, any = 0;
+  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, comm);
+  if (any) throw std::runtime_error(what);
+}
+
+int parent_of(const Mesh& mesh, const std::vector<int>& parent, int v) {
+  return parent.at(static_cast<std::size_t>(mesh.vertex_original_id[static_cast<std::size_t>(v)]));
+}
+
+/// The parents of the vertices on this rank's facets with `tag`, from every rank, ascending.
+std::vector<int> tagged_parents(const Mesh& mesh, const std::vector<int>& parent, int tag) {
+  std::vector<int> local;
   for (int f = 0; f < mesh.num_facets(); ++f)
     if (mesh.facet_marker[f] == tag)
-      for (int a = 0; a < mesh.dim; ++a) v.insert(mesh.facets[static_cast<std::size_t>(f) * mesh.dim + a]);
-  return v;
+      for (int a = 0; a < mesh.dim; ++a)
+        local.push_back(parent_of(mesh, parent, mesh.facets[static_cast<std::size_t>(f) * mesh.dim + a]));
+  std::vector<int> all = gather_to_all(local, mesh.comm);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
+/// Each gathered slot's interface number must name every interface vertex exactly once.
+void check_one_owner_each(const std::vector<int>& numbers, int n, const char* side) {
+  std::vector<int> seen(static_cast<std::size_t>(n), 0);
+  for (int k : numbers) ++seen[static_cast<std::size_t>(k)];
+  for (int k = 0; k < n; ++k)
+    if (seen[static_cast<std::size_t>(k)] != 1)
+      throw std::runtime_error(fmt::format("interface: vertex {} has {} owning {} ranks, not 1", k,
+                                           seen[static_cast<std::size_t>(k)], side));
 }
 
 }  // namespace
 
-InterfaceMap::InterfaceMap(const Mesh& fluid, const std::vector<int>& fluid_parent, int tag_fluid, const Mesh& solid,
-                           const std::vector<int>& solid_parent, int tag_solid, const FunctionSpace& solid_space)
-    : dim_(fluid.dim), solid_space_(&solid_space) {
-  int ranks = 1;
-  MPI_Comm_size(fluid.comm, &ranks);
-  if (ranks != 1) throw std::runtime_error("partitioned FSI: the interface map is serial only (run on 1 rank)");
+InterfaceMap::InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int tag_fluid, const Mesh& solid,
+                           std::vector<int> solid_parent, int tag_solid, const FunctionSpace& solid_space)
+    : comm_(fluid.comm), dim_(fluid.dim), solid_space_(&solid_space) {
   if (dim_ != 2) throw std::runtime_error("partitioned FSI: 2D only (the traction lumping is per facet length)");
-  std::map<int, int> solid_by_parent;
-  for (int v : tagged_vertices(solid, tag_solid))
-    solid_by_parent[solid_parent.at(static_cast<std::size_t>(solid.vertex_original_id[v]))] = v;
-  std::map<int, int> index_of_solid;
-  for (int v : tagged_vertices(fluid, tag_fluid)) {
-    const int parent = fluid_parent.at(static_cast<std::size_t>(fluid.vertex_original_id[v]));
-    const auto it = solid_by_parent.find(parent);
-    if (it == solid_by_parent.end())
-      throw std::runtime_error(fmt::format("interface: fluid vertex {} (parent {}) has no solid partner", v, parent));
-    for (int a = 0; a < dim_; ++a)
-      if (std::abs(fluid.x[static_cast<std::size_t>(v) * dim_ + a] - solid.x[static_cast<std::size_t>(it->second) * dim_ + a]) > 1e-12)
-        throw std::runtime_error("interface: matched vertices lie at different positions");
-    index_of_solid[it->second] = static_cast<int>(fluid_vertices_.size());
-    fluid_vertices_.push_back(v);
-    solid_vertices_.push_back(it->second);
-  }
-  if (fluid_vertices_.size() != solid_by_parent.size())
-    throw std::runtime_error(fmt::format("interface: {} fluid and {} solid vertices", fluid_vertices_.size(),
-                                         solid_by_parent.size()));
-  lumped_length_.assign(fluid_vertices_.size(), 0.0);
+  fluid_parent = broadcast_from_root(std::move(fluid_parent), comm_);
+  solid_parent = broadcast_from_root(std::move(solid_parent), comm_);
+
+  // The interface vertices, numbered by parent; both sides must see the same ones.
+  const std::vector<int> parents = tagged_parents(solid, solid_parent, tag_solid);
+  const std::vector<int> fluid_parents = tagged_parents(fluid, fluid_parent, tag_fluid);
+  if (parents != fluid_parents)
+    throw std::runtime_error(fmt::format("interface: {} fluid and {} solid vertices, not the same ones",
+                                         fluid_parents.size(), parents.size()));
+  if (parents.empty()) throw std::runtime_error("interface: no facet carries the interface tag");
+  const int n = static_cast<int>(parents.size());
+  const auto number_of = [&parents](int parent) {
+    const auto it = std::lower_bound(parents.begin(), parents.end(), parent);
+    return it != parents.end() && *it == parent ? static_cast<int>(it - parents.begin()) : -1;
+  };
+
+  // The solid's interface facets from every rank (each is a face of one rank's cell): the
+  // lumping needs the facets on both sides of a vertex, which may lie on two ranks.
+  std::vector<long long> local_ends;  // the two vertices' original ids (the edge-node key)
+  std::vector<double> local_lengths;
   for (int f = 0; f < solid.num_facets(); ++f) {
     if (solid.facet_marker[f] != tag_solid) continue;
-    const int a = solid.facets[2 * static_cast<std::size_t>(f)], b = solid.facets[2 * static_cast<std::size_t>(f) + 1];
-    const double L = solid.facet_measure(f);
-    const int ia = index_of_solid.at(a), ib = index_of_solid.at(b);
-    lumped_length_[ia] += 0.5 * L;
-    lumped_length_[ib] += 0.5 * L;
-    if (solid_space.degree() == 2) {
-      // The edge node at the facet's midpoint (found by position: the space keeps its edges private).
-      const double mx = 0.5 * (solid.x[2 * a] + solid.x[2 * b]), my = 0.5 * (solid.x[2 * a + 1] + solid.x[2 * b + 1]);
-      int best = -1;
-      double best_d = std::numeric_limits<double>::max();
-      for (int n = 0; n < solid_space.num_owned_nodes(); ++n) {
-        if (solid_space.node_vertex(n) >= 0) continue;
-        const auto x = solid_space.node_coordinates(n);
-        const double d = std::hypot(x[0] - mx, x[1] - my);
-        if (d < best_d) best_d = d, best = n;
-      }
-      if (best < 0 || best_d > 1e-9 * L) throw std::runtime_error("interface: no P2 edge node at a facet midpoint");
-      edge_nodes_.push_back({best, ia, ib});
-    }
+    for (int a = 0; a < 2; ++a)
+      local_ends.push_back(solid.vertex_original_id[solid.facets[2 * static_cast<std::size_t>(f) + a]]);
+    local_lengths.push_back(solid.facet_measure(f));
   }
+  const std::vector<long long> ends = gather_to_all(local_ends, comm_);
+  const std::vector<double> lengths = gather_to_all(local_lengths, comm_);
+  const auto number_of_original = [&](long long original) {
+    return number_of(solid_parent.at(static_cast<std::size_t>(original)));
+  };
+  lumped_length_.assign(static_cast<std::size_t>(n), 0.0);
+  for (std::size_t f = 0; f < lengths.size(); ++f)
+    for (int a = 0; a < 2; ++a)
+      lumped_length_[static_cast<std::size_t>(number_of_original(ends[2 * f + a]))] += 0.5 * lengths[f];
+
+  // This rank's entries: its owned solid vertices on the interface, ascending number.
+  std::vector<std::pair<int, int>> owned;  // (number, solid vertex)
+  for (int v = 0; v < solid.num_owned_vertices; ++v)
+    if (const int k = number_of(parent_of(solid, solid_parent, v)); k >= 0) owned.push_back({k, v});
+  std::sort(owned.begin(), owned.end());
+  std::vector<double> local_positions;
+  for (const auto& [k, v] : owned) {
+    entry_number_.push_back(k);
+    solid_vertices_.push_back(v);
+    for (int a = 0; a < dim_; ++a) local_positions.push_back(solid.vertex(v)[a]);
+  }
+  const std::vector<int> gathered_numbers = gather_to_all(entry_number_, comm_, &entry_counts_);
+  for (int& c : entry_counts_) c *= dim_;
+  check_one_owner_each(gathered_numbers, n, "solid");
+  const std::vector<double> positions = gather_to_all(local_positions, comm_);
+  slot_of_number_.assign(static_cast<std::size_t>(n), -1);
+  position_.assign(static_cast<std::size_t>(n), {0, 0, 0});
+  for (std::size_t p = 0; p < gathered_numbers.size(); ++p) {
+    const auto k = static_cast<std::size_t>(gathered_numbers[p]);
+    slot_of_number_[k] = static_cast<int>(p);
+    for (int a = 0; a < dim_; ++a) position_[k][a] = positions[p * dim_ + a];
+  }
+
+  // The fluid side: every local vertex on the interface gets displacements; owned ones give forces.
+  bool misplaced = false;
+  std::vector<int> owned_numbers;
+  for (int v = 0; v < fluid.num_vertices(); ++v) {
+    const int k = number_of(parent_of(fluid, fluid_parent, v));
+    if (k < 0) continue;
+    for (int a = 0; a < dim_; ++a)
+      misplaced = misplaced || std::abs(fluid.vertex(v)[a] - position_[static_cast<std::size_t>(k)][a]) > 1e-12;
+    fluid_vertices_.push_back(v);
+    fluid_number_.push_back(k);
+    if (v < fluid.num_owned_vertices) fluid_owned_vertices_.push_back(v), owned_numbers.push_back(k);
+  }
+  agree_or_throw(misplaced, "interface: matched fluid and solid vertices lie at different positions", comm_);
+  force_number_ = gather_to_all(owned_numbers, comm_, &force_counts_);
+  for (int& c : force_counts_) c *= dim_;
+  check_one_owner_each(force_number_, n, "fluid");
+
+  // P2: the edge node of each interface facet, by the space's rank-independent edge key.
+  if (solid_space.degree() == 2) {
+    const long long nv = solid.num_global_vertices;
+    std::map<long long, std::pair<int, int>> facet_by_key;
+    for (std::size_t f = 0; f < lengths.size(); ++f) {
+      const long long a = ends[2 * f], b = ends[2 * f + 1];
+      facet_by_key[nv + std::min(a, b) * nv + std::max(a, b)] = {number_of_original(a), number_of_original(b)};
+    }
+    for (int node = 0; node < solid_space.num_owned_nodes(); ++node) {
+      if (solid_space.node_vertex(node) >= 0) continue;
+      const auto it = facet_by_key.find(solid_space.node_original_id(node));
+      if (it != facet_by_key.end()) edge_nodes_.push_back({node, it->second.first, it->second.second});
+    }
+    long long found = static_cast<long long>(edge_nodes_.size()), total = 0;
+    MPI_Allreduce(&found, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    if (total != static_cast<long long>(lengths.size()))
+      throw std::runtime_error(fmt::format("interface: {} P2 edge nodes for {} interface facets", total, lengths.size()));
+  }
+}
+
+std::vector<double> InterfaceMap::allgather(const Eigen::VectorXd& local, const std::vector<int>& counts) const {
+  return gather_with_counts(local.data(), counts, comm_);
 }
 
 void InterfaceMap::gather_solid(const FunctionSpace& space, const la::Vector& u, Eigen::Ref<Eigen::VectorXd> out) const {
   auto values = u.getData(0);
   const int c = space.components();
-  for (int i = 0; i < size(); ++i) {
-    const int n = space.vertex_node(solid_vertices_[i]);
-    for (int a = 0; a < dim_; ++a) out[i * dim_ + a] = values[n * c + a];
+  for (int i = 0; i < local_size(); ++i) {
+    const int node = space.vertex_node(solid_vertices_[i]);
+    for (int a = 0; a < dim_; ++a) out[i * dim_ + a] = values[node * c + a];
+  }
+}
+
+void InterfaceMap::scatter_to_fluid(const InterfaceVector& x, Eigen::Ref<Eigen::VectorXd> out) const {
+  const std::vector<double> all = allgather(x.local(), entry_counts_);
+  for (std::size_t i = 0; i < fluid_vertices_.size(); ++i) {
+    const auto slot = static_cast<std::size_t>(slot_of_number_[static_cast<std::size_t>(fluid_number_[i])]);
+    for (int a = 0; a < dim_; ++a) out[static_cast<Eigen::Index>(i) * dim_ + a] = all[slot * dim_ + a];
   }
 }
 
 void InterfaceMap::forces_to_traction(const Eigen::VectorXd& forces, la::Vector& traction) const {
-  traction.putScalar(0.0);
-  auto t = traction.getDataNonConst(0);
-  const FunctionSpace& S = *solid_space_;
-  for (int i = 0; i < size(); ++i) {
-    const int n = S.vertex_node(solid_vertices_[i]);
-    for (int a = 0; a < dim_; ++a) t[n * dim_ + a] = forces[i * dim_ + a] / lumped_length_[i];
+  const std::vector<double> all = allgather(forces, force_counts_);
+  // t_v = F_v / m_v for every interface vertex, known on every rank.
+  std::vector<double> t(all.size());
+  for (std::size_t p = 0; p < force_number_.size(); ++p) {
+    const auto k = static_cast<std::size_t>(force_number_[p]);
+    for (int a = 0; a < dim_; ++a) t[k * dim_ + a] = all[p * dim_ + a] / lumped_length_[k];
   }
-  for (const auto& [node, ia, ib] : edge_nodes_)
+  traction.putScalar(0.0);
+  auto out = traction.getDataNonConst(0);
+  const FunctionSpace& S = *solid_space_;
+  for (int i = 0; i < local_size(); ++i) {
+    const int node = S.vertex_node(solid_vertices_[i]);
+    const auto k = static_cast<std::size_t>(entry_number_[i]);
+    for (int a = 0; a < dim_; ++a) out[node * dim_ + a] = t[k * dim_ + a];
+  }
+  for (const auto& [node, ka, kb] : edge_nodes_)
     for (int a = 0; a < dim_; ++a)
-      t[node * dim_ + a] = 0.5 * (forces[ia * dim_ + a] / lumped_length_[ia] + forces[ib * dim_ + a] / lumped_length_[ib]);
+      out[node * dim_ + a] = 0.5 * (t[static_cast<std::size_t>(ka) * dim_ + a] + t[static_cast<std::size_t>(kb) * dim_ + a]);
+}
+
+InterfaceMap::Largest InterfaceMap::largest(const InterfaceVector& x) const {
+  // MPI_MAXLOC keeps the lowest number on a tie, as a serial scan in number order would.
+  struct {
+    double value;
+    int number;
+  } mine{-1.0, INT_MAX}, global{};
+  for (int i = 0; i < local_size(); ++i) {
+    const double u = x.local().segment(i * dim_, dim_).norm();
+    if (u > mine.value) mine = {u, entry_number_[i]};
+  }
+  MPI_Allreduce(&mine, &global, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_);
+  if (global.number == INT_MAX) return {std::nan(""), position_.front()};  // not a number anywhere
+  return {global.value, position_[static_cast<std::size_t>(global.number)]};
 }
 
 }  // namespace fsilab::coupling

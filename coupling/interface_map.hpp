@@ -3,22 +3,31 @@
 /// regions of one parent mesh (core/mesh_region.hpp), so an interface vertex of one is an
 /// interface vertex of the other, matched through the parent's vertex number.
 ///
-/// Serial for now: the whole fluid and solid meshes live on one rank (the constructor throws
-/// on more). With several ranks the match needs the parent ids of every rank's interface
-/// vertices exchanged; not implemented.
+/// On several ranks the fluid and solid meshes are partitioned independently, so a fluid
+/// interface vertex and its solid twin may live on different ranks. The interface is small
+/// (hundreds of vertices), so the construction gathers every rank's interface facets and
+/// vertex ids to all ranks once, and each transfer is one MPI_Allgatherv of the interface
+/// values. The interface vertices are numbered 0..N-1 by parent vertex number, the same on
+/// any number of ranks.
+///
+/// Ownership: an interface vertex's entries of the coupling's InterfaceVector (dim values,
+/// vertex-major, ascending interface number) belong to the rank that owns its *solid*
+/// vertex, so that reading the solid displacement needs no communication.
 ///
 /// Transfers:
 ///  * displacement solid -> fluid: nodal values at the matched vertices (a P2 solid's vertex
-///    nodes carry the nodal values exactly);
+///    nodes carry the nodal values exactly), delivered to every fluid rank that has the
+///    vertex, owned or ghost;
 ///  * force fluid -> solid: the fluid's residual-form nodal forces (the same rows that its
-///    drag/lift sums) become a traction per unit reference length of the solid, lumped:
-///    t_v = F_v / m_v with m_v = half the reference length of the interface facets at v, linear
-///    along each facet (a P2 edge node gets the mean of its ends). The integral of that
-///    traction is exactly the sum of the nodal forces, so the solid gets the total force the
-///    fluid reports.
+///    drag/lift sums, on the rank that owns the fluid vertex) become a traction per unit
+///    reference length of the solid, lumped: t_v = F_v / m_v with m_v = half the reference
+///    length of the interface facets at v (over all ranks), linear along each facet (a P2 edge
+///    node gets the mean of its ends). The integral of that traction is exactly the sum of the
+///    nodal forces, so the solid gets the total force the fluid reports, on any rank count.
 
-#include "core/mesh.hpp"
 #include "core/function_space.hpp"
+#include "core/mesh.hpp"
+#include "coupling/interface_vector.hpp"
 
 #include <Eigen/Core>
 
@@ -29,29 +38,62 @@ namespace fsilab::coupling {
 
 class InterfaceMap {
  public:
-  /// `fluid_parent`, `solid_parent`: restrict_to_regions's vertex_parent of each region
-  /// (indexed by the region's vertex_original_id). `tag_fluid`, `tag_solid`: the interface's
-  /// facet tag in each mesh.
-  InterfaceMap(const Mesh& fluid, const std::vector<int>& fluid_parent, int tag_fluid, const Mesh& solid,
-               const std::vector<int>& solid_parent, int tag_solid, const FunctionSpace& solid_space);
+  /// Collective. `fluid_parent`, `solid_parent`: restrict_to_regions's vertex_parent of each
+  /// region (indexed by the region's vertex_original_id); only rank 0's are read (that is
+  /// where the regions are cut), they are broadcast here. `tag_fluid`, `tag_solid`: the
+  /// interface's facet tag in each mesh.
+  InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int tag_fluid, const Mesh& solid,
+               std::vector<int> solid_parent, int tag_solid, const FunctionSpace& solid_space);
 
-  int size() const { return static_cast<int>(fluid_vertices_.size()); }  ///< matched vertices
   int dim() const { return dim_; }
-  const std::vector<int>& fluid_vertices() const { return fluid_vertices_; }
-  const std::vector<int>& solid_vertices() const { return solid_vertices_; }
+  MPI_Comm comm() const { return comm_; }
+  int global_size() const { return static_cast<int>(lumped_length_.size()); }  ///< vertices, all ranks
+  int local_size() const { return static_cast<int>(solid_vertices_.size()); }  ///< vertices this rank owns
+  /// Zeros with this rank's share of the interface (local_size() * dim() entries).
+  InterfaceVector new_vector() const { return InterfaceVector(comm_, Eigen::Index{local_size()} * dim_); }
 
-  /// Interface values (vertex-major, dim per vertex) of a solid nodal vector (owned map).
+  /// The solid vertices (owned) of this rank's entries, in entry order.
+  const std::vector<int>& solid_vertices() const { return solid_vertices_; }
+  /// The fluid vertices of this rank on the interface, owned and ghost.
+  const std::vector<int>& fluid_vertices() const { return fluid_vertices_; }
+  /// The owned ones among them: the rows whose forces forces_to_traction takes.
+  const std::vector<int>& fluid_owned_vertices() const { return fluid_owned_vertices_; }
+
+  /// This rank's entries (vertex-major, dim per vertex) from a solid nodal vector (owned map).
   void gather_solid(const FunctionSpace& space, const la::Vector& u, Eigen::Ref<Eigen::VectorXd> out) const;
-  /// Nodal forces on the solid (vertex-major, dim per vertex) into a traction field of the
-  /// solid's space (owned map, zero off the interface).
+  /// The values of `x` at fluid_vertices() (vertex-major, dim per vertex). Collective.
+  void scatter_to_fluid(const InterfaceVector& x, Eigen::Ref<Eigen::VectorXd> out) const;
+  /// Nodal forces at fluid_owned_vertices() (vertex-major, dim per vertex) into a traction
+  /// field of the solid's space (owned map, zero off the interface). Collective.
   void forces_to_traction(const Eigen::VectorXd& forces, la::Vector& traction) const;
 
+  /// The largest |x_v| over the interface and the reference position of its vertex (the
+  /// lowest-numbered on a tie), the same on every rank. Collective.
+  struct Largest {
+    double value = 0.0;
+    std::array<double, 3> position{0, 0, 0};
+  };
+  Largest largest(const InterfaceVector& x) const;
+
  private:
+  /// Every rank's `local` values, in rank order, on every rank.
+  std::vector<double> allgather(const Eigen::VectorXd& local, const std::vector<int>& counts) const;
+
+  MPI_Comm comm_;
   int dim_;
   const FunctionSpace* solid_space_;
-  std::vector<int> fluid_vertices_, solid_vertices_;
-  std::vector<double> lumped_length_;  ///< m_v per matched vertex
-  /// P2: (edge node, matched index a, matched index b) per interface facet.
+  std::vector<double> lumped_length_;               ///< m_v per interface number
+  std::vector<std::array<double, 3>> position_;     ///< reference position per interface number
+  // This rank's entries of the interface vector.
+  std::vector<int> solid_vertices_, entry_number_;  ///< solid vertex, interface number
+  std::vector<int> entry_counts_;                   ///< entries (values) per rank
+  std::vector<int> slot_of_number_;                 ///< interface number -> vertex slot in the gathered vector
+  // The fluid side.
+  std::vector<int> fluid_vertices_, fluid_number_;  ///< local fluid vertex, its interface number
+  std::vector<int> fluid_owned_vertices_;
+  std::vector<int> force_counts_;                   ///< force values per rank
+  std::vector<int> force_number_;                   ///< gathered force slot -> interface number
+  /// P2: (owned edge node, interface numbers a and b of its facet).
   std::vector<std::array<int, 3>> edge_nodes_;
 };
 

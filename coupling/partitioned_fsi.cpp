@@ -1,5 +1,6 @@
 #include "coupling/partitioned_fsi.hpp"
 
+#include "core/hdf5_file.hpp"
 #include "core/linear_solver.hpp"
 #include "core/mesh_region.hpp"
 #include "core/mesh_source.hpp"
@@ -20,6 +21,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -46,6 +48,46 @@ std::vector<int> tags_of(const Mesh& mesh, const std::vector<std::string>& names
   return tags;
 }
 
+/// The fluid and solid regions of the case's one conforming mesh, each distributed over the
+/// ranks; the parents (restrict_to_regions) are filled on rank 0, where the mesh is built.
+struct Regions {
+  Mesh fluid, solid;
+  std::vector<int> fluid_parent, solid_parent;
+};
+
+/// Collective: an error on rank 0 (gmsh, an unknown region name) is thrown on every rank.
+Regions split_regions(const json& settings, MPI_Comm comm) {
+  const json& cs = settings.at("coupling");
+  json geometry = settings.at("geometry");
+  geometry.erase("regions");
+  GlobalMesh fg, sg;
+  Regions r;
+  std::string error;
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0) try {
+      const GlobalMesh whole = build_global_mesh(geometry, comm);
+      fg = restrict_to_regions(whole, cs.at("fluid_regions").get<std::vector<std::string>>(), &r.fluid_parent);
+      sg = restrict_to_regions(whole, cs.at("solid_regions").get<std::vector<std::string>>(), &r.solid_parent);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  hdf5::agree(comm, error);  // not about HDF5: the shared "throw on every rank" helper
+  r.fluid = distribute(fg, comm);
+  r.solid = distribute(sg, comm);
+  return r;
+}
+
+/// Whether the mesh motion inverted a fluid cell on any rank (collective, so that every rank
+/// throws together); `first` gets the lowest original number of an inverted cell.
+bool any_inverted(const Mesh& mesh, long long& first) {
+  long long mine = LLONG_MAX;
+  for (int c = 0; c < mesh.num_cells(); ++c)
+    if (mesh.cell_volume(c) <= 0.0) mine = std::min<long long>(mine, mesh.cell_original_id[c]);
+  MPI_Allreduce(&mine, &first, 1, MPI_LONG_LONG, MPI_MIN, mesh.comm);
+  return first != LLONG_MAX;
+}
+
 }  // namespace
 
 void run_fsi(const CaseFile& case_file, RunRecord& record) {
@@ -56,18 +98,13 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   const std::string interface_name = cs.at("interface");
 
   // --- the one conforming mesh, split into its fluid and solid regions
-  Mesh fluid_mesh, solid_mesh;
-  std::vector<int> fluid_parent, solid_parent;
+  Regions regions;
   {
     auto timer = record.phase("mesh");
-    json geometry = settings.at("geometry");
-    geometry.erase("regions");
-    const GlobalMesh whole = build_global_mesh(geometry, record.comm());
-    const GlobalMesh fg = restrict_to_regions(whole, cs.at("fluid_regions").get<std::vector<std::string>>(), &fluid_parent);
-    const GlobalMesh sg = restrict_to_regions(whole, cs.at("solid_regions").get<std::vector<std::string>>(), &solid_parent);
-    fluid_mesh = distribute(fg, record.comm());
-    solid_mesh = distribute(sg, record.comm());
+    regions = split_regions(settings, record.comm());
   }
+  Mesh& fluid_mesh = regions.fluid;
+  Mesh& solid_mesh = regions.solid;
   const int d = fluid_mesh.dim;
 
   // --- fluid
@@ -76,7 +113,8 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   const Teuchos::ParameterList solver_list = solver_parameters_from_json(settings.value("solver", json::object()));
   fluid::NavierStokes ns(fluid_mesh, fp, solver_list);
   fluid::add_case_conditions(ns);
-  // The interface: u = M, looked up by the node's current position (filled after each move).
+  // The interface: u = M, looked up by the node's current position (filled after each move,
+  // for this rank's interface vertices).
   std::map<Key, Key> interface_velocity;
   ns.add_velocity_condition({{fluid_mesh.names.facet_tag(interface_name)},
                              [&interface_velocity](const Key& x, double) {
@@ -89,7 +127,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   std::vector<std::pair<std::string, std::vector<int>>> flow_rates;  // Q_<group>
   for (const std::string& g : fp.flow_rate) flow_rates.push_back({"Q_" + g, tags_of(fluid_mesh, {g})});
   // Mesh motion: the interface moves by x, the other marked boundaries stay.
-  std::map<Key, Key> interface_displacement;  // by reference position
+  std::map<Key, Key> interface_displacement;  // by reference position, this rank's vertices
   std::vector<std::string> fixed_names = cs.at("fixed").get<std::vector<std::string>>();
   fluid::LinearSmoother smoother(fluid_mesh,
                                  {{{fluid_mesh.names.facet_tag(interface_name)},
@@ -116,14 +154,18 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   la::Vector solid_ghosted(op.space().overlap_map());
 
   // --- interface
-  const InterfaceMap imap(fluid_mesh, fluid_parent, fluid_mesh.names.facet_tag(interface_name), solid_mesh,
-                          solid_parent, solid_mesh.names.facet_tag(interface_name), op.space());
-  const int n_if = imap.size() * d;
-  std::vector<Key> reference_positions(imap.size());
-  for (int i = 0; i < imap.size(); ++i) reference_positions[i] = key_of(fluid_mesh.vertex(imap.fluid_vertices()[i]), d);
+  const InterfaceMap imap(fluid_mesh, std::move(regions.fluid_parent), fluid_mesh.names.facet_tag(interface_name),
+                          solid_mesh, std::move(regions.solid_parent), solid_mesh.names.facet_tag(interface_name),
+                          op.space());
+  const int n_if = imap.global_size() * d;
+  const std::vector<int>& fluid_interface = imap.fluid_vertices();  // this rank's, owned and ghost
+  std::vector<Key> reference_positions(fluid_interface.size());
+  for (std::size_t i = 0; i < fluid_interface.size(); ++i)
+    reference_positions[i] = key_of(fluid_mesh.vertex(fluid_interface[i]), d);
+  Eigen::VectorXd fluid_displacement(static_cast<Eigen::Index>(fluid_interface.size()) * d);
 
   record.set_mesh(fluid_mesh.num_global_cells + solid_mesh.num_global_cells,
-                  fluid_mesh.num_global_vertices + solid_mesh.num_global_vertices - imap.size(),
+                  fluid_mesh.num_global_vertices + solid_mesh.num_global_vertices - imap.global_size(),
                   {{"u", fluid_mesh.num_global_vertices * d}, {"p", fluid_mesh.num_global_vertices},
                    {"displacement", op.space().num_global_dofs()}, {"interface", n_if}});
 
@@ -134,7 +176,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   if (fluid_mesh.rank() == 0)
     std::cout << fmt::format("  fsi {}: fluid {} cells ({} dofs), solid {} cells ({} dofs, P{}), {} interface vertices\n",
                              strategy, fluid_mesh.num_global_cells, ns.space().num_global_dofs(),
-                             solid_mesh.num_global_cells, op.space().num_global_dofs(), sc.degree, imap.size());
+                             solid_mesh.num_global_cells, op.space().num_global_dofs(), sc.degree, imap.global_size());
 
   const double dt = sc.dt;
   long steps = std::lround(sc.end_time / dt);
@@ -142,9 +184,9 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   Progress progress(fluid_mesh.comm, sc.end_time, steps);
 
   const la::Vector& residual = ns.residual();
-  Eigen::VectorXd forces(n_if);
+  Eigen::VectorXd forces(static_cast<Eigen::Index>(imap.fluid_owned_vertices().size()) * d);
   la::Vector traction(op.space().owned_map());
-  predictor.push(InterfaceVector(fluid_mesh.comm, n_if));
+  predictor.push(imap.new_vector());
   long total_coupling = 0, max_coupling = 0, total_fluid = 0, total_solid = 0;
   // The quantities of the case, one series each: the probe's displacement (ux_A, uy_A), the
   // force on the body (drag, lift), the flow rates, and the largest interface displacement
@@ -171,22 +213,15 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
       ns.solution().assign(u_old);
       if (solid_stepped) solid.restore();
       auto t0 = Clock::now();
-      for (int i = 0; i < imap.size(); ++i) {
-        Key u{0, 0, 0};
-        for (int a = 0; a < d; ++a) u[a] = x.local()[i * d + a];
-        interface_displacement[reference_positions[i]] = u;
-      }
+      imap.scatter_to_fluid(x, fluid_displacement);
+      for (std::size_t i = 0; i < fluid_interface.size(); ++i)
+        interface_displacement[reference_positions[i]] = key_of(&fluid_displacement[static_cast<Eigen::Index>(i) * d], d);
       smoother.move_to(t, dt, ns.mesh_velocity());
       interface_velocity.clear();
-      for (int i = 0; i < imap.size(); ++i) {
-        const int v = imap.fluid_vertices()[i];
-        Key m{0, 0, 0};
-        for (int a = 0; a < d; ++a) m[a] = ns.mesh_velocity()[static_cast<std::size_t>(v) * d + a];
-        interface_velocity[key_of(fluid_mesh.vertex(v), d)] = m;
-      }
-      for (int c = 0; c < fluid_mesh.num_cells(); ++c)
-        if (fluid_mesh.cell_volume(c) <= 0.0)
-          throw Diverged(fmt::format("step {}: fluid cell {} inverted by the mesh motion", n, c));
+      for (const int v : fluid_interface)
+        interface_velocity[key_of(fluid_mesh.vertex(v), d)] = key_of(&ns.mesh_velocity()[static_cast<std::size_t>(v) * d], d);
+      if (long long cell = 0; any_inverted(fluid_mesh, cell))
+        throw Diverged(fmt::format("step {}: fluid cell {} (original number) inverted by the mesh motion", n, cell));
       motion_seconds += seconds_since(t0);
       t0 = Clock::now();
       const fluid::StepResult fr = ns.step(t, dt);
@@ -196,9 +231,9 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
       record.add_phase_seconds("fluid_assembly", fr.assembly_seconds);
       record.add_phase_seconds("fluid_solve", fr.solve_seconds);
       auto r = residual.getData(0);
-      for (int i = 0; i < imap.size(); ++i) {
-        const int node = ns.space().vertex_node(imap.fluid_vertices()[i]);
-        for (int a = 0; a < d; ++a) forces[i * d + a] = -r[node * (d + 1) + a];
+      for (std::size_t i = 0; i < imap.fluid_owned_vertices().size(); ++i) {
+        const int node = ns.space().vertex_node(imap.fluid_owned_vertices()[i]);
+        for (int a = 0; a < d; ++a) forces[static_cast<Eigen::Index>(i) * d + a] = -r[node * (d + 1) + a];
       }
       imap.forces_to_traction(forces, traction);
       solid.set_interface_traction(traction);
@@ -251,14 +286,9 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
       record_value(row, k, "lift", f[1]);
     }
     for (const auto& [name, tags] : flow_rates) record_value(row, k, name, ns.flow_rate(tags));
-    double largest = -1.0;
-    int at = 0;
-    for (int i = 0; i < imap.size(); ++i) {
-      const double u = x.local().segment(i * d, d).norm();
-      if (u > largest) largest = u, at = i;
-    }
-    record_value(row, k, "u_interface_max", largest);
-    record_value(row, k, "x_interface_max", reference_positions[at][0]);  // where: a travelling bulge moves
+    const InterfaceMap::Largest largest = imap.largest(x);
+    record_value(row, k, "u_interface_max", largest.value);
+    record_value(row, k, "x_interface_max", largest.position[0]);  // where: a travelling bulge moves
     row.values.push_back({"fluid_newton", static_cast<double>(fluid_iterations)});
     row.values.push_back({"solid_newton", static_cast<double>(solid_iterations)});
     row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});

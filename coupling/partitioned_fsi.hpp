@@ -21,7 +21,9 @@
 /// (x_interface_max); each in summary.json with its value at the end of the window (against
 /// coupling.reference) and its max/min over the run.
 ///
-/// Serial only for now (interface_map.hpp).
+/// Runs on any number of ranks: the fluid and solid meshes are partitioned independently and
+/// the interface transfers cross ranks (interface_map.hpp); every quantity and every decision
+/// to stop (coupling divergence, an inverted fluid cell) is reached on all ranks together.
 
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"

@@ -48,7 +48,9 @@ int ranks() {
 }  // namespace
 
 TEST(UnifiedFsi1, SameSteadyStateAsThePartitionedCoupling) {
-  if (ranks() > 1) GTEST_SKIP() << "the partitioned interface map is serial";
+  // On one rank only: the comparison is the same on two, which the 1 = 2 rank tests of each
+  // solver (below, and coupling_fsi1_ranks_np2) cover at a fraction of the cost.
+  if (ranks() > 1) GTEST_SKIP() << "one-rank comparison";
   const auto u = run("unified", MPI_COMM_WORLD, "np1"), p = run("aitken", MPI_COMM_WORLD, "np1");
   const std::pair<const char*, double> tolerance[] = {{"drag", 1e-4}, {"lift", 2e-3}, {"uy_A", 1e-2}, {"ux_A", 1e-2}};
   for (const auto& [name, tol] : tolerance) {
