@@ -15,6 +15,7 @@ namespace fsilab::app::compare {
 /// What a sweep runs: the fields of the command line (or of a sweep file).
 struct Options {
   std::string case_name, sweep_file, output;
+  std::string tabulate;  ///< a directory of recorded runs to tabulate and chart, running nothing
   std::vector<std::string> strategies, levels, dts, sets;  // as text: the schema checks them
   int jobs = 0;                                            // 0: not given
   bool no_charts = false;
@@ -31,6 +32,11 @@ struct Sweep {
 /// Expands, runs (reusing finished runs), tabulates and charts a sweep. Throws std::exception
 /// for bad arguments or an unwritable directory, before any run starts.
 Sweep run_sweep(Options options);
+
+/// Tabulates and charts the runs already in `dir` (a sweep's output directory, or runs kept in
+/// the repository), running nothing: what regenerates RESULTS.md's tables from recorded runs.
+/// Returns the exit code.
+int tabulate(const std::filesystem::path& dir, const Options& options);
 
 /// Written by compare beside each run it launches, so that the table can say what was asked
 /// for even when the run failed before recording its settings:

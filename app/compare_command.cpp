@@ -380,6 +380,22 @@ fs::path charts_script() {
   return fs::path(FSILAB_CASES_DIR).parent_path() / "charts" / "compare_charts.py";
 }
 
+// The chart scripts on DIR's table; false (reported) when they could not be drawn.
+bool draw_charts(const fs::path& dir, const compare::Options& o) {
+  std::string error;
+  const fs::path log = o.charts_log ? dir / "charts.log" : fs::path();
+  if (!log.empty()) fs::remove(log);
+  const pid_t pid = spawn({"/usr/bin/python3", charts_script().string(), dir.string()}, log, error);
+  const int rc = pid < 0 ? -1 : wait_for(pid);
+  if (rc == 0) return true;
+  const std::string see = log.empty() ? "" : ", see " + display_path(log);
+  report_error(error.empty() ? fmt::format("the charts were not drawn ({} exited with {}{}); the "
+                                           "tables are written (--no-charts skips the charts)",
+                                           charts_script().string(), rc, see)
+                             : error);
+  return false;
+}
+
 }  // namespace
 
 compare::Sweep compare::run_sweep(Options o) {
@@ -413,28 +429,25 @@ compare::Sweep compare::run_sweep(Options o) {
   run_all(todo, o.jobs, o, case_file, fs::read_symlink("/proc/self/exe"));
 
   const std::string table = compare::write_tables(dir);
-  if (!o.no_charts) {
-    std::string error;
-    const fs::path log = o.charts_log ? dir / "charts.log" : fs::path();
-    if (!log.empty()) fs::remove(log);
-    const pid_t pid =
-        spawn({"/usr/bin/python3", charts_script().string(), dir.string()}, log, error);
-    const int rc = pid < 0 ? -1 : wait_for(pid);
-    if (rc != 0) {
-      const std::string see = log.empty() ? "" : ", see " + display_path(log);
-      report_error(error.empty()
-                       ? fmt::format("the charts were not drawn ({} exited with {}{}); the "
-                                     "tables are written (--no-charts skips the charts)",
-                                     charts_script().string(), rc, see)
-                       : error);
-      sweep.code = exit_failed;
-    }
-  }
+  if (!o.no_charts && !draw_charts(dir, o)) sweep.code = exit_failed;
   std::cout << fmt::format("fsilab compare: reused {} of {} runs, ran {}; table in {}\n", reused,
                            grid.size(), todo.size(), display_path(dir / "table.md"));
   if (o.print_table) std::cout << "\n" << table;
   std::cout << std::flush;
   return sweep;
+}
+
+int compare::tabulate(const fs::path& dir, const Options& o) {
+  if (!fs::is_directory(dir / "runs"))
+    throw UsageError(fmt::format("--tabulate {}: no runs/ directory there (expected the output "
+                                 "directory of fsilab compare)", display_path(dir)));
+  const std::string table = compare::write_tables(dir);
+  const bool drawn = o.no_charts || draw_charts(dir, o);
+  std::cout << fmt::format("fsilab compare: tabulated {}; table in {}\n", display_path(dir),
+                           display_path(dir / "table.md"));
+  if (o.print_table) std::cout << "\n" << table;
+  std::cout << std::flush;
+  return drawn ? exit_completed : exit_failed;
 }
 
 CLI::App* add_compare_command(CLI::App& app) {
@@ -464,6 +477,9 @@ CLI::App* add_compare_command(CLI::App& app) {
       ->type_name("N")
       ->check(jobs_check);
   cmd->add_flag("--no-charts", o.no_charts, "write the tables only (no Python needed)");
+  cmd->add_option("--tabulate", o.tabulate,
+                  "run nothing: tabulate and chart the runs already in DIR (recorded runs)")
+      ->type_name("DIR");
   return cmd;
 }
 
@@ -475,6 +491,11 @@ int run_compare() {
     return exit_failed;
   }
   try {
+    if (!options().tabulate.empty()) {
+      if (!options().case_name.empty() || !options().sweep_file.empty())
+        throw UsageError("--tabulate takes no case or sweep file: it runs nothing");
+      return compare::tabulate(fs::absolute(options().tabulate), options());
+    }
     return compare::run_sweep(options()).code;
   } catch (const std::exception& e) {  // bad arguments (UsageError, CaseError), or DIR unwritable
     report_error(e.what());

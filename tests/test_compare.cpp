@@ -177,6 +177,19 @@ TEST(Compare, SweepsTabulatesChartsAndReusesFinishedRuns) {
   ASSERT_EQ(again.code, 0) << again.err;
   expect_contains(again.out, {"reused 2 of 2 runs, ran 0"});
   EXPECT_EQ(log_times(dir / "runs"), before);
+
+  // Recorded runs elsewhere (a copy, as benchmarks/recorded/ keeps them): --tabulate rebuilds
+  // the same table from them (record.py keeps no run.log) and starts nothing.
+  const fs::path copy = output_dir / "recorded";
+  fs::remove_all(copy);
+  fs::create_directories(copy);
+  fs::copy(dir / "runs", copy / "runs", fs::copy_options::recursive);
+  fs::remove(copy / "runs" / fs::directory_iterator(copy / "runs")->path().filename() / "run.log");
+  const Result tabulated = fsilab("compare --tabulate recorded --no-charts", "tabulate");
+  ASSERT_EQ(tabulated.code, 0) << tabulated.err;
+  EXPECT_EQ(read_file(copy / "table.csv"), read_file(dir / "table.csv"));
+  EXPECT_EQ(log_times(dir / "runs"), before);
+  EXPECT_NE(fsilab("compare --tabulate nowhere", "tabulate_nowhere").code, 0);
 }
 
 TEST(Compare, ASweepFileNamesTheSameRunsAsTheCommandLine) {
