@@ -47,4 +47,8 @@ int list_case_keys();
 CLI::App* add_compare_command(CLI::App& app);
 int run_compare();
 
+/// `fsilab restat RUN_DIR`: a run's quantities recomputed from its history.csv.
+CLI::App* add_restat_command(CLI::App& app);
+int restat_run();
+
 }  // namespace fsilab::app

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   CLI::App* cases = add_cases_command(app);
   CLI::App* keys = add_keys_command(app);
   CLI::App* compare = add_compare_command(app);
+  CLI::App* restat = add_restat_command(app);
 
   if (argc == 1) {
     report_error("expected a command: run, cases or keys (see 'fsilab --help')");
@@ -66,5 +67,6 @@ int main(int argc, char** argv) {
   if (*cases) return list_builtin_cases();
   if (*keys) return list_case_keys();
   if (*compare) return run_compare();
+  if (*restat) return restat_run();
   return exit_failed;
 }

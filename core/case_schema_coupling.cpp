@@ -21,6 +21,14 @@ void add_coupling_keys(Schema& s) {
       .at_most(2)
       .default_to(1)
       .describe("extrapolation order of the interface predictor (0: last state)");
+  s.integer("coupling.checkpoint_interval")
+      .default_to(0)
+      .at_least(0)
+      .describe("problem fsi: write <output>/checkpoint.h5 every this many steps (0: at the end only)");
+  s.string("coupling.restart")
+      .optional()
+      .describe("problem fsi: resume from this checkpoint.h5 (relative to the working directory); the case "
+                "(mesh, dt, strategy and its settings) must be the same");
   s.boolean("coupling.verbose").default_to(false).describe("print each step's coupling residuals");
   s.free_section("coupling.convergence")
       .describe("relative_tolerance [1e-6], absolute_tolerance [1e-12], max_iterations [100], "

@@ -147,7 +147,9 @@ std::string check_request(const std::string& path, const Mesh& mesh, const std::
     for (std::size_t j = 0; j < i; ++j)
       if (vectors[j].name == v.name) return what + "is listed twice";
     if (!v.space || !v.values) return what + "has no space or no vector";
-    if (&v.space->mesh() != &mesh) return what + "lives on a space of another mesh";
+    // Another mesh of the same ranks is fine (a partitioned run's solid): a vector is matched
+    // by its own space's node ids, never by the vertices of `mesh`.
+    if (v.space->mesh().comm != mesh.comm) return what + "lives on a mesh of another communicator";
     if (nodes_covered(*v.space, *v.values) < 0)
       return what + "has local length " + std::to_string(v.values->getLocalLength()) + ", expected " +
              std::to_string(v.space->num_owned_dofs()) + " (owned map) or " +
@@ -252,30 +254,25 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
 
 // --- reading -----------------------------------------------------------------------------------
 
-CheckpointState read_checkpoint(const std::string& path, Mesh& mesh, const std::vector<CheckpointVector>& vectors,
-                                const std::vector<CheckpointCellArray>& cell_arrays) {
-  const MPI_Comm comm = mesh.comm;
-  std::string error;
-  if (mesh.rank() == 0 && !std::filesystem::is_regular_file(path))
-    error = "read_checkpoint: checkpoint file " + path + " does not exist";
-  agree(comm, error);
-  agree(comm, check_request(path, mesh, vectors, cell_arrays, false));
+namespace {
 
-  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "make a file access list");
-  H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access), H5Fclose, path, "open the file (is it HDF5?)");
+/// The reason `path` cannot be read ("" when it can), decided on rank 0 for all.
+std::string missing_file(const std::string& path, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0 && !std::filesystem::is_regular_file(path))
+    return "read_checkpoint: checkpoint file " + path + " does not exist";
+  return "";
+}
 
+/// The file's format check, time, step and metadata.
+CheckpointState read_state(hid_t file, const std::string& path) {
   const std::string format = read_attribute<std::string>(file, path, "the file", "format");
   if (format != kFormat) throw std::runtime_error(path + ": format '" + format + "', expected '" + kFormat + "'");
   const long long version = read_attribute<long long>(file, path, "the file", "version");
   if (version != kVersion)
     throw std::runtime_error(path + ": checkpoint version " + std::to_string(version) + ", this build reads " +
                              std::to_string(kVersion));
-  const long long dim = read_attribute<long long>(file, path, "the file", "dim");
-  if (dim != mesh.dim)
-    throw std::runtime_error(path + ": written for a " + std::to_string(dim) + "D mesh, this mesh is " +
-                             std::to_string(mesh.dim) + "D");
-
   CheckpointState state;
   state.time = read_attribute<double>(file, path, "the file", "time");
   state.step = read_attribute<long long>(file, path, "the file", "step");
@@ -287,6 +284,36 @@ CheckpointState read_checkpoint(const std::string& path, Mesh& mesh, const std::
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": /metadata is not JSON: " + e.what());
   }
+  return state;
+}
+
+}  // namespace
+
+CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
+  agree(comm, missing_file(path, comm));
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "make a file access list");
+  H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access), H5Fclose, path, "open the file (is it HDF5?)");
+  return read_state(file, path);
+}
+
+CheckpointState read_checkpoint(const std::string& path, Mesh& mesh, const std::vector<CheckpointVector>& vectors,
+                                const std::vector<CheckpointCellArray>& cell_arrays) {
+  const MPI_Comm comm = mesh.comm;
+  std::string error = missing_file(path, comm);
+  agree(comm, error);
+  agree(comm, check_request(path, mesh, vectors, cell_arrays, false));
+
+  Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "make a file access list");
+  H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access), H5Fclose, path, "open the file (is it HDF5?)");
+  CheckpointState state = read_state(file, path);
+  const long long dim = read_attribute<long long>(file, path, "the file", "dim");
+  if (dim != mesh.dim)
+    throw std::runtime_error(path + ": written for a " + std::to_string(dim) + "D mesh, this mesh is " +
+                             std::to_string(mesh.dim) + "D");
+  GlobalIndex rows = 0;
+  int columns = 0;
 
   // Mesh coordinates, by vertex original id (ghosts too: they are someone's owned vertex).
   const auto vertex_ids = read_all<GlobalIndex>(file, path, "/mesh/vertex_original_id", rows, columns);

@@ -19,7 +19,7 @@
 ///   /cells/<name>/values (Nc x components) in /mesh/cell_original_id order, attribute
 ///                                   components
 ///
-/// Both functions are collective over mesh.comm.
+/// Every function is collective (over mesh.comm, or the comm it is given).
 
 #include "core/function_space.hpp"
 #include "core/linalg.hpp"
@@ -43,7 +43,9 @@ struct CheckpointState {
 
 /// A distributed vector of a space. Written: its owned values are read. Restored: its values
 /// on every local dof are set. The vector may be on space.owned_map() or space.overlap_map()
-/// (then ghost dofs are restored too).
+/// (then ghost dofs are restored too). The space may be on another mesh than the checkpoint's
+/// (same communicator): a partitioned run saves its solid beside the fluid mesh; only the
+/// checkpoint's mesh has its coordinates saved.
 struct CheckpointVector {
   std::string name;
   const FunctionSpace* space = nullptr;
@@ -71,5 +73,9 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
 CheckpointState read_checkpoint(const std::string& path, Mesh& mesh,
                                 const std::vector<CheckpointVector>& vectors,
                                 const std::vector<CheckpointCellArray>& cell_arrays = {});
+
+/// Only the time, step and metadata of `path` (to decide what to ask read_checkpoint for, or
+/// to refuse a checkpoint of another case before touching any state). Collective over comm.
+CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm);
 
 }  // namespace fsilab

@@ -209,6 +209,15 @@ void InterfaceMap::gather_solid(const FunctionSpace& space, const la::Vector& u,
   }
 }
 
+void InterfaceMap::fill_solid(const FunctionSpace& space, const Eigen::VectorXd& entries, la::Vector& u) const {
+  auto values = u.getDataNonConst(0);
+  const int c = space.components();
+  for (int i = 0; i < local_size(); ++i) {
+    const int node = space.vertex_node(solid_vertices_[i]);
+    for (int a = 0; a < dim_; ++a) values[node * c + a] = entries[i * dim_ + a];
+  }
+}
+
 void InterfaceMap::scatter_to_fluid(const InterfaceVector& x, Eigen::Ref<Eigen::VectorXd> out) const {
   const std::vector<double> all = allgather(x.local(), entry_counts_);
   for (std::size_t i = 0; i < fluid_vertices_.size(); ++i) {

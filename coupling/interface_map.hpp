@@ -61,6 +61,9 @@ class InterfaceMap {
 
   /// This rank's entries (vertex-major, dim per vertex) from a solid nodal vector (owned map).
   void gather_solid(const FunctionSpace& space, const la::Vector& u, Eigen::Ref<Eigen::VectorXd> out) const;
+  /// The inverse: this rank's entries into the interface vertex nodes of a solid nodal vector
+  /// (owned map); its other dofs are left as they are. Local: an entry's vertex is owned here.
+  void fill_solid(const FunctionSpace& space, const Eigen::VectorXd& entries, la::Vector& u) const;
   /// The values of `x` at fluid_vertices() (vertex-major, dim per vertex). Collective.
   void scatter_to_fluid(const InterfaceVector& x, Eigen::Ref<Eigen::VectorXd> out) const;
   /// Nodal forces at fluid_owned_vertices() (vertex-major, dim per vertex) into a traction

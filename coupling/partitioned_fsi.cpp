@@ -11,6 +11,7 @@
 #include "core/time_series.hpp"
 #include "coupling/factory.hpp"
 #include "coupling/interface_map.hpp"
+#include "coupling/partitioned_checkpoint.hpp"
 #include "coupling/predictor.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/mesh_motion.hpp"
@@ -86,6 +87,33 @@ bool any_inverted(const Mesh& mesh, long long& first) {
     if (mesh.cell_volume(c) <= 0.0) mine = std::min<long long>(mine, mesh.cell_original_id[c]);
   MPI_Allreduce(&mine, &first, 1, MPI_LONG_LONG, MPI_MIN, mesh.comm);
   return first != LLONG_MAX;
+}
+
+/// What the summary sums or keeps over the whole run, so that a restart goes on from it
+/// (the checkpoint's "run").
+struct RunTotals {
+  long coupling = 0, max_coupling = 0, fluid = 0, solid = 0;
+  // The quantities of the case, one series each: the probe's displacement (ux_A, uy_A), the
+  // force on the body (drag, lift), the flow rates, and the largest interface displacement
+  // (what an unstable coupling makes grow) with the reference x of the vertex that has it.
+  std::vector<double> times;
+  std::vector<std::pair<std::string, std::vector<double>>> series;
+};
+
+json saved(const RunTotals& r) {
+  return {{"total_coupling", r.coupling}, {"max_coupling", r.max_coupling}, {"total_fluid", r.fluid},
+          {"total_solid", r.solid},       {"times", r.times},               {"series", r.series}};
+}
+
+RunTotals totals_from(const json& j) {
+  RunTotals r;
+  r.coupling = j.at("total_coupling");
+  r.max_coupling = j.at("max_coupling");
+  r.fluid = j.at("total_fluid");
+  r.solid = j.at("total_solid");
+  r.times = j.at("times").get<std::vector<double>>();
+  r.series = j.at("series").get<decltype(r.series)>();
+  return r;
 }
 
 }  // namespace
@@ -181,25 +209,44 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   const double dt = sc.dt;
   long steps = std::lround(sc.end_time / dt);
   if (sc.max_steps > 0) steps = std::min(steps, sc.max_steps);
-  Progress progress(fluid_mesh.comm, sc.end_time, steps);
+
+  // --- start at rest, or resume a checkpoint with the totals it had. After every object that
+  // reads the reference mesh at construction (smoother, interface positions), since the
+  // checkpoint moves the fluid mesh to where it stood.
+  PartitionedCheckpoint checkpoint(fluid_mesh, ns, solid, imap, predictor, *scheme, dt);
+  RunTotals totals;
+  long first_step = 1;
+  if (cs.contains("restart")) {
+    const std::string path = cs.at("restart");
+    const CheckpointState state = checkpoint.read(path);
+    if (state.step > steps)
+      throw std::runtime_error(fmt::format("coupling.restart: {} is at step {} (t = {}), past this case's end at step {} "
+                                           "(t = {}): raise time.end",
+                                           path, state.step, state.time, steps, steps * dt));
+    first_step = state.step + 1;
+    totals = totals_from(state.metadata.at("run"));
+    if (fluid_mesh.rank() == 0)
+      std::cout << fmt::format("  resumed from {} at step {} (t = {})\n", path, state.step, state.time);
+  } else {
+    predictor.push(imap.new_vector());
+  }
+  const int checkpoint_interval = cs.at("checkpoint_interval");
+  auto write_checkpoint = [&](long n) {
+    auto timer = record.phase("checkpoint");
+    checkpoint.write((record.directory() / "checkpoint.h5").string(), n, n * dt, saved(totals));
+  };
+  Progress progress(fluid_mesh.comm, sc.end_time, steps, (first_step - 1) * dt);
 
   const la::Vector& residual = ns.residual();
   Eigen::VectorXd forces(static_cast<Eigen::Index>(imap.fluid_owned_vertices().size()) * d);
   la::Vector traction(op.space().owned_map());
-  predictor.push(imap.new_vector());
-  long total_coupling = 0, max_coupling = 0, total_fluid = 0, total_solid = 0;
-  // The quantities of the case, one series each: the probe's displacement (ux_A, uy_A), the
-  // force on the body (drag, lift), the flow rates, and the largest interface displacement
-  // (what an unstable coupling makes grow) with the reference x of the vertex that has it.
-  std::vector<double> times;
-  std::vector<std::pair<std::string, std::vector<double>>> series;
-  auto record_value = [&series](StepReport& row, std::size_t& k, const std::string& name, double v) {
+  auto record_value = [&series = totals.series](StepReport& row, std::size_t& k, const std::string& name, double v) {
     if (k == series.size()) series.push_back({name, {}});
     series[k++].second.push_back(v);
     row.values.push_back({name, v});
   };
 
-  for (long n = 1; n <= steps; ++n) {
+  for (long n = first_step; n <= steps; ++n) {
     const double t = n * dt;
     const std::vector<double> x_old = fluid_mesh.x;
     const la::Vector u_old(ns.solution(), Teuchos::Copy);
@@ -262,17 +309,17 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
       throw Diverged(fmt::format("step {} (t = {}): coupling {}: {}", n, t, to_string(report.status), report.reason));
     predictor.push(x);
 
-    total_coupling += report.iterations;
-    max_coupling = std::max<long>(max_coupling, report.iterations);
-    total_fluid += fluid_iterations;
-    total_solid += solid_iterations;
+    totals.coupling += report.iterations;
+    totals.max_coupling = std::max<long>(totals.max_coupling, report.iterations);
+    totals.fluid += fluid_iterations;
+    totals.solid += solid_iterations;
     StepReport row;
     row.step = n;
     row.time = t;
     row.iterations.coupling = report.iterations;
     row.iterations.nonlinear = fluid_iterations + solid_iterations;
     row.iterations.linear = linear_iterations;
-    times.push_back(t);
+    totals.times.push_back(t);
     std::size_t k = 0;
     if (probe) {
       op.space().to_ghosted(solid.displacement(), solid_ghosted);
@@ -298,33 +345,38 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
     row.values.push_back({"mesh_motion_seconds", motion_seconds});
     record.end_step(row);
     progress.update(row);
+    if (checkpoint_interval > 0 && n % checkpoint_interval == 0) write_checkpoint(n);
   }
+  if (checkpoint_interval == 0 || steps % checkpoint_interval != 0) write_checkpoint(steps);
 
-  // The value at the end of the window (FSI1 is steady there) against the reference, and the
-  // extremes of the whole run (a transient such as the pressure wave).
+  // Each quantity against its reference (below), and the extremes of the whole run (a
+  // transient such as the pressure wave).
   const json reference = cs.value("reference", json::object());
-  for (const auto& [name, y] : series) {
-    json q = compared_value(y.back(), reference.value(name, json()));
+  for (const auto& [name, y] : totals.series) {
+    // A periodic reference ([mean, amplitude, frequency]: FSI2, FSI3) is met by the last full
+    // period's statistics, the same as the unified solver reports; anything else by the end value.
+    const json ref = reference.value(name, json());
+    json q = ref.is_array() ? series_quantity(totals.times, y, ref) : compared_value(y.back(), ref);
     if (q.contains("reference") && cs.contains("reference_source")) q["reference"]["source"] = cs.at("reference_source");
-    const Maximum high = maximum(times, y);
+    const Maximum high = maximum(totals.times, y);
     std::vector<double> negated(y.size());
     for (std::size_t i = 0; i < y.size(); ++i) negated[i] = -y[i];
-    const Maximum low = maximum(times, negated);
+    const Maximum low = maximum(totals.times, negated);
     q["max"] = high.value;
     q["t_max"] = high.time;
     q["min"] = -low.value;
     q["t_min"] = low.time;
     record.set_quantity(name, q);
   }
-  const double mean_coupling = steps > 0 ? static_cast<double>(total_coupling) / static_cast<double>(steps) : 0.0;
-  record.set_quantity("coupling_iterations", {{"total", total_coupling}, {"mean", mean_coupling}, {"max", max_coupling}});
-  record.set_quantity("fluid_newton_iterations", {{"total", total_fluid}});
-  record.set_quantity("solid_newton_iterations", {{"total", total_solid}});
+  const double mean_coupling = steps > 0 ? static_cast<double>(totals.coupling) / static_cast<double>(steps) : 0.0;
+  record.set_quantity("coupling_iterations", {{"total", totals.coupling}, {"mean", mean_coupling}, {"max", totals.max_coupling}});
+  record.set_quantity("fluid_newton_iterations", {{"total", totals.fluid}});
+  record.set_quantity("solid_newton_iterations", {{"total", totals.solid}});
   record.set_quantity("coupling_scheme", {{"name", scheme->name()}, {"settings", scheme->settings()}});
   if (fluid_mesh.rank() == 0) {
     std::string line;
-    for (const auto& [name, y] : series) line += fmt::format("  {} {:.6e}", name, y.back());
-    std::cout << line << fmt::format("\n  coupling iterations: mean {:.2f}, max {}\n", mean_coupling, max_coupling);
+    for (const auto& [name, y] : totals.series) line += fmt::format("  {} {:.6e}", name, y.back());
+    std::cout << line << fmt::format("\n  coupling iterations: mean {:.2f}, max {}\n", mean_coupling, totals.max_coupling);
   }
 }
 

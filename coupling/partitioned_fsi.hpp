@@ -21,6 +21,11 @@
 /// (x_interface_max); each in summary.json with its value at the end of the window (against
 /// coupling.reference) and its max/min over the run.
 ///
+/// Restart (coupling/partitioned_checkpoint.hpp): <output>/checkpoint.h5 every
+/// coupling.checkpoint_interval steps and at the end; coupling.restart resumes one, on any
+/// number of ranks, with the totals and series of the summary, and history.csv goes on from
+/// the step after the checkpoint's.
+///
 /// Runs on any number of ranks: the fluid and solid meshes are partitioned independently and
 /// the interface transfers cross ranks (interface_map.hpp); every quantity and every decision
 /// to stop (coupling divergence, an inverted fluid cell) is reached on all ranks together.

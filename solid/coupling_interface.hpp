@@ -30,9 +30,14 @@ class CouplingInterface {
   NewtonReport step(double dt);
   /// Back to the state before the last step() (a coupling iteration redoes the step).
   void restore() { dynamics_->restore(); }
+  /// Continue from a saved u, v, a at time t (restart; Dynamics::resume).
+  void resume(const la::Vector& u, const la::Vector& v, const la::Vector& a, double t) {
+    dynamics_->resume(u, v, a, t);
+  }
 
   const la::Vector& displacement() const { return dynamics_->displacement(); }
   const la::Vector& velocity() const { return dynamics_->velocity(); }
+  const la::Vector& acceleration() const { return dynamics_->acceleration(); }
   /// Owned dofs of the interface nodes (all components).
   const std::vector<int>& interface_dofs() const { return interface_dofs_; }
   const SolidOperator& solid() const { return *op_; }

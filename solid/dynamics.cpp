@@ -48,6 +48,18 @@ void Dynamics::restore() {
   time_ = time_old_;
 }
 
+void Dynamics::resume(const la::Vector& u, const la::Vector& v, const la::Vector& a, double t) {
+  if (u_.is_null()) throw std::logic_error("solid: resume() before initialize()");
+  u_->update(1.0, u, 0.0);
+  v_->update(1.0, v, 0.0);
+  a_->update(1.0, a, 0.0);
+  time_ = t;
+  u_old_->update(1.0, u, 0.0);
+  v_old_->update(1.0, v, 0.0);
+  a_old_->update(1.0, a, 0.0);
+  time_old_ = t;
+}
+
 NewtonReport Dynamics::step(double dt) {
   const double am = scheme_.alpha_m, af = scheme_.alpha_f, beta = scheme_.beta, gamma = scheme_.gamma;
   u_old_->update(1.0, *u_, 0.0);

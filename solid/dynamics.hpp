@@ -27,6 +27,9 @@ class Dynamics {
 
   /// The state before the last step() (for coupling iterations that redo a step).
   void restore();
+  /// Continue from a saved state (restart): u, v and a at time t, taken as they are (a is not
+  /// recomputed, so that the next step is the one the interrupted run would have taken).
+  void resume(const la::Vector& u, const la::Vector& v, const la::Vector& a, double t);
 
   double time() const { return time_; }
   const la::Vector& displacement() const { return *u_; }

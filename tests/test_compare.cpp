@@ -6,9 +6,11 @@
 // verification cases have no history or coupling to draw.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -323,4 +325,28 @@ TEST(Compare, ChartScriptsDrawASyntheticSweep) {
   for (const char* chart : {"stability_dt.png", "timeseries_drag.png", "coupling_iterations.png"})
     EXPECT_TRUE(is_png(dir / chart)) << chart;
   EXPECT_FALSE(fs::exists(dir / "accuracy_vs_cost.png"));  // no errors against a reference
+}
+
+// restat recomputes a run's quantities from its history: a synthetic run whose history is a
+// sine of amplitude 2 and frequency 4 Hz about 1, against a periodic reference.
+TEST(Compare, RestatRecomputesQuantitiesFromTheHistory) {
+  const fs::path dir = output_dir / "restat";
+  fs::remove_all(dir);
+  std::string csv = "step,time,y\n";
+  for (int n = 0; n <= 3000; ++n) {
+    const double t = n * 1e-3;
+    csv += fmt::format("{},{},{}\n", n, t, 1.0 + 2.0 * std::sin(2.0 * M_PI * 4.0 * t));
+  }
+  write_file(dir / "history.csv", csv);
+  write_file(dir / "summary.json",
+             R"({"status": "completed", "settings": {"coupling": {"reference": {"y": [1.0, 2.0, 4.0]}}},
+                 "quantities": {"y": {"value": 1.0, "max": 3.0}}})");
+  const Result r = fsilab("restat restat", "restat");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json q = nlohmann::json::parse(read_file(dir / "summary.json"))["quantities"]["y"];
+  EXPECT_NEAR(q["mean"].get<double>(), 1.0, 1e-3);
+  EXPECT_NEAR(q["amplitude"].get<double>(), 2.0, 1e-3);
+  EXPECT_NEAR(q["frequency"].get<double>(), 4.0, 1e-2);
+  EXPECT_EQ(q["max"].get<double>(), 3.0);  // the whole run's extremes are kept
+  EXPECT_NE(fsilab("restat nowhere", "restat_nowhere").code, 0);
 }

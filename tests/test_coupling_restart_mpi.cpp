@@ -1,0 +1,203 @@
+// Restart of the partitioned FSI solver (coupling/partitioned_checkpoint.hpp): Turek–Hron FSI1
+// on the level-0 mesh during the inflow ramp (dt = 0.25 s, P1 solid), where every step
+// changes the state and the coupling needs several iterations. Four steps in one run must
+// equal two steps, a checkpoint, and two more steps resumed from it: the final ux_A, uy_A,
+// drag and lift to 1e-12 relative, and the coupling iterations of each resumed step exactly.
+// The schemes are those whose history crosses steps: IQN-ILS reusing the columns of past
+// steps, and Aitken starting each step from the last ω (first_omega: previous).
+// That the comparison sees the history: the same restart from a copy of the checkpoint whose
+// metadata lists no IQN-ILS columns takes other iteration counts and ends elsewhere (uy_A
+// about 1e-7 apart, against the 1e-12 asked). On 2 ranks the 2-rank checkpoint is also resumed on 1 rank
+// (interface entries move to the rank owning their solid vertex). A checkpoint of another
+// case is refused with the file and what differs.
+#include "core/case_file.hpp"
+#include "core/run_record.hpp"
+#include "coupling/partitioned_fsi.hpp"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace fsilab;
+
+namespace {
+
+const std::string case_file = std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml";
+const char* names[] = {"ux_A", "uy_A", "drag", "lift"};
+
+int rank_of(MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  return rank;
+}
+
+int ranks() {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
+
+std::string directory(const std::string& tag) { return std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag; }
+
+struct Result {
+  std::vector<double> values;   ///< names[]
+  std::map<long, long> coupling;  ///< coupling iterations per step, from history.csv
+};
+
+/// Steps and coupling iterations of history.csv (written by rank 0 of the run's communicator).
+std::map<long, long> coupling_per_step(const std::string& dir) {
+  std::ifstream in(dir + "/history.csv");
+  std::string line;
+  std::getline(in, line);
+  std::map<long, long> its;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    its[std::stol(cells.at(0))] = std::stol(cells.at(4));  // step, ..., coupling_iterations
+  }
+  return its;
+}
+
+Result run(MPI_Comm comm, const std::string& tag, const std::string& strategy, const std::string& end,
+           const std::string& restart = "", const std::string& level = "0") {
+  const std::string dir = directory(tag);
+  std::vector<Override> overrides = {{"strategy", strategy, "test"},
+                                     {"time.dt", "0.25", "test"},
+                                     {"time.end", end, "test"},
+                                     {"fem.degree", "1", "test"},
+                                     {"geometry.level", level, "test"},
+                                     {"coupling.iqn-ils.reused_steps", "2", "test"},
+                                     {"coupling.aitken.first_omega", "previous", "test"},
+                                     {"output.fields", "false", "test"},
+                                     {"output.directory", dir, "test"}};
+  if (!restart.empty()) overrides.push_back({"coupling.restart", restart, "test"});
+  RunRecord record(comm, dir);
+  coupling::run_fsi(load_case(case_file, overrides), record);
+  const nlohmann::json q = record.summary(RunStatus::completed, "")["quantities"];
+  record.finish(RunStatus::completed);
+  Result r;
+  for (const char* name : names) r.values.push_back(q[name]["value"]);
+  MPI_Barrier(comm);  // history.csv is complete
+  if (rank_of(comm) == 0) r.coupling = coupling_per_step(dir);
+  return r;
+}
+
+/// Compares a resumed run with the whole one: quantities to `tolerance` relative, and (rank 0,
+/// which read history.csv) the coupling iterations of steps 3 and 4.
+void expect_same(const Result& whole, const Result& resumed, double tolerance, const std::string& what) {
+  for (std::size_t i = 0; i < whole.values.size(); ++i) {
+    const double a = whole.values[i], b = resumed.values[i];
+    if (rank_of(MPI_COMM_WORLD) == 0)
+      std::printf("  %s %s: whole %.15e, resumed %.15e (relative difference %.1e)\n", what.c_str(), names[i], a, b,
+                  std::abs(a - b) / std::abs(a));
+    EXPECT_NEAR(a, b, tolerance * std::abs(a)) << what << " " << names[i];
+  }
+  if (whole.coupling.empty()) return;  // not rank 0 of its run
+  ASSERT_EQ(resumed.coupling.size(), 2u) << what << ": history.csv of the resumed run has steps 3 and 4 only";
+  for (long n : {3L, 4L}) {
+    if (rank_of(MPI_COMM_WORLD) == 0)
+      std::printf("  %s step %ld: coupling iterations whole %ld, resumed %ld\n", what.c_str(), n, whole.coupling.at(n),
+                  resumed.coupling.at(n));
+    EXPECT_EQ(whole.coupling.at(n), resumed.coupling.at(n)) << what << " step " << n;
+  }
+}
+
+/// A copy of `checkpoint` as a restart that forgot the IQN-ILS history would see it: its
+/// metadata lists no columns (the column vectors stay in the file, unread). Rank 0 edits it.
+void drop_iqn_columns(const std::string& checkpoint, const std::string& copy) {
+  if (rank_of(MPI_COMM_WORLD) == 0) {
+    std::filesystem::copy_file(checkpoint, copy, std::filesystem::copy_options::overwrite_existing);
+    const hid_t file = H5Fopen(copy.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0) << copy;
+    const hid_t old_set = H5Dopen2(file, "/metadata", H5P_DEFAULT);
+    const hid_t old_space = H5Dget_space(old_set);
+    std::string text(static_cast<std::size_t>(H5Sget_simple_extent_npoints(old_space)), '\0');
+    H5Sclose(old_space);
+    H5Dread(old_set, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data());
+    H5Dclose(old_set);
+    nlohmann::json m = nlohmann::json::parse(text);
+    m["scheme"]["column_steps"] = nlohmann::json::array();
+    m["scheme"]["column_iterations"] = nlohmann::json::array();
+    m["scheme_vectors"] = 0;
+    text = m.dump();
+    H5Ldelete(file, "/metadata", H5P_DEFAULT);
+    const hsize_t size = text.size();
+    const hid_t space = H5Screate_simple(1, &size, nullptr);
+    const hid_t new_set = H5Dcreate2(file, "/metadata", H5T_STD_I8LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(new_set, H5T_NATIVE_CHAR, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data());
+    H5Dclose(new_set);
+    H5Sclose(space);
+    H5Fclose(file);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+std::string np() { return "np" + std::to_string(ranks()); }
+
+/// Whole run, first half, and the second half resumed from its checkpoint, on all ranks.
+void check_restart(const std::string& strategy) {
+  const Result whole = run(MPI_COMM_WORLD, np() + "-" + strategy + "-whole", strategy, "1");
+  run(MPI_COMM_WORLD, np() + "-" + strategy + "-first-half", strategy, "0.5");
+  const std::string checkpoint = directory(np() + "-" + strategy + "-first-half") + "/checkpoint.h5";
+  const Result resumed = run(MPI_COMM_WORLD, np() + "-" + strategy + "-resumed", strategy, "1", checkpoint);
+  expect_same(whole, resumed, 1e-12, strategy);
+  if (ranks() > 1) {
+    // Every rank resumes the 2-rank checkpoint alone (no rank idles in a barrier meanwhile):
+    // the same state, up to the round-off of another partition's sums.
+    const std::string tag = np() + "-" + strategy + "-resumed-np1-rank" + std::to_string(rank_of(MPI_COMM_WORLD));
+    const Result serial = run(MPI_COMM_SELF, tag, strategy, "1", checkpoint);
+    expect_same(whole, serial, 1e-7, strategy + " (resumed on 1 rank)");
+  }
+  if (strategy == "iqn-ils") {
+    // The same restart, but the checkpoint forgets the columns of the past steps: the resumed
+    // steps iterate differently, which the comparison above would have caught.
+    const std::string forgetful = directory(np() + "-iqn-ils-first-half") + "/checkpoint-without-columns.h5";
+    drop_iqn_columns(checkpoint, forgetful);
+    const Result amnesiac = run(MPI_COMM_WORLD, np() + "-iqn-ils-resumed-without-columns", strategy, "1", forgetful);
+    const double change = std::abs(amnesiac.values[1] - whole.values[1]) / std::abs(whole.values[1]);
+    if (rank_of(MPI_COMM_WORLD) == 0) {
+      std::printf("  iqn-ils resumed without the columns: coupling iterations of steps 3, 4: %ld, %ld (whole run %ld, "
+                  "%ld); uy_A relative difference %.1e\n",
+                  amnesiac.coupling.at(3), amnesiac.coupling.at(4), whole.coupling.at(3), whole.coupling.at(4), change);
+      auto steps_3_4 = [](const Result& r) { return std::make_pair(r.coupling.at(3), r.coupling.at(4)); };
+      EXPECT_NE(steps_3_4(amnesiac), steps_3_4(whole)) << "dropping the IQN-ILS history should change the iterations";
+    }
+    EXPECT_GT(change, 1e-10) << "dropping the IQN-ILS history should change uy_A by more than round-off";
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+}  // namespace
+
+TEST(CouplingRestart, IqnIlsHalfRunCheckpointAndResumeEqualsTheWholeRun) { check_restart("iqn-ils"); }
+
+TEST(CouplingRestart, AitkenHalfRunCheckpointAndResumeEqualsTheWholeRun) { check_restart("aitken"); }
+
+TEST(CouplingRestart, ACheckpointOfAnotherCaseIsRefused) {
+  const std::string checkpoint = directory(np() + "-iqn-ils-first-half") + "/checkpoint.h5";
+  if (!std::filesystem::exists(checkpoint)) run(MPI_COMM_WORLD, np() + "-iqn-ils-first-half", "iqn-ils", "0.5");
+  auto refusal = [&](const std::string& strategy, const std::string& level) {
+    try {
+      run(MPI_COMM_WORLD, np() + "-refused", strategy, "1", checkpoint, level);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string other_strategy = refusal("aitken", "0");
+  if (rank_of(MPI_COMM_WORLD) == 0) std::printf("  %s\n", other_strategy.c_str());
+  EXPECT_NE(other_strategy.find("coupling.restart: " + checkpoint), std::string::npos) << other_strategy;
+  EXPECT_NE(other_strategy.find("strategy: checkpoint \"iqn-ils\", this case \"aitken\""), std::string::npos)
+      << other_strategy;
+  const std::string other_mesh = refusal("iqn-ils", "1");
+  if (rank_of(MPI_COMM_WORLD) == 0) std::printf("  %s\n", other_mesh.c_str());
+  EXPECT_NE(other_mesh.find("fluid_cells: checkpoint"), std::string::npos) << other_mesh;
+}
