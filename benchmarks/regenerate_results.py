@@ -70,11 +70,11 @@ def main():
         subprocess.run([fsilab, "compare", "--tabulate", directory], check=True, stdout=subprocess.DEVNULL)
         rows = order(table.read(os.path.join(directory, "table.csv")))
         block = markdown(rows, columns_of(directory, rows))
-        pattern = re.compile(r"(<!-- recorded:%s -->\n).*?(\n<!-- /recorded:%s -->)" % (re.escape(name), re.escape(name)), re.S)
+        pattern = re.compile(r"(<!-- recorded:%s -->\n)(?:.*?\n)?(<!-- /recorded:%s -->)" % (re.escape(name), re.escape(name)), re.S)
         if not pattern.search(text):
             print(f"regenerate_results.py: {name}: charts and tables redrawn (RESULTS.md has no block for it)")
             continue
-        text = pattern.sub(lambda m: m.group(1) + block + m.group(2), text)
+        text = pattern.sub(lambda m: m.group(1) + block + "\n" + m.group(2), text)
         print(f"regenerate_results.py: {name}: {len(rows)} runs")
     with open(results, "w") as f:
         f.write(text)
