@@ -125,6 +125,14 @@ std::set<std::string> variant_keys(const std::vector<RunFiles>& runs) {
 
 using Row = std::map<std::string, json>;
 
+// rho_s / rho_f: the added-mass parameter of every FSI case, the axis of the stability map.
+json density_ratio(const json& settings) {
+  const json rho_s = lookup(settings, {"solid", "rho"}), rho_f = lookup(settings, {"fluid", "rho"});
+  if (rho_s.is_number() && rho_f.is_number() && rho_f.get<double>() > 0.0)
+    return rho_s.get<double>() / rho_f.get<double>();
+  return lookup(settings, {"model", "density_ratio"});  // the added-mass model names it itself
+}
+
 Row make_row(const RunFiles& run, const std::set<std::string>& keys) {
   const json& s = run.summary;
   json settings = lookup(s, {"settings"});
@@ -145,6 +153,7 @@ Row make_row(const RunFiles& run, const std::set<std::string>& keys) {
       variant += (variant.empty() ? "" : " ") + key + "=" + setting_text(settings[at]);
   }
   row["variant"] = variant;
+  row["density_ratio"] = density_ratio(settings);
   row["status"] = s.is_object() ? lookup(s, {"status"}) : json("failed");
   row["reason"] = s.is_object() ? lookup(s, {"reason"}) : json("no summary.json (see run.log)");
   row["cells"] = lookup(s, {"mesh", "cells"});
@@ -178,6 +187,7 @@ const std::vector<std::string> fixed_columns = {"run",
                                                 "level",
                                                 "dt",
                                                 "variant",
+                                                "density_ratio",
                                                 "status",
                                                 "cells",
                                                 "dofs",

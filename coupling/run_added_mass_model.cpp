@@ -44,7 +44,6 @@ void run_added_mass_model(const CaseFile& case_file, RunRecord& record) {
   const AddedMassPrediction prediction = wall.predict(order);
   record.set_mesh(0, 0, {{"interface", wall.modes()}});
   record.set_quantity("prediction", prediction.to_json());
-  record.set_quantity("density_ratio", {{"value", parameters.density_ratio}});
 
   const bool monolithic = strategy == "unified";
   std::unique_ptr<Acceleration> scheme;

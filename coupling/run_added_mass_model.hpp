@@ -6,7 +6,7 @@
 /// beside every run, so each run's error is its distance from it.
 ///
 /// summary.json: w_mid (the largest |w(L/2)| over the run, against the monolithic one),
-/// density_ratio, coupling iterations, and `prediction` — what the model says before
+/// coupling iterations, and `prediction` — what the model says before
 /// anything runs (the slopes σ of H, the critical density ratio at this dt and for dt → 0,
 /// the best constant ω and its rate, the explicit step's amplification). The run diverges
 /// when the wall reaches the axis (|w| ≥ R) or a step's coupling fails.

@@ -46,11 +46,9 @@ def variant_settings(row):
 
 
 def column_or_setting(row, name):
-    """A table column, a quantity's value, or else a --set key of the run's variant (solid.rho)."""
+    """A table column, or else a --set key of the run's variant (e.g. solid.rho)."""
     if row.get(name) is not None:
         return row[name]
-    if row.get(name + ".value") is not None:  # a quantity the run reports (density_ratio)
-        return row[name + ".value"]
     return variant_settings(row).get(name)
 
 
