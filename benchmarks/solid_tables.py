@@ -71,7 +71,7 @@ def main():
           "|---|---|---|---|---|---|---|---|---|---|")
     newmark = ("solid.scheme=newmark",)
     configs = [(0, 0.01, ()), (0, 0.005, ()), (0, 0.01, newmark), (0, 0.005, newmark)]
-    configs += [] if a.quick else [(0, 0.0025, ()), (1, 0.005, ())]
+    configs += [] if a.quick else [(0, 0.0025, ()), (1, 0.005, ()), (2, 0.005, ())]
     for level, dt, extra in configs:
         tag = f"_dt{dt}" + ("_newmark" if extra else "")
         print(dynamic_row(run(a.fsilab, "csm3", level, 2, dt, tag=tag, extra=extra)))

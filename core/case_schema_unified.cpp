@@ -28,6 +28,11 @@ void add_unified_keys(Schema& s) {
       .describe("run the nonlinear quality smoother when the fluid cells' minimum quality falls below this "
                 "fraction of its initial value (0: never; Unicorn uses 0.75)");
   s.integer("unified.quality_steps").default_to(2).at_least(1).describe("pseudo-time steps of the nonlinear smoother");
+  s.boolean("unified.solid_incompressible")
+      .default_to(false)
+      .describe("incompressible solid (the paper's leaflets): the solid cells share the pressure and div u = 0, "
+                "their stress the incompressible neo-Hookean of solid.mu minus p I (the law's volumetric part and "
+                "lambda or nu dropped); false: the law's own stress, compressible, the pressure the fluid's");
   s.integer("unified.checkpoint_interval")
       .default_to(0)
       .at_least(0)

@@ -26,8 +26,6 @@ AddedMassModelParameters at_ratio(double ratio, int modes = 32) {
   return p;
 }
 
-InterfaceVector zeros(int n) { return InterfaceVector(MPI_COMM_SELF, Eigen::VectorXd::Zero(n)); }
-
 FixedPointMap map_of(const AddedMassModel& model) {
   return [&model](const InterfaceVector& x, InterfaceVector& x_tilde) { x_tilde.local() = model.pass(x.local()); };
 }
@@ -124,7 +122,9 @@ TEST(CouplingAddedMassModel, AcceleratedSchemesReachTheMonolithicSolution) {
     EXPECT_LT((model.displacement() - exact.displacement()).norm(), 1e-9 * exact.displacement().norm()) << name;
     // A linear map of 8 unknowns: a quasi-Newton scheme that keeps every residual difference
     // of the step has it exactly after 8 of them, so at most 8 + 2 evaluations (+1 round-off).
-    if (std::string(name) == "iqn-ils") EXPECT_LE(most, modes + 3);
+    if (std::string(name) == "iqn-ils") {
+      EXPECT_LE(most, modes + 3);
+    }
     RecordProperty(std::string(name) + "_max_iterations", most);
   }
 }

@@ -33,6 +33,7 @@ UnifiedSettings unified_settings(const json& u) {
   s.quality_threshold = u.at("quality_threshold");
   s.quality_steps = u.at("quality_steps");
   s.split = u.at("iteration") == "split";
+  s.solid_incompressible = u.at("solid_incompressible");
   return s;
 }
 
@@ -223,6 +224,10 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   record.set_quantity("cut_backs", {{"total", total_cut_backs}});
   record.set_quantity("quality_smoothings", {{"total", uc.quality_smoothings()}});
   record.set_quantity("stress_state_drift", {{"value", uc.stress_state_drift()}});
+  if (us.at("solid_incompressible").get<bool>()) {  // the default run's summary stays as it was
+    const auto volume = uc.solid_volume_change();
+    record.set_quantity("solid_volume_change", {{"total", volume.total}, {"max_cell", volume.max_cell}});
+  }
   if (mesh.rank() == 0) {
     std::string line;
     for (const auto& [name, y] : series) line += fmt::format("  {} {:.6e}", name, y.back());

@@ -16,7 +16,9 @@
 /// and its Newton tangent in Ū,  2 rho_s/k M_0 + k/2 |K_0| grad_X phi_i : A(F^n) : grad_X phi_j.
 ///
 /// The volumetric response is the law's own (the Turek–Hron St. Venant–Kirchhoff with
-/// nu_s = 0.4 is modelled as it is); the continuum's pressure belongs to the fluid.
+/// nu_s = 0.4 is modelled as it is); the continuum's pressure belongs to the fluid. With an
+/// incompressible solid the law passed here is a deviatoric one and solid_pressure.hpp adds
+/// the pressure and the constraint.
 
 #include "core/assembler.hpp"
 #include "solid/material.hpp"

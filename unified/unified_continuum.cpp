@@ -6,6 +6,7 @@
 #include "fluid/mesh_quality.hpp"
 #include "fluid/nonlinear_measures.hpp"
 #include "unified/solid_cell.hpp"
+#include "unified/solid_pressure.hpp"
 
 #include <fmt/format.h>
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <variant>
 
 namespace fsilab::unified {
 
@@ -41,6 +43,14 @@ std::vector<char> vertices_of_cells(const Mesh& mesh, Flag&& flag) {
   return result;
 }
 
+/// The pressures of a cell's vertices in a ghosted (u, p) vector.
+template <int D, class Values>
+Eigen::Matrix<double, D + 1, 1> vertex_pressures(const Values& values, const int* dofs) {
+  Eigen::Matrix<double, D + 1, 1> p;
+  for (int i = 0; i <= D; ++i) p[i] = values[dofs[i * (D + 1) + D]];
+  return p;
+}
+
 /// The map of cell c from the reference simplex, J = [x_1 - x_0, ..., x_d - x_0], in a 3 x 3
 /// matrix (identity outside the top-left d x d), at the mesh's current coordinates.
 Eigen::Matrix3d cell_jacobian(const Mesh& mesh, int c) {
@@ -49,6 +59,17 @@ Eigen::Matrix3d cell_jacobian(const Mesh& mesh, int c) {
   for (int j = 0; j < mesh.dim; ++j)
     for (int a = 0; a < mesh.dim; ++a) J(a, j) = mesh.vertex(v[j + 1])[a] - mesh.vertex(v[0])[a];
   return J;
+}
+
+/// The incompressible solid's stress: the isochoric neo-Hookean of the law's shear modulus
+/// (mu J^{-2/3} (F - I1/3 F^{-T}), the volumetric part left to the pressure). For the two
+/// neo-Hookean laws it is their isochoric part; St. Venant–Kirchhoff has no such split, and
+/// the neo-Hookean of its mu has its shear response to first order.
+double shear_modulus(const solid::Material& law) {
+  return std::visit([](const auto& m) { return m.mu; }, law);
+}
+solid::Material deviatoric_part(const solid::Material& law) {
+  return solid::NearlyIncompressibleNeoHookean{shear_modulus(law), 0.0};
 }
 
 bool any_rank(bool local, MPI_Comm comm) {
@@ -67,6 +88,8 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
       solid_vertex_(vertices_of_cells(mesh, [this](int c) { return solid_cell_[c] != 0; })),
       fluid_(fluid),
       solid_(std::move(solid)),
+      deviatoric_law_(deviatoric_part(solid_.law)),
+      shear_modulus_(shear_modulus(solid_.law)),
       settings_(settings),
       space_(mesh, 1, mesh.dim + 1),
       assembler_(space_),
@@ -80,10 +103,14 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
   if (static_cast<int>(solid_cell_.size()) != mesh.num_cells())
     throw std::invalid_argument("unified: the phase must have one entry per local cell");
   const int d = mesh.dim;
-  for (int c = 0; c < mesh.num_cells(); ++c) G0_inv_[c] = cell_jacobian(mesh, c).inverse();
-  // The pressure is the fluid's: zero where no fluid cell reaches.
+  for (int c = 0; c < mesh.num_cells(); ++c) {
+    G0_inv_[c] = cell_jacobian(mesh, c).inverse();
+    h0_.push_back(mesh.cell_diameter(c));
+  }
+  // The pressure is the fluid's, zero where no fluid cell reaches, unless the solid is
+  // incompressible and its cells carry the pressure's equation too.
   const std::vector<char> fluid_vertex = vertices_of_cells(mesh, [this](int c) { return solid_cell_[c] == 0; });
-  for (int n = 0; n < space_.num_owned_nodes(); ++n)
+  for (int n = 0; n < space_.num_owned_nodes() && !settings_.solid_incompressible; ++n)
     if (!fluid_vertex[space_.node_vertex(n)]) solid_pressure_dofs_.push_back(n * (d + 1) + d);
   initial_fluid_quality_ = fluid_min_quality();
   if (settings_.split) split_ = std::make_unique<SplitIteration>(space_, solver);
@@ -103,8 +130,8 @@ double UnifiedContinuum::fluid_min_quality() const {
   return global;
 }
 
-void UnifiedContinuum::add_velocity_condition(fluid::VelocityCondition condition) {
-  conditions_.add(assembler_, dim(), std::move(condition));
+void UnifiedContinuum::add_velocity_condition(fluid::VelocityCondition condition, const std::vector<int>& only) {
+  conditions_.add(assembler_, dim(), std::move(condition), only);
 }
 
 void UnifiedContinuum::set_outflow(const std::vector<int>& markers) {
@@ -168,7 +195,12 @@ bool UnifiedContinuum::assemble(la::FECrsMatrix& J, la::FEMultiVector& rhs, la::
           cell.w(i, a) = w_values[dofs[i * C + a]];
           cell.u_old(i, a) = old_values[dofs[i * C + a]];
         }
-      if (!add_solid_cell<D>(cell, solid_.law, solid_.rho, k, gravity, Ae, be)) inverted = true;
+      const bool incompressible = settings_.solid_incompressible;
+      if (!add_solid_cell<D>(cell, incompressible ? deviatoric_law_ : solid_.law, solid_.rho, k, gravity, Ae, be))
+        inverted = true;
+      else if (incompressible)
+        add_solid_pressure<D>(cell, vertex_pressures<D>(w_values, dofs), vertex_pressures<D>(old_values, dofs), k,
+                              solid_delta1(fluid_.stabilization.kappa1, solid_.rho, shear_modulus_, h0_[c], k), Ae, be);
       for (int i = 0; i < N; ++i) rhs_values[dofs[i]] += be[i];
       return;
     }
@@ -406,6 +438,21 @@ CheckpointState UnifiedContinuum::read_checkpoint(const std::string& path) {
     throw std::runtime_error(path + ": the checkpoint's phase (fluid/solid cells) is not this case's");
   std::fill(mesh_velocity_.begin(), mesh_velocity_.end(), 0.0);  // recomputed by the next step's first move
   return state;
+}
+
+UnifiedContinuum::VolumeChange UnifiedContinuum::solid_volume_change() const {
+  const int d = dim();
+  // Sums of d! |K_0| det F and of d! |K_0| (the factor cancels in the ratio).
+  double local[2] = {0.0, 0.0}, global[2], max_cell = 0.0, max_global = 0.0;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    if (!solid_cell_[c]) continue;
+    const double J = F_[c].topLeftCorner(d, d).determinant(), V0 = 1.0 / std::abs(G0_inv_[c].determinant());
+    local[0] += V0 * J, local[1] += V0;
+    max_cell = std::max(max_cell, std::abs(J - 1.0));
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, mesh_->comm);
+  MPI_Allreduce(&max_cell, &max_global, 1, MPI_DOUBLE, MPI_MAX, mesh_->comm);
+  return {global[1] > 0.0 ? global[0] / global[1] - 1.0 : 0.0, max_global};
 }
 
 double UnifiedContinuum::stress_state_drift() const {

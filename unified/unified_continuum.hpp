@@ -14,7 +14,9 @@
 /// from each iterate (a fixed point in the geometry, which the tangent leaves out); it stops
 /// when the relative increments of velocity and pressure both fall below the tolerance. The
 /// pressure is the fluid's: its equation holds on the fluid cells, and at a vertex with no
-/// fluid cell it is zero — the solid's volumetric response is its law's.
+/// fluid cell it is zero — the solid's volumetric response is its law's. With
+/// `solid_incompressible` the pressure and its constraint hold in the solid cells as well, and
+/// the solid's stress is deviatoric minus p I (solid_pressure.hpp).
 ///
 /// A step that does not converge (or inverts a cell) is redone as two half steps, down to
 /// `max_cut_backs` halvings; then the run stops with the cause (Diverged). Never accepted
@@ -57,6 +59,11 @@ struct UnifiedSettings {
   /// Each nonlinear iteration one coupled (U, P) solve, or Unicorn's split: pressure, then
   /// momentum (split_iteration.hpp).
   bool split = false;
+  /// The solid cells share the continuum's pressure and its constraint div u = 0 (the
+  /// paper's incompressible leaflets): their stress is the incompressible neo-Hookean of the
+  /// law's shear modulus minus p I (solid_pressure.hpp). Off: the law's own stress, the
+  /// pressure zero where no fluid cell reaches.
+  bool solid_incompressible = false;
 };
 
 struct SolidMaterial {
@@ -91,7 +98,8 @@ class UnifiedContinuum {
   la::Vector& solution() { return *solution_; }
   const la::Vector& solution() const { return *solution_; }
 
-  void add_velocity_condition(fluid::VelocityCondition condition);
+  /// Imposes the listed velocity components of the condition (all when `only` is empty).
+  void add_velocity_condition(fluid::VelocityCondition condition, const std::vector<int>& only = {});
   /// The do-nothing outflow boundaries, where the split iteration anchors its pressure block
   /// (alone a Neumann problem); the coupled solve does not need them.
   void set_outflow(const std::vector<int>& markers);
@@ -106,6 +114,12 @@ class UnifiedContinuum {
   /// Largest |F^n - F(geometry)| over the solid cells: the state and the mesh agree (collective).
   double stress_state_drift() const;
   const std::vector<Eigen::Matrix3d>& deformation_gradients() const { return F_; }
+  /// How far the solid is from keeping its volume: the relative change of its total volume,
+  /// and the largest |det F - 1| of a cell (collective).
+  struct VolumeChange {
+    double total = 0.0, max_cell = 0.0;
+  };
+  VolumeChange solid_volume_change() const;
   std::string solver_description() const { return solver_.description(); }
 
   /// Everything a step needs (DESIGN §7): U and P, the mesh coordinates, F per cell, the
@@ -138,6 +152,8 @@ class UnifiedContinuum {
   std::vector<char> solid_cell_, solid_vertex_;
   fluid::FluidParameters fluid_;
   SolidMaterial solid_;
+  solid::Material deviatoric_law_;  ///< the solid cells' stress with solid_incompressible
+  double shear_modulus_;            ///< of the solid's law, for its pressure stabilization
   UnifiedSettings settings_;
   FunctionSpace space_;
   Assembler assembler_;
@@ -147,6 +163,7 @@ class UnifiedContinuum {
   std::vector<double> mesh_velocity_;
   std::vector<Eigen::Matrix3d> F_;       ///< per local cell (identity in fluid cells), top-left D x D used
   std::vector<Eigen::Matrix3d> G0_inv_;  ///< reference J^{-1} per cell, for the geometric F check
+  std::vector<double> h0_;               ///< reference cell diameters
   fluid::VelocityConditions conditions_;
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
   std::vector<int> outflow_pressure_dofs_;
