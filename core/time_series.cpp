@@ -25,9 +25,12 @@ PeriodicStats last_period(const std::vector<double>& t, const std::vector<double
   PeriodicStats s;
   const std::size_t n = std::min(t.size(), y.size());
   if (n < 4) return s;
-  // Mid level and band from the second half of the signal (past the start-up).
-  const auto half = y.begin() + static_cast<std::ptrdiff_t>(n / 2);
-  const auto [lo, hi] = std::minmax_element(half, y.begin() + static_cast<std::ptrdiff_t>(n));
+  // Mid level and band from the last quarter of the signal: past the start-up, and past the
+  // overshoot with which a growing oscillation often saturates (FSI3 at dt = 0.004 on level 1
+  // overshoots to twice its final lift near mid-window; a band taken from there would leave
+  // the saturated oscillation inside it, uncounted).
+  const auto tail = y.begin() + static_cast<std::ptrdiff_t>(3 * n / 4);
+  const auto [lo, hi] = std::minmax_element(tail, y.begin() + static_cast<std::ptrdiff_t>(n));
   const double level = 0.5 * (*lo + *hi), band = 0.25 * (*hi - *lo);
   if (!(band > 0.0)) return s;
 

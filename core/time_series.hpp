@@ -10,9 +10,10 @@
 ///   been below and then above a hysteresis band of a quarter of the range around the level,
 ///   so the small high-frequency ripple a non-dissipative scheme (or a solver) leaves on the
 ///   signal cannot create false periods.
-/// * Level and band come from the second half of the series, past the start-up; and the last
-///   period must begin in the second half, so that a decaying start-up transient does not
-///   pass for the periodic state.
+/// * Level and band come from the last quarter of the series, past the start-up and past the
+///   overshoot with which a growing oscillation may saturate; and the last period must begin
+///   in the second half, so that a decaying start-up transient does not pass for the
+///   periodic state.
 /// * The extremes inside the last period are refined by the parabola through the discrete
 ///   extremum and its neighbours (non-uniform spacing allowed), since samples miss the true
 ///   peak by up to 1 - cos(pi f dt) of the amplitude.

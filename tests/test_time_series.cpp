@@ -92,3 +92,19 @@ TEST(Quantity, ComparedValueRelativeError) {
   const auto q = compared_value(14.3, 14.29);
   EXPECT_NEAR(q["error"]["relative"].get<double>(), 0.01 / 14.29, 1e-12);
 }
+
+// A flutter that grows, overshoots to twice its final amplitude near mid-window and settles
+// (FSI3 on a coarse step does this): the saturated oscillation is what is measured.
+TEST(TimeSeries, SaturationAfterAnOvershootIsMeasured) {
+  std::vector<double> t, y;
+  const auto envelope = [](double x) {
+    return x < 5.0 ? std::exp(x - 5.0) * 2.0 : 1.0 + std::exp(-4.0 * (x - 5.0));  // 2 at t = 5, then 1
+  };
+  const auto drift = [](double x) { return 120.0 * std::exp(-std::pow((x - 5.0) / 0.3, 2)); };  // the mean lifts too
+  sample(0.004, 2500, [&](double x) { return 20.0 + drift(x) + 150.0 * envelope(x) * std::sin(2 * M_PI * 5.3 * x); }, t, y);
+  const PeriodicStats s = last_period(t, y);
+  ASSERT_TRUE(s.found);
+  EXPECT_NEAR(s.amplitude, 150.0, 0.01 * 150.0);
+  EXPECT_NEAR(s.frequency, 5.3, 0.01 * 5.3);
+  EXPECT_NEAR(s.mean, 20.0, 2.0);
+}

@@ -11,6 +11,6 @@ dir=${2:-out/compare/fsi3-density-ratio}
 for rho in 1000 10000 100000; do
   "$fsilab" compare turek-hron/fsi3 --strategies unified,explicit,aitken,iqn-ils \
     --set solid.rho=$rho --set time.end=0.5 --set fem.degree=1 --set output.fields=false \
-    --no-charts -j 2 -o "$dir"
+    --no-charts -j "${JOBS:-2}" -o "$dir"
 done
 /usr/bin/python3 benchmarks/charts/compare_charts.py "$dir"
