@@ -6,15 +6,14 @@
 #include "app/commands.hpp"
 
 #include "core/quantity.hpp"
+#include "core/run_record.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 namespace fsilab::app {
@@ -25,26 +24,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 std::string restat_dir;
-
-// history.csv as columns: name -> values, in row order.
-std::map<std::string, std::vector<double>> read_history(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read (a run directory holds history.csv)", file.string()));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::istringstream header(line); std::getline(header, line, ',');) names.push_back(line);
-  std::map<std::string, std::vector<double>> columns;
-  for (long row = 2; std::getline(in, line); ++row) {
-    std::istringstream cells(line);
-    std::string cell;
-    for (const std::string& name : names) {
-      std::getline(cells, cell, ',');
-      columns[name].push_back(cell.empty() ? std::nan("") : std::stod(cell));
-    }
-  }
-  return columns;
-}
 
 // The case's references: the coupling section's for FSI, the fluid's for a flow.
 json references_of(const json& settings) {

@@ -5,9 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <sstream>
+#include <fstream>
 
 namespace fsilab {
 
@@ -290,6 +293,30 @@ void RunRecord::fail(const std::string& reason) {
   finished_ = true;
   status_ = RunStatus::failed;
   write_summary(make_summary(RunStatus::failed, reason, local_cost()));
+}
+
+std::map<std::string, std::vector<double>> read_history(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read (a run directory holds history.csv)");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (std::istringstream header(line); std::getline(header, line, ',');) names.push_back(line);
+  std::map<std::string, std::vector<double>> columns;
+  for (const std::string& name : names) columns[name];
+  for (long row = 2; std::getline(in, line); ++row) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (const std::string& name : names) {
+      if (!std::getline(cells, cell, ',')) cell.clear();  // trailing empty cells
+      try {
+        columns[name].push_back(cell.empty() ? std::nan("") : std::stod(cell));
+      } catch (const std::exception&) {
+        throw std::runtime_error(fmt::format("{}:{}: column '{}': '{}' is not a number", file.string(), row, name, cell));
+      }
+    }
+  }
+  return columns;
 }
 
 }  // namespace fsilab

@@ -48,6 +48,11 @@ struct StepReport {
   std::vector<std::pair<std::string, double>> values;
 };
 
+/// history.csv read back (the inverse of RunRecord::end_step): each column by its header name,
+/// one value per row, NaN for a cell a row left empty. Throws std::runtime_error naming the
+/// file when it cannot be read or a cell is not a number.
+std::map<std::string, std::vector<double>> read_history(const std::filesystem::path& file);
+
 class RunRecord {
  public:
   /// Starts the clocks and (rank 0) creates `directory` and the provisional summary.json.

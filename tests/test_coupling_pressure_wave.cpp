@@ -34,36 +34,11 @@ struct Outcome {
   bool diverged = false;
   std::string reason;
   nlohmann::json quantities;
-  std::vector<std::map<std::string, double>> history;  ///< one row per completed step
+  std::map<std::string, std::vector<double>> history;  ///< a value per completed step
 
-  std::vector<double> column(const std::string& name) const {
-    std::vector<double> v;
-    for (const auto& row : history) v.push_back(row.at(name));
-    return v;
-  }
+  const std::vector<double>& column(const std::string& name) const { return history.at(name); }
+  std::size_t steps() const { return history.at("step").size(); }
 };
-
-std::vector<std::map<std::string, double>> read_history(const std::string& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::vector<std::string> names;
-  std::vector<std::map<std::string, double>> rows;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> parts;
-    std::stringstream ss(s);
-    for (std::string p; std::getline(ss, p, ',');) parts.push_back(p);
-    return parts;
-  };
-  if (std::getline(in, line)) names = split(line);
-  while (std::getline(in, line)) {
-    const auto parts = split(line);
-    std::map<std::string, double> row;
-    for (std::size_t i = 0; i < parts.size() && i < names.size(); ++i)
-      if (!parts[i].empty()) row[names[i]] = std::stod(parts[i]);
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 Outcome run(const std::string& tag, const std::string& strategy, const std::string& rho_s, const std::string& end) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag;
@@ -86,7 +61,7 @@ Outcome run(const std::string& tag, const std::string& strategy, const std::stri
     }
   }
   r.history = read_history(dir + "/history.csv");
-  std::printf("  %s: %s after %zu steps%s%s\n", tag.c_str(), r.diverged ? "diverged" : "completed", r.history.size(),
+  std::printf("  %s: %s after %zu steps%s%s\n", tag.c_str(), r.diverged ? "diverged" : "completed", r.steps(),
               r.diverged ? ": " : "", r.reason.substr(0, 160).c_str());
   return r;
 }
@@ -106,8 +81,8 @@ TEST(CouplingPressureWave, ExplicitCouplingDivergesAtDensityRatio1p2And100) {
     EXPECT_TRUE(r.diverged) << "rho_s " << rho_s;
     // Measured: the run stops in step 3 at ratio 1.2 (u_interface_max 6.2e-6 -> 1.3e-4 m), in
     // step 10 at ratio 100 (x1.1 to x5.5 per step, 4.4e-7 -> 7.6e-4 m).
-    EXPECT_LE(r.history.size(), 12u) << rho_s;
-    ASSERT_GE(r.history.size(), 2u) << rho_s;
+    EXPECT_LE(r.steps(), 12u) << rho_s;
+    ASSERT_GE(r.steps(), 2u) << rho_s;
     const auto u = r.column("u_interface_max");
     EXPECT_GT(u.back() / u.front(), 10.0) << rho_s;
     // The displacement at A alternates in sign from step to step: the added-mass instability.
@@ -121,7 +96,7 @@ TEST(CouplingPressureWave, ExplicitCouplingIsStableAtDensityRatio1000) {
   const Outcome strong = run("aitken-1e6", "aitken", "1e6", "5e-3");
   ASSERT_FALSE(loose.diverged) << loose.reason;
   ASSERT_FALSE(strong.diverged) << strong.reason;
-  ASSERT_EQ(loose.history.size(), 50u);
+  ASSERT_EQ(loose.steps(), 50u);
   const auto u = loose.column("u_interface_max");
   const auto v = strong.column("u_interface_max");
   double largest = 0.0;
@@ -141,7 +116,7 @@ TEST(CouplingPressureWave, AitkenAndIqnIlsConvergeAtDensityRatio1p2) {
     const double mean = r->quantities["coupling_iterations"]["mean"];
     const long max = r->quantities["coupling_iterations"]["max"];
     std::printf("    coupling iterations: mean %.2f, max %ld\n", mean, max);
-    EXPECT_EQ(r->history.size(), 10u);
+    EXPECT_EQ(r->steps(), 10u);
     EXPECT_GE(mean, 3.0);  // a strongly coupled case: never one pass
     EXPECT_LT(max, 100);   // each step converged below the cap
   }

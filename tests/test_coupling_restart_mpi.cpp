@@ -52,17 +52,11 @@ struct Result {
 
 /// Steps and coupling iterations of history.csv (written by rank 0 of the run's communicator).
 std::map<long, long> coupling_per_step(const std::string& dir) {
-  std::ifstream in(dir + "/history.csv");
-  std::string line;
-  std::getline(in, line);
+  const auto history = read_history(dir + "/history.csv");
+  const std::vector<double>& steps = history.at("step");
   std::map<long, long> its;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    std::vector<std::string> cells;
-    while (std::getline(row, cell, ',')) cells.push_back(cell);
-    its[std::stol(cells.at(0))] = std::stol(cells.at(4));  // step, ..., coupling_iterations
-  }
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    its[std::lround(steps[i])] = std::lround(history.at("coupling_iterations")[i]);
   return its;
 }
 
