@@ -1,5 +1,7 @@
 #include "coupling/added_mass_model.hpp"
 
+#include "coupling/predictor.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -124,8 +126,7 @@ AddedMassPrediction AddedMassModel::predict(int predictor_order) const {
   // predictor x0 from the last displacements, one pass, Newmark update, shift. Its matrix's
   // spectral radius, mode by mode.
   const double c = 1.0 / (beta_ * dt_ * dt_);
-  const double weights[3][3] = {{1, 0, 0}, {2, -1, 0}, {3, -3, 1}};  // predictor.hpp's Lagrange extrapolation
-  const double* lagrange = weights[std::clamp(predictor_order, 0, 2)];
+  const std::array<double, 3> lagrange = extrapolation_weights(predictor_order);  // the run's own predictor
   for (int i = 0; i < modes(); ++i) {
     Eigen::Matrix<double, 5, 5> step;
     for (int j = 0; j < 5; ++j) {

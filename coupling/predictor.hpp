@@ -9,11 +9,16 @@
 /// explicit coupling it is the whole solution. While fewer than order + 1 states are known the
 /// order drops to what they allow. The states kept are what carries across steps (restart).
 
+#include <array>
 #include <deque>
 
 #include "coupling/interface_vector.hpp"
 
 namespace fsilab::coupling {
+
+/// The extrapolation of that order as weights on the newest states first (x_n, x_{n−1},
+/// x_{n−2}): {1, 0, 0}, {2, −1, 0}, {3, −3, 1}. Order outside 0..2 throws.
+std::array<double, 3> extrapolation_weights(int order);
 
 class InterfacePredictor {
  public:
