@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
 # Installs every Debian package fsilab needs. Idempotent and non-interactive:
-# packages already present are skipped by apt-get itself.
+# packages already present are skipped.
+#
+#   scripts/install-deps.sh               # build, tests and charts (what CI and build.sh run)
+#   scripts/install-deps.sh --benchmarks  # also the side-by-side benchmark against legacy
+#                                         # FEniCS (benchmarks/fenics/): dolfin 2019.2, meshio
+#                                         # to hand it the mesh, gmsh's Python API
 set -euo pipefail
 
 packages=(
@@ -12,20 +17,36 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev libyaml-cpp-dev libmetis-dev libsuitesparse-dev libopenblas0-serial
   python3 python3-matplotlib python3-h5py python3-numpy
 )
+benchmark_packages=(python3-dolfin python3-meshio python3-gmsh)
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
+# install_missing LABEL "APT OPTIONS" PACKAGE...: apt-get for those not installed yet.
+install_missing() {
+  local label=$1 options=$2
+  shift 2
+  local missing=()
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    echo "install-deps: all $# $label packages already installed"
+    return
+  fi
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  # shellcheck disable=SC2086  # the options are words
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q $options "${missing[@]}"
+}
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
+benchmarks=false
+case "${1:-}" in
+  "") ;;
+  --benchmarks) benchmarks=true ;;
+  *) echo "install-deps: unknown option '$1' (expected --benchmarks)" >&2; exit 1 ;;
+esac
+
+install_missing build --no-install-recommends "${packages[@]}"
+if $benchmarks; then
+  install_missing benchmark "" "${benchmark_packages[@]}"  # dolfin wants its recommends
 fi
-
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-echo "install-deps: installing ${missing[*]}"
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -8,7 +8,7 @@
 # to skip one that would take too long) to LEVELS; raw runs go to $OUT (default
 # out/fenics-cfd1, emptied first), the table to $TABLE (default
 # benchmarks/fenics/cfd1_comparison.md).
-# Needs scripts/install-benchmark-deps.sh (python3-dolfin, python3-meshio, python3-gmsh).
+# Needs scripts/install-deps.sh --benchmarks (python3-dolfin, python3-meshio, python3-gmsh).
 #
 # Per level, one after the other so that both see the same machine load:
 #   1. fsilab run turek-hron/cfd1 --level L (field output off: dolfin writes none either);
