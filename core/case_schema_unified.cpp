@@ -33,6 +33,11 @@ void add_unified_keys(Schema& s) {
       .describe("incompressible solid (the paper's leaflets): the solid cells share the pressure and div u = 0, "
                 "their stress the incompressible neo-Hookean of solid.mu minus p I (the law's volumetric part and "
                 "lambda or nu dropped); false: the law's own stress, compressible, the pressure the fluid's");
+  s.string("unified.solid_stress")
+      .default_to("deformation-gradient")
+      .one_of({"deformation-gradient", "rate"})
+      .describe("the solid stress state: F per cell and the law's stress at F, or the paper's rate form (7) with "
+                "the stress carried per cell (needs solid_incompressible: true)");
   s.integer("unified.checkpoint_interval")
       .default_to(0)
       .at_least(0)

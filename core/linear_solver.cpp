@@ -718,7 +718,14 @@ void set_from_json(ParameterList& list, const std::string& key, const nlohmann::
 Teuchos::ParameterList solver_parameters_from_json(const nlohmann::json& section) {
   if (!section.is_object()) fail("the solver section must be a map of keys to values");
   ParameterList list("solver");
-  for (const auto& [key, value] : section.items()) set_from_json(list, key, value, key);
+  for (const auto& [key, value] : section.items()) {
+    // "fill_level" is "fill level": a key with spaces cannot be written in a --set path.
+    std::string name = key;
+    std::replace(name.begin(), name.end(), '_', ' ');
+    if (name == key || std::find(known_keys.begin(), known_keys.end(), name) == known_keys.end()) name = key;
+    if (list.isParameter(name) || list.isSublist(name)) fail("'" + key + "' is given twice (as '" + name + "' too)");
+    set_from_json(list, name, value, key);
+  }
   return list;
 }
 

@@ -84,7 +84,9 @@ class LinearSolver {
 
 /// Converts a JSON object (the `solver:` section of a case) into a parameter list: objects
 /// become sublists, integers int, other numbers double, strings and bools themselves, and
-/// homogeneous arrays Teuchos::Array. Null, nested arrays and mixed arrays throw.
+/// homogeneous arrays Teuchos::Array. Null, nested arrays and mixed arrays throw. A key's
+/// spaces may be written as underscores (fill_level for "fill level"), so that every key can
+/// be set from the command line (--set solver.fill_level=2); both spellings at once throw.
 Teuchos::ParameterList solver_parameters_from_json(const nlohmann::json& section);
 
 }  // namespace fsilab

@@ -392,6 +392,18 @@ TEST(LinearSolver, AcceptsHandWrittenSpellings) {
   EXPECT_NE(solver.description().find("ILU(0)"), std::string::npos);
 }
 
+TEST(LinearSolver, UnderscoresStandForSpacesInKeys) {
+  // --set solver.fill_level=2 and solver.max_iterations=50: a command-line path has no spaces.
+  LinearSolver solver(solver_parameters_from_json(
+      nlohmann::json::parse(R"({"type":"krylov","fill_level":2,"max_iterations":50,"preconditioner":"ILU"})")));
+  EXPECT_NE(solver.description().find("ILU(2)"), std::string::npos) << solver.description();
+  EXPECT_THROW(solver_parameters_from_json(nlohmann::json::parse(R"({"fill_level":1,"fill level":2})")),
+               std::runtime_error);
+  // An underscore that stands for no known key stays, and is refused as unknown.
+  EXPECT_THROW(LinearSolver(solver_parameters_from_json(nlohmann::json::parse(R"({"fill_levels":1})"))),
+               std::runtime_error);
+}
+
 TEST(LinearSolver, MisuseThrows) {
   LinearSolver solver(Teuchos::ParameterList{});
   auto A = build(Stencil{});

@@ -9,11 +9,16 @@
 // * a pure-shear stretch (the top pulled at a constant speed, the right side free) gives
 //   det F = 1, the deviatoric stress mu dev(B) of the incompressible neo-Hookean law, and the
 //   pressure that leaves the free side without traction;
-// * on 2 ranks the loaded block is the 1-rank block to solver tolerance.
+// * with the rate form (7) as the deviatoric stress (unified.solid_stress: rate): its kernel's
+//   tangent is exact too; the pure-shear stretch has the same motion, the carried stress
+//   stays mu (B - I) of the geometric F to O(k^2) (halving k quarters the drift) with the
+//   pressure that this stress needs; the loaded block keeps its volume as well;
+// * on 2 ranks the loaded block is the 1-rank block to solver tolerance (both stress paths).
 #include "core/gmsh_io.hpp"
 #include "core/lagrange.hpp"
 #include "core/partition.hpp"
 #include "solid/material.hpp"
+#include "unified/rate_form_cell.hpp"
 #include "unified/solid_pressure.hpp"
 #include "unified/unified_continuum.hpp"
 
@@ -86,7 +91,7 @@ double median(const std::vector<double>& local, MPI_Comm comm) {
 // --- the kernel's tangent -------------------------------------------------------------
 
 template <int D>
-void check_tangent_by_differences() {
+void check_tangent_by_differences(bool rate_form) {
   constexpr int N = (D + 1) * (D + 1);
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> r(-1.0, 1.0);
@@ -106,6 +111,8 @@ void check_tangent_by_differences() {
   const double k = 0.3, mu = 2.0, rho = 1.5, delta1 = 0.7;
   const solid::Material law = solid::NearlyIncompressibleNeoHookean{mu, 0.0};
   const Eigen::Matrix<double, D, 1> g = Eigen::Matrix<double, D, 1>::Zero();
+  Eigen::Matrix<double, D, D> tau_old = Eigen::Matrix<double, D, D>::Random();
+  tau_old = mu * (tau_old + tau_old.transpose()).eval();  // a carried stress, symmetric
 
   auto evaluate = [&](const Eigen::Matrix<double, N, 1>& at, ElementMatrix<N>& Ae, ElementVector<N>& be) {
     unified::SolidCellData<D> c = cell;
@@ -116,7 +123,11 @@ void check_tangent_by_differences() {
     }
     Ae.setZero();
     be.setZero();
-    ASSERT_TRUE(unified::add_solid_cell<D>(c, law, rho, k, g, Ae, be));
+    ASSERT_GT(unified::solid_cell_F<D>(c, k).determinant(), 0.0);
+    if (rate_form)
+      unified::add_solid_cell<D>(c, unified::rate_form_response<D>(c, tau_old, mu, k), rho, k, g, Ae, be);
+    else
+      unified::add_solid_cell<D>(c, unified::hyperelastic_response<D>(c, law, k), rho, k, g, Ae, be);
     unified::add_solid_pressure<D>(c, p, p_old, k, delta1, Ae, be);
   };
   ElementMatrix<N> A, A_dummy;
@@ -134,7 +145,7 @@ void check_tangent_by_differences() {
     error = std::max(error, (column - A.col(j)).cwiseAbs().maxCoeff());
   }
   const double scale = A.cwiseAbs().maxCoeff();
-  std::printf("  %dD: |tangent - d residual| / |tangent| = %.2e\n", D, error / scale);
+  std::printf("  %dD %s: |tangent - d residual| / |tangent| = %.2e\n", D, rate_form ? "rate form" : "F", error / scale);
   EXPECT_LT(error, 1e-7 * scale);
 }
 
@@ -146,17 +157,19 @@ struct BlockResult {
   double det_median = 0.0;     ///< median over the cells of |det F - 1|, largest over the steps
   std::array<double, 3> corner{0, 0, 0};  ///< displacement of the top-right corner
   double pressure = 0.0;       ///< max |P|
+  double rate_drift = 0.0;     ///< rate form: max |tau - mu (B - I)| / mu at the end
   std::vector<int> iterations;
 };
 
 /// A unit block clamped at its base, under gravity (down and sideways), all cells solid.
-BlockResult loaded_block(MPI_Comm comm, bool incompressible) {
+BlockResult loaded_block(MPI_Comm comm, bool incompressible, bool rate_form = false) {
   Mesh mesh = square_on(comm, 0.125);
   const double mu = 10.0, lambda = 15.0, rho = 1.0, k = 0.05;  // nu = 0.3
   unified::UnifiedSettings settings;
   settings.tolerance = 1e-10;
   settings.max_cut_backs = 0;
   settings.solid_incompressible = incompressible;
+  settings.rate_form = rate_form;
   unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{},
                                {solid::make_material("neo-hookean", mu, lambda), rho, {1.0, -4.0}}, settings, {},
                                test::direct_solver());
@@ -177,6 +190,7 @@ BlockResult loaded_block(MPI_Comm comm, bool incompressible) {
   auto u = uc.solution().getData(0);
   for (int n = 0; n < uc.space().num_owned_nodes(); ++n) p = std::max(p, std::abs(u[n * 3 + 2]));
   r.pressure = max_over(p, comm);
+  r.rate_drift = uc.rate_stress_drift();
   return r;
 }
 
@@ -189,14 +203,18 @@ std::string joined(const std::vector<int>& v) {
 }  // namespace
 
 TEST(UnifiedIncompressible, KernelTangentIsTheResidualsDerivative) {
-  check_tangent_by_differences<2>();
-  check_tangent_by_differences<3>();
+  for (bool rate_form : {false, true}) {
+    check_tangent_by_differences<2>(rate_form);
+    check_tangent_by_differences<3>(rate_form);
+  }
 }
 
 TEST(UnifiedIncompressible, LoadedBlockKeepsItsVolume) {
-  const BlockResult on = loaded_block(MPI_COMM_WORLD, true), off = loaded_block(MPI_COMM_WORLD, false);
+  const BlockResult on = loaded_block(MPI_COMM_WORLD, true), off = loaded_block(MPI_COMM_WORLD, false),
+                    rate = loaded_block(MPI_COMM_WORLD, true, true);
   if (world_rank() == 0)
-    for (const auto& [name, r] : {std::pair{"incompressible", on}, std::pair{"compressible  ", off}})
+    for (const auto& [name, r] :
+         {std::pair{"incompressible", on}, std::pair{"compressible  ", off}, std::pair{"rate form (7) ", rate}})
       std::printf("  %s: |dV|/V %.2e, |det F - 1| median %.2e max %.2e, corner (%.4e, %.4e), Newton %s\n", name,
                   r.volume_change, r.det_median, r.det_error, r.corner[0], r.corner[1], joined(r.iterations).c_str());
   EXPECT_GT(std::abs(on.corner[1]), 0.03);  // the block does move
@@ -207,6 +225,13 @@ TEST(UnifiedIncompressible, LoadedBlockKeepsItsVolume) {
   EXPECT_GT(off.volume_change, 0.03);
   EXPECT_GT(off.det_median, 3.0 * on.det_median);
   for (int its : on.iterations) EXPECT_LE(its, 6);
+  // The rate form moves the block alike (its deviatoric stress mu (B - I) differs from the
+  // isochoric law's by an isotropic part, which the pressure takes only up to P1's weak
+  // constraint), keeps the volume as well and converges as fast.
+  EXPECT_LT(rate.volume_change, 1e-12);
+  EXPECT_LT(rate.det_median, 0.02);
+  EXPECT_NEAR(rate.corner[1], on.corner[1], 0.03 * std::abs(on.corner[1]));  // measured 0.7 %
+  for (int its : rate.iterations) EXPECT_LE(its, 6);
 }
 
 namespace {
@@ -222,13 +247,15 @@ struct StretchResult {
 /// mu (B - I1/3 I) - p I (plane strain, I1 = tr B + 1) is free of traction on the right side
 /// when p = mu (1/s^2 - I1/3); the top carries sigma_yy = mu (s^2 - 1/s^2). The sideways
 /// contraction accelerates (x'' = 2 c^2 X / s^3), which a small density keeps small.
-StretchResult pure_shear(bool incompressible) {
+/// With the rate form the deviatoric stress is mu (B - I) instead, and p = mu (1/s^2 - 1).
+StretchResult pure_shear(bool incompressible, bool rate_form = false, double k = 0.05) {
   Mesh mesh = test::distributed_square(0.125);
-  const double mu = 1.0, rho = 1e-3, c = 0.2, k = 0.05;
+  const double mu = 1.0, rho = 1e-3, c = 0.2;
   unified::UnifiedSettings settings;
   settings.tolerance = 1e-11;
   settings.max_cut_backs = 0;
   settings.solid_incompressible = incompressible;
+  settings.rate_form = rate_form;
   // Incompressible: only mu is used. Off: a compressible neo-Hookean, nu = 0.3.
   const solid::Material law = solid::make_material("neo-hookean", mu, 1.5);
   unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{},
@@ -247,13 +274,15 @@ StretchResult pure_shear(bool incompressible) {
     }
   }
   StretchResult r;
-  const int steps = 10;
+  const int steps = static_cast<int>(std::lround(0.5 / k));
   for (int n = 1; n <= steps; ++n) r.iterations.push_back(uc.step(n * k, k).iterations);
 
   // The pressure is constant over a step (cG(1)cG(0)) and balances the step's trapezoidal
   // mean stress: it is the stress state's at the step's midpoint.
   const double s = 1.0 + c * steps * k, s_mid = s - 0.5 * c * k;
-  auto pressure = [mu](double st) { return mu * (1.0 / (st * st) - (1.0 / (st * st) + st * st + 1.0) / 3.0); };
+  auto pressure = [mu, rate_form](double st) {
+    return rate_form ? mu * (1.0 / (st * st) - 1.0) : mu * (1.0 / (st * st) - (1.0 / (st * st) + st * st + 1.0) / 3.0);
+  };
   r.s = s, r.p_end = pressure(s), r.p_step = pressure(s_mid);
   const double syy_exact = mu * (s * s - 1.0 / (s * s));
   Eigen::Matrix2d F_exact = Eigen::Matrix2d::Zero();
@@ -264,12 +293,15 @@ StretchResult pure_shear(bool incompressible) {
   for (int cell = 0; cell < mesh.num_cells(); ++cell) {
     const Eigen::Matrix2d F = uc.deformation_gradients()[cell].topLeftCorner<2, 2>();
     r.f_error = std::max(r.f_error, (F - F_exact).cwiseAbs().maxCoeff());
-    // The solver's deviatoric Cauchy stress against mu J^{-5/3} (B - I1/3 I) of the same F.
+    // The solver's deviatoric Cauchy stress against mu J^{-5/3} (B - I1/3 I) of the same F, or
+    // the carried rate-form stress against mu (B - I).
     const double J = F.determinant();
-    const Eigen::Matrix2d tau = deviatoric.stress<2>(F) * F.transpose() / J;
     const Eigen::Matrix2d B = F * F.transpose();
+    const Eigen::Matrix2d tau = rate_form ? Eigen::Matrix2d(uc.solid_stresses()[cell].topLeftCorner<2, 2>())
+                                          : Eigen::Matrix2d(deviatoric.stress<2>(F) * F.transpose() / J);
     const Eigen::Matrix2d dev_B =
-        mu * std::pow(J, -5.0 / 3.0) * (B - (B.trace() + 1.0) / 3.0 * Eigen::Matrix2d::Identity());
+        rate_form ? Eigen::Matrix2d(mu * (B - Eigen::Matrix2d::Identity()))
+                  : Eigen::Matrix2d(mu * std::pow(J, -5.0 / 3.0) * (B - (B.trace() + 1.0) / 3.0 * Eigen::Matrix2d::Identity()));
     r.dev_error = std::max(r.dev_error, (tau - dev_B).cwiseAbs().maxCoeff());
     // The total stress with the exact pressure: no traction on the right, sigma_yy as exact.
     const Eigen::Matrix2d sigma = tau - r.p_end * Eigen::Matrix2d::Identity();
@@ -299,17 +331,38 @@ TEST(UnifiedIncompressible, PureShearGivesTheDeviatoricStressAndItsPressure) {
   for (int its : on.iterations) EXPECT_LE(its, 5);
 }
 
+TEST(UnifiedIncompressible, RateFormCarriesTheNeoHookeanStressToSecondOrder) {
+  const StretchResult coarse = pure_shear(true, true, 0.05), fine = pure_shear(true, true, 0.025);
+  if (world_rank() == 0)
+    std::printf("  rate form, s = %.3f: |tau - mu (B - I)| / mu %.3e (k = 0.05), %.3e (k = 0.025), ratio %.2f; |F - "
+                "diag(1/s, s)| %.2e, |sigma - exact| / mu %.2e, |P - p(t - k/2)| / mu %.2e, Newton %s\n",
+                fine.s, coarse.dev_error, fine.dev_error, coarse.dev_error / fine.dev_error, fine.f_error,
+                fine.sigma_error, fine.p_error, joined(fine.iterations).c_str());
+  // The same motion as the law at F; the carried stress drifts from mu (B - I) at second order.
+  EXPECT_LT(fine.det_error, 1e-5);
+  EXPECT_LT(fine.f_error, 1e-5);
+  EXPECT_GT(coarse.dev_error, 1e-8);  // the midpoint rule on B is not exact here: a drift to measure
+  EXPECT_LT(coarse.dev_error, 1e-4);
+  EXPECT_GT(coarse.dev_error / fine.dev_error, 3.5);
+  // The pressure is the one the rate form's stress needs for a free right side, to the drift.
+  EXPECT_LT(fine.sigma_error, 1e-5);
+  EXPECT_LT(fine.p_error, 1e-4);
+  for (int its : fine.iterations) EXPECT_LE(its, 5);
+}
+
 TEST(UnifiedIncompressible, TwoRanksGiveTheOneRankBlock) {
   if (world_size() == 1) GTEST_SKIP() << "needs two ranks";
-  const BlockResult both = loaded_block(MPI_COMM_WORLD, true);
-  if (world_rank() == 0) {
-    const BlockResult one = loaded_block(MPI_COMM_SELF, true);
-    std::printf("  corner: 2 ranks (%.12e, %.12e), 1 rank (%.12e, %.12e); max |P| %.12e vs %.12e\n", both.corner[0],
-                both.corner[1], one.corner[0], one.corner[1], both.pressure, one.pressure);
-    for (int a = 0; a < 2; ++a) EXPECT_NEAR(both.corner[a], one.corner[a], 1e-9 * std::abs(one.corner[1]));
-    EXPECT_NEAR(both.pressure, one.pressure, 1e-8 * one.pressure);
-    EXPECT_NEAR(both.det_error, one.det_error, 1e-8);
-    EXPECT_NEAR(both.det_median, one.det_median, 1e-8);
-    EXPECT_EQ(both.iterations, one.iterations);
+  for (bool rate_form : {false, true}) {
+    const BlockResult both = loaded_block(MPI_COMM_WORLD, true, rate_form);
+    if (world_rank() == 0) {
+      const BlockResult one = loaded_block(MPI_COMM_SELF, true, rate_form);
+      std::printf("  corner: 2 ranks (%.12e, %.12e), 1 rank (%.12e, %.12e); max |P| %.12e vs %.12e\n", both.corner[0],
+                  both.corner[1], one.corner[0], one.corner[1], both.pressure, one.pressure);
+      for (int a = 0; a < 2; ++a) EXPECT_NEAR(both.corner[a], one.corner[a], 1e-9 * std::abs(one.corner[1]));
+      EXPECT_NEAR(both.pressure, one.pressure, 1e-8 * one.pressure);
+      EXPECT_NEAR(both.det_error, one.det_error, 1e-8);
+      EXPECT_NEAR(both.det_median, one.det_median, 1e-8);
+      EXPECT_EQ(both.iterations, one.iterations);
+    }
   }
 }

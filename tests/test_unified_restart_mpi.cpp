@@ -2,7 +2,9 @@
 // peer"): Turek–Hron FSI1 on the level-0 mesh during the inflow ramp, where every step
 // changes the state. N steps in one run must equal N/2 steps, a checkpoint, and N/2 more
 // steps resumed from it — to round-off on the same rank count, and to solver tolerance when
-// the second half runs on another rank count (2 ranks written, 1 rank resumed).
+// the second half runs on another rank count (2 ranks written, 1 rank resumed). With the
+// rate form (7) the carried solid stress is part of the state: its resumed run must also
+// match, drift from mu (B - I) included.
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "unified/run_unified.hpp"
@@ -18,8 +20,11 @@ namespace {
 
 const char* names[] = {"ux_A", "uy_A", "drag", "lift"};
 
+const std::vector<Override> rate_form = {{"unified.solid_incompressible", "true", "test"},
+                                          {"unified.solid_stress", "rate", "test"}};
+
 std::vector<double> run(const std::string& tag, const std::string& end, MPI_Comm comm,
-                        const std::string& restart = "") {
+                        const std::string& restart = "", const std::vector<Override>& extra = {}) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag;
   std::vector<Override> overrides = {{"strategy", "unified", "test"},
                                      {"time.dt", "0.25", "test"},
@@ -27,6 +32,7 @@ std::vector<double> run(const std::string& tag, const std::string& end, MPI_Comm
                                      {"output.fields", "false", "test"},
                                      {"output.directory", dir, "test"}};
   if (!restart.empty()) overrides.push_back({"unified.restart", restart, "test"});
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
   const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);
   RunRecord record(comm, dir);
   unified::run_unified(c, record);
@@ -35,6 +41,7 @@ std::vector<double> run(const std::string& tag, const std::string& end, MPI_Comm
   std::vector<double> values;
   for (const char* name : names) values.push_back(s["quantities"][name]["value"]);
   values.push_back(s["quantities"]["nonlinear_iterations"]["total"]);
+  if (s["quantities"].contains("rate_stress_drift")) values.push_back(s["quantities"]["rate_stress_drift"]["value"]);
   return values;
 }
 
@@ -67,5 +74,22 @@ TEST(UnifiedRestart, HalfRunCheckpointAndResumeEqualsTheWholeRun) {
       EXPECT_NEAR(whole[i], serial[i], 1e-9 * std::abs(whole[i])) << names[i];
     }
   }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+TEST(UnifiedRestart, TheRateFormsStressIsInTheCheckpoint) {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const std::string np = "np" + std::to_string(size);
+  const auto whole = run(np + "-rate-whole", "2", MPI_COMM_WORLD, "", rate_form);
+  run(np + "-rate-first-half", "1", MPI_COMM_WORLD, "", rate_form);
+  const std::string checkpoint = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + np + "-rate-first-half/checkpoint.h5";
+  const auto resumed = run(np + "-rate-resumed", "2", MPI_COMM_WORLD, checkpoint, rate_form);
+  ASSERT_EQ(whole.size(), 6u);  // the four quantities, the iterations and the rate form's drift
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    if (rank() == 0) std::printf("  rate form, value %zu: whole %.15e, resumed %.15e\n", i, whole[i], resumed[i]);
+    EXPECT_NEAR(whole[i], resumed[i], 1e-12 * std::abs(whole[i])) << i;
+  }
+  EXPECT_GT(whole[5], 0.0);  // the drift is there to be carried
   MPI_Barrier(MPI_COMM_WORLD);
 }

@@ -34,6 +34,12 @@ UnifiedSettings unified_settings(const json& u) {
   s.quality_steps = u.at("quality_steps");
   s.split = u.at("iteration") == "split";
   s.solid_incompressible = u.at("solid_incompressible");
+  s.rate_form = u.at("solid_stress") == "rate";
+  if (s.rate_form && !s.solid_incompressible)
+    throw std::runtime_error(
+        "unified.solid_stress is 'rate': the rate form (7) is the incompressible neo-Hookean response, so the case "
+        "needs unified.solid_incompressible: true (or unified.solid_stress: deformation-gradient for a "
+        "compressible law)");
   return s;
 }
 
@@ -224,6 +230,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   record.set_quantity("cut_backs", {{"total", total_cut_backs}});
   record.set_quantity("quality_smoothings", {{"total", uc.quality_smoothings()}});
   record.set_quantity("stress_state_drift", {{"value", uc.stress_state_drift()}});
+  if (us.at("solid_stress") == "rate") record.set_quantity("rate_stress_drift", {{"value", uc.rate_stress_drift()}});
   if (us.at("solid_incompressible").get<bool>()) {  // the default run's summary stays as it was
     const auto volume = uc.solid_volume_change();
     record.set_quantity("solid_volume_change", {{"total", volume.total}, {"max_cell", volume.max_cell}});

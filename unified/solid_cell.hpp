@@ -25,7 +25,6 @@
 
 #include <Eigen/Dense>
 
-#include <tuple>
 #include <variant>
 
 namespace fsilab::unified {
@@ -44,24 +43,38 @@ Eigen::Matrix<double, D, D> solid_cell_F(const SolidCellData<D>& cell, double k)
   return cell.F_old + k * cell.w.transpose() * cell.G0;  // (grad_X w)_aJ = sum_i w_ia G0_iJ
 }
 
+/// The stress of a solid cell over the step: the first Piola stress at both ends and the
+/// derivative of the new one in F^n (D^2 x D^2, index solid::flat). A hyperelastic law gives
+/// it from F alone (path (b)); the rate form (7) from its carried stress (rate_form_cell.hpp).
+template <int D>
+struct SolidStressResponse {
+  Eigen::Matrix<double, D, D> P_old, P_new;
+  Eigen::Matrix<double, D * D, D * D> A;  ///< dP(F^n) / dF^n
+};
+
+/// Path (b): the law evaluated at F^{n-1} and at the iterate's F^n.
+template <int D>
+SolidStressResponse<D> hyperelastic_response(const SolidCellData<D>& cell, const solid::Material& law, double k) {
+  const Eigen::Matrix<double, D, D> F = solid_cell_F(cell, k);
+  return std::visit(
+      [&](const auto& m) {
+        return SolidStressResponse<D>{m.template stress<D>(cell.F_old), m.template stress<D>(F),
+                                      m.template tangent<D>(F)};
+      },
+      law);
+}
+
 /// Adds the Newton tangent to Ae and minus the residual to be, in the (D+1)-component layout
 /// of the continuum (dof = vertex * (D+1) + component; the pressure rows are left alone).
-/// `gravity`: body force per unit mass (D values), may be zero. Returns false (and adds
-/// nothing) if the iterate inverts the cell, det F^n <= 0, which the caller reports for all
-/// ranks at once.
+/// `gravity`: body force per unit mass (D values), may be zero. The caller has checked that
+/// the iterate does not invert the cell.
 template <int D>
-bool add_solid_cell(const SolidCellData<D>& cell, const solid::Material& law, double rho, double k,
+void add_solid_cell(const SolidCellData<D>& cell, const SolidStressResponse<D>& response, double rho, double k,
                     const Eigen::Matrix<double, D, 1>& gravity, ElementMatrix<(D + 1) * (D + 1)>& Ae,
                     ElementVector<(D + 1) * (D + 1)>& be) {
   constexpr int Nodes = D + 1, C = D + 1;
-  const Eigen::Matrix<double, D, D> F = solid_cell_F(cell, k);
-  if (F.determinant() <= 0.0) return false;
-  const auto [P_old, P_new, A] = std::visit(
-      [&](const auto& m) {
-        return std::make_tuple(m.template stress<D>(cell.F_old), m.template stress<D>(F), m.template tangent<D>(F));
-      },
-      law);
-  const Eigen::Matrix<double, D, D> P_mean = 0.5 * (P_old + P_new);
+  const auto& A = response.A;
+  const Eigen::Matrix<double, D, D> P_mean = 0.5 * (response.P_old + response.P_new);
   const auto& G0 = cell.G0;
   const double V0 = cell.volume0;
   // The P1 mass matrix of a simplex: |K| (1 + delta_ij) / ((D+1)(D+2)).
@@ -90,6 +103,16 @@ bool add_solid_cell(const SolidCellData<D>& cell, const solid::Material& law, do
       }
     }
   }
+}
+
+/// Path (b) in one call. Returns false (and adds nothing) if the iterate inverts the cell,
+/// det F^n <= 0, which the caller reports for all ranks at once.
+template <int D>
+bool add_solid_cell(const SolidCellData<D>& cell, const solid::Material& law, double rho, double k,
+                    const Eigen::Matrix<double, D, 1>& gravity, ElementMatrix<(D + 1) * (D + 1)>& Ae,
+                    ElementVector<(D + 1) * (D + 1)>& be) {
+  if (solid_cell_F(cell, k).determinant() <= 0.0) return false;
+  add_solid_cell<D>(cell, hyperelastic_response<D>(cell, law, k), rho, k, gravity, Ae, be);
   return true;
 }
 

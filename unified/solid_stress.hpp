@@ -27,30 +27,46 @@ namespace fsilab::unified {
 template <int D>
 using Tensor2 = Eigen::Matrix<double, D, D>;
 
-/// One midpoint step of the rate form (7): solves
-///   (tau_n - tau_o)/k = 2 mu sym(L) + L tau_m + tau_m L^T,  tau_m = (tau_n + tau_o)/2,
-/// a linear system in tau_n (D^2 unknowns) with the Kronecker form of tau -> L tau + tau L^T.
+/// The operator tau -> L tau + tau L^T as a D^2 x D^2 matrix on vec(tau) (row-major,
+/// index i * D + j): the convected part of the rate form.
 template <int D>
-Tensor2<D> advance_rate_stress(const Tensor2<D>& tau_old, const Tensor2<D>& L, double mu, double k) {
+Eigen::Matrix<double, D * D, D * D> convected_operator(const Tensor2<D>& L) {
   constexpr int N = D * D;
-  Eigen::Matrix<double, N, N> op = Eigen::Matrix<double, N, N>::Zero();  // vec(L t + t L^T)
+  Eigen::Matrix<double, N, N> op = Eigen::Matrix<double, N, N>::Zero();
   for (int i = 0; i < D; ++i)
     for (int j = 0; j < D; ++j)
       for (int m = 0; m < D; ++m) {
         op(i * D + j, m * D + j) += L(i, m);  // (L t)_ij = L_im t_mj
         op(i * D + j, i * D + m) += L(j, m);  // (t L^T)_ij = t_im L_jm
       }
-  const Tensor2<D> rate_old = L * tau_old + tau_old * L.transpose();
-  const Tensor2<D> rhs = tau_old + k * (mu * (L + L.transpose()) + 0.5 * rate_old);
-  Eigen::Matrix<double, N, 1> b;
+  return op;
+}
+
+template <int D>
+Eigen::Matrix<double, D * D, 1> flatten(const Tensor2<D>& t) {
+  Eigen::Matrix<double, D * D, 1> v;
   for (int i = 0; i < D; ++i)
-    for (int j = 0; j < D; ++j) b[i * D + j] = rhs(i, j);
+    for (int j = 0; j < D; ++j) v[i * D + j] = t(i, j);
+  return v;
+}
+template <int D>
+Tensor2<D> unflatten(const Eigen::Matrix<double, D * D, 1>& v) {
+  Tensor2<D> t;
+  for (int i = 0; i < D; ++i)
+    for (int j = 0; j < D; ++j) t(i, j) = v[i * D + j];
+  return t;
+}
+
+/// One midpoint step of the rate form (7): solves
+///   (tau_n - tau_o)/k = 2 mu sym(L) + L tau_m + tau_m L^T,  tau_m = (tau_n + tau_o)/2,
+/// a linear system in tau_n (D^2 unknowns), (I - k/2 op(L)) vec tau_n = vec rhs.
+template <int D>
+Tensor2<D> advance_rate_stress(const Tensor2<D>& tau_old, const Tensor2<D>& L, double mu, double k) {
+  constexpr int N = D * D;
+  const Eigen::Matrix<double, N, N> op = convected_operator<D>(L);
+  const Tensor2<D> rhs = tau_old + k * (mu * (L + L.transpose()) + 0.5 * (L * tau_old + tau_old * L.transpose()));
   const Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Identity() - 0.5 * k * op;
-  const Eigen::Matrix<double, N, 1> x = A.partialPivLu().solve(b);
-  Tensor2<D> tau;
-  for (int i = 0; i < D; ++i)
-    for (int j = 0; j < D; ++j) tau(i, j) = x[i * D + j];
-  return tau;
+  return unflatten<D>(A.partialPivLu().solve(flatten<D>(rhs)));
 }
 
 /// One Cayley (midpoint) step of D_t F = L F.

@@ -5,6 +5,7 @@
 #include "fluid/gls_cell.hpp"
 #include "fluid/mesh_quality.hpp"
 #include "fluid/nonlinear_measures.hpp"
+#include "unified/rate_form_cell.hpp"
 #include "unified/solid_cell.hpp"
 #include "unified/solid_pressure.hpp"
 
@@ -99,9 +100,12 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
       fluid_residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       mesh_velocity_(mesh.x.size(), 0.0),
       F_(mesh.num_cells(), Eigen::Matrix3d::Identity()),
+      tau_(mesh.num_cells(), Eigen::Matrix3d::Zero()),
       G0_inv_(mesh.num_cells(), Eigen::Matrix3d::Identity()) {
   if (static_cast<int>(solid_cell_.size()) != mesh.num_cells())
     throw std::invalid_argument("unified: the phase must have one entry per local cell");
+  if (settings_.rate_form && !settings_.solid_incompressible)
+    throw std::invalid_argument("unified: the rate form (7) of the solid stress needs the incompressible solid");
   const int d = mesh.dim;
   for (int c = 0; c < mesh.num_cells(); ++c) {
     G0_inv_[c] = cell_jacobian(mesh, c).inverse();
@@ -196,11 +200,19 @@ bool UnifiedContinuum::assemble(la::FECrsMatrix& J, la::FEMultiVector& rhs, la::
           cell.u_old(i, a) = old_values[dofs[i * C + a]];
         }
       const bool incompressible = settings_.solid_incompressible;
-      if (!add_solid_cell<D>(cell, incompressible ? deviatoric_law_ : solid_.law, solid_.rho, k, gravity, Ae, be))
+      if (solid_cell_F<D>(cell, k).determinant() <= 0.0) {
         inverted = true;
-      else if (incompressible)
-        add_solid_pressure<D>(cell, vertex_pressures<D>(w_values, dofs), vertex_pressures<D>(old_values, dofs), k,
-                              solid_delta1(fluid_.stabilization.kappa1, solid_.rho, shear_modulus_, h0_[c], k), Ae, be);
+      } else {
+        const SolidStressResponse<D> response =
+            settings_.rate_form
+                ? rate_form_response<D>(cell, tau_[c].template topLeftCorner<D, D>(), shear_modulus_, k)
+                : hyperelastic_response<D>(cell, incompressible ? deviatoric_law_ : solid_.law, k);
+        add_solid_cell<D>(cell, response, solid_.rho, k, gravity, Ae, be);
+        if (incompressible)
+          add_solid_pressure<D>(cell, vertex_pressures<D>(w_values, dofs), vertex_pressures<D>(old_values, dofs), k,
+                                solid_delta1(fluid_.stabilization.kappa1, solid_.rho, shear_modulus_, h0_[c], k), Ae,
+                                be);
+      }
       for (int i = 0; i < N; ++i) rhs_values[dofs[i]] += be[i];
       return;
     }
@@ -322,7 +334,16 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
         for (int a = 0; a < d; ++a)
           for (int b = 0; b < d; ++b) gradX(a, b) += wv[dofs[i * nc + a]] * g[b];
       }
+      const Eigen::Matrix3d F_old = F_[c];
       F_[c].topLeftCorner(d, d) += k * gradX.topLeftCorner(d, d);
+      if (settings_.rate_form) {
+        if (d == 2)
+          tau_[c].topLeftCorner<2, 2>() = advance_rate_stress<2>(
+              tau_[c].topLeftCorner<2, 2>(),
+              step_velocity_gradient<2>(F_old.topLeftCorner<2, 2>(), F_[c].topLeftCorner<2, 2>(), k), shear_modulus_, k);
+        else
+          tau_[c] = advance_rate_stress<3>(tau_[c], step_velocity_gradient<3>(F_old, F_[c], k), shear_modulus_, k);
+      }
     }
   }
   auto u = solution_->getDataNonConst(0);
@@ -332,7 +353,7 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
 }
 
 UnifiedContinuum::Snapshot UnifiedContinuum::snapshot() const {
-  return {la::Vector(*solution_, Teuchos::Copy), mesh_->x, F_};
+  return {la::Vector(*solution_, Teuchos::Copy), mesh_->x, F_, tau_};
 }
 
 void UnifiedContinuum::restore(const Snapshot& s) {
@@ -340,6 +361,7 @@ void UnifiedContinuum::restore(const Snapshot& s) {
   solution_->assign(s.u);
   mesh_->x = s.x;
   F_ = s.F;
+  tau_ = s.tau;
 }
 
 UnifiedStepResult UnifiedContinuum::advance(double t_end, double dt, int depth, const Snapshot& start) {
@@ -416,23 +438,27 @@ std::array<double, 3> UnifiedContinuum::displacement_at(const std::array<double,
 }
 
 void UnifiedContinuum::write_checkpoint(const std::string& path, const CheckpointState& state) const {
-  std::vector<double> F, phase;
+  std::vector<double> F, tau, phase;
   for (int c = 0; c < mesh_->num_cells(); ++c) {
-    for (int i = 0; i < 9; ++i) F.push_back(F_[c](i / 3, i % 3));
+    for (int i = 0; i < 9; ++i) F.push_back(F_[c](i / 3, i % 3)), tau.push_back(tau_[c](i / 3, i % 3));
     phase.push_back(theta(c));
   }
   fsilab::write_checkpoint(path, *mesh_, state, {{"solution", &space_, solution_.get()}},
-                           {{"deformation_gradient", &F, 9}, {"phase", &phase, 1}});
+                           {{"deformation_gradient", &F, 9}, {"solid_stress", &tau, 9}, {"phase", &phase, 1}});
 }
 
 CheckpointState UnifiedContinuum::read_checkpoint(const std::string& path) {
-  std::vector<double> F, phase;
-  const CheckpointState state = fsilab::read_checkpoint(path, *mesh_, {{"solution", &space_, solution_.get()}},
-                                                        {{"deformation_gradient", &F, 9}, {"phase", &phase, 1}});
+  std::vector<double> F, tau, phase;
+  const CheckpointState state =
+      fsilab::read_checkpoint(path, *mesh_, {{"solution", &space_, solution_.get()}},
+                              {{"deformation_gradient", &F, 9}, {"solid_stress", &tau, 9}, {"phase", &phase, 1}});
   bool same_phase = true;
   for (int c = 0; c < mesh_->num_cells(); ++c) {
     same_phase = same_phase && phase[c] == theta(c);
-    for (int i = 0; i < 9; ++i) F_[c](i / 3, i % 3) = F[static_cast<std::size_t>(c) * 9 + i];
+    for (int i = 0; i < 9; ++i) {
+      F_[c](i / 3, i % 3) = F[static_cast<std::size_t>(c) * 9 + i];
+      tau_[c](i / 3, i % 3) = tau[static_cast<std::size_t>(c) * 9 + i];
+    }
   }
   if (any_rank(!same_phase, mesh_->comm))
     throw std::runtime_error(path + ": the checkpoint's phase (fluid/solid cells) is not this case's");
@@ -462,6 +488,20 @@ double UnifiedContinuum::stress_state_drift() const {
     if (!solid_cell_[c]) continue;
     const Eigen::Matrix3d F_geometry = cell_jacobian(*mesh_, c) * G0_inv_[c];
     drift = std::max(drift, (F_geometry - F_[c]).topLeftCorner(d, d).cwiseAbs().maxCoeff());
+  }
+  double global = 0.0;
+  MPI_Allreduce(&drift, &global, 1, MPI_DOUBLE, MPI_MAX, mesh_->comm);
+  return global;
+}
+
+double UnifiedContinuum::rate_stress_drift() const {
+  const int d = dim();
+  double drift = 0.0;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    if (!solid_cell_[c]) continue;
+    const Eigen::MatrixXd F = F_[c].topLeftCorner(d, d);
+    const Eigen::MatrixXd neo_hookean = shear_modulus_ * (F * F.transpose() - Eigen::MatrixXd::Identity(d, d));
+    drift = std::max(drift, (tau_[c].topLeftCorner(d, d) - neo_hookean).cwiseAbs().maxCoeff() / shear_modulus_);
   }
   double global = 0.0;
   MPI_Allreduce(&drift, &global, 1, MPI_DOUBLE, MPI_MAX, mesh_->comm);

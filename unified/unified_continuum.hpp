@@ -16,7 +16,8 @@
 /// pressure is the fluid's: its equation holds on the fluid cells, and at a vertex with no
 /// fluid cell it is zero — the solid's volumetric response is its law's. With
 /// `solid_incompressible` the pressure and its constraint hold in the solid cells as well, and
-/// the solid's stress is deviatoric minus p I (solid_pressure.hpp).
+/// the solid's stress is deviatoric minus p I (solid_pressure.hpp); its deviatoric part is a
+/// law at F or, with `rate_form`, the paper's rate equation (7) (rate_form_cell.hpp).
 ///
 /// A step that does not converge (or inverts a cell) is redone as two half steps, down to
 /// `max_cut_backs` halvings; then the run stops with the cause (Diverged). Never accepted
@@ -64,6 +65,10 @@ struct UnifiedSettings {
   /// law's shear modulus minus p I (solid_pressure.hpp). Off: the law's own stress, the
   /// pressure zero where no fluid cell reaches.
   bool solid_incompressible = false;
+  /// The solid stress as the paper's rate form (7), tau carried per cell (rate_form_cell.hpp),
+  /// instead of a law evaluated at F (path (b)). Needs solid_incompressible: (7) is the
+  /// deviatoric neo-Hookean response of the law's shear modulus, the pressure the rest.
+  bool rate_form = false;
 };
 
 struct SolidMaterial {
@@ -113,6 +118,11 @@ class UnifiedContinuum {
   std::array<double, 3> displacement_at(const std::array<double, 3>& X) const;
   /// Largest |F^n - F(geometry)| over the solid cells: the state and the mesh agree (collective).
   double stress_state_drift() const;
+  /// With rate_form: the largest |tau - mu (F F^T - I)| / mu over the solid cells, how far the
+  /// integrated rate form (7) has drifted from the neo-Hookean stress it integrates (collective).
+  double rate_stress_drift() const;
+  /// The carried stress tau per local cell (zero unless rate_form), top-left D x D used.
+  const std::vector<Eigen::Matrix3d>& solid_stresses() const { return tau_; }
   const std::vector<Eigen::Matrix3d>& deformation_gradients() const { return F_; }
   /// How far the solid is from keeping its volume: the relative change of its total volume,
   /// and the largest |det F - 1| of a cell (collective).
@@ -135,7 +145,7 @@ class UnifiedContinuum {
   struct Snapshot {
     la::Vector u;
     std::vector<double> x;
-    std::vector<Eigen::Matrix3d> F;
+    std::vector<Eigen::Matrix3d> F, tau;
   };
   Snapshot snapshot() const;
   void restore(const Snapshot& s);
@@ -162,6 +172,7 @@ class UnifiedContinuum {
   Teuchos::RCP<la::Vector> solution_, fluid_residual_;
   std::vector<double> mesh_velocity_;
   std::vector<Eigen::Matrix3d> F_;       ///< per local cell (identity in fluid cells), top-left D x D used
+  std::vector<Eigen::Matrix3d> tau_;     ///< the rate form's stress per local cell (zero unless rate_form)
   std::vector<Eigen::Matrix3d> G0_inv_;  ///< reference J^{-1} per cell, for the geometric F check
   std::vector<double> h0_;               ///< reference cell diameters
   fluid::VelocityConditions conditions_;
