@@ -7,7 +7,10 @@
 //   solver's lumped interface traction (measured: drag 3e-6, lift 3e-4, uy_A 3e-3, ux_A 4e-4);
 // * against the benchmark, the level-0 drag within 5 % (measured +4.7 %; the lift and uy_A
 //   of this coarse wake are far off — benchmarks/RESULTS.md has the mesh study);
-// * on two ranks, the quantities equal those of the same run on one rank to solver tolerance.
+// * on two ranks, the quantities equal those of the same run on one rank to solver tolerance;
+// * with GMRES + ILU(1) in place of the direct solve (per rank: block Jacobi on two), the
+//   ramp's state is the direct solve's to the Krylov tolerance, in as many Newton iterations
+//   or one more.
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
@@ -21,16 +24,17 @@ using namespace fsilab;
 
 namespace {
 
-nlohmann::json run(const std::string& strategy, MPI_Comm comm, const std::string& tag) {
+nlohmann::json run(const std::string& strategy, MPI_Comm comm, const std::string& tag,
+                   const std::vector<Override>& extra = {{"time.end", "12", "test"}}) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/fsi1-" + strategy + "-" + tag;
-  const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml",
-                               {{"strategy", strategy, "test"},
-                                {"time.dt", "0.25", "test"},
-                                {"time.end", "12", "test"},
-                                {"fem.degree", "1", "test"},
-                                {"coupling.convergence.relative_tolerance", "1e-7", "test"},
-                                {"output.fields", "false", "test"},
-                                {"output.directory", dir, "test"}});
+  std::vector<Override> overrides = {{"strategy", strategy, "test"},
+                                     {"time.dt", "0.25", "test"},
+                                     {"fem.degree", "1", "test"},
+                                     {"coupling.convergence.relative_tolerance", "1e-7", "test"},
+                                     {"output.fields", "false", "test"},
+                                     {"output.directory", dir, "test"}};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);
   RunRecord record(comm, dir);
   if (strategy == "unified") unified::run_unified(c, record);
   else coupling::run_fsi(c, record);
@@ -78,4 +82,26 @@ TEST(UnifiedFsi1, TwoRanksGiveTheOneRankResult) {
     }
   }
   MPI_Barrier(MPI_COMM_WORLD);
+}
+
+TEST(UnifiedFsi1, KrylovSolvesReachTheDirectSolvesState) {
+  const std::string np = "np" + std::to_string(ranks());
+  const std::vector<Override> ramp = {{"time.end", "2", "test"}};
+  std::vector<Override> krylov = ramp;
+  for (const auto& [key, value] : {std::pair{"solver.type", "krylov"}, std::pair{"solver.fill_level", "1"},
+                                   std::pair{"solver.tolerance", "1e-9"}, std::pair{"solver.restart", "100"},
+                                   std::pair{"solver.max_iterations", "3000"}})
+    krylov.push_back({key, value, "test"});
+  const auto direct = run("unified", MPI_COMM_WORLD, np + "-direct", ramp);
+  const auto gmres = run("unified", MPI_COMM_WORLD, np + "-gmres-ilu1", krylov);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
+    const double a = gmres[name]["value"], b = direct[name]["value"];
+    if (rank == 0) std::printf("  %s: GMRES + ILU(1) %.12e, direct %.12e\n", name, a, b);
+    EXPECT_NEAR(a, b, 1e-6 * std::abs(b)) << name;
+  }
+  const int its_direct = direct["nonlinear_iterations"]["total"], its_gmres = gmres["nonlinear_iterations"]["total"];
+  if (rank == 0) std::printf("  Newton iterations over the ramp: direct %d, GMRES %d\n", its_direct, its_gmres);
+  EXPECT_LE(its_gmres, its_direct + 8);  // one more per step at most
 }
