@@ -17,6 +17,7 @@
 #include "core/run_record.hpp"
 #include "coupling/interface_map.hpp"
 #include "coupling/partitioned_fsi.hpp"
+#include "support/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,6 +27,7 @@
 #include <set>
 
 using namespace fsilab;
+using test::world_size;
 
 namespace {
 
@@ -35,12 +37,6 @@ int rank_of(MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   return rank;
-}
-
-int ranks() {
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  return size;
 }
 
 /// The fluid and solid regions of the FSI1 mesh, as run_fsi cuts and distributes them.
@@ -75,7 +71,7 @@ std::vector<double> positions_on_root(const Mesh& mesh, const std::vector<int>& 
   std::vector<double> mine;
   for (int v : vertices) mine.insert(mine.end(), {mesh.vertex(v)[0], mesh.vertex(v)[1], double(rank_of(mesh.comm))});
   int n = static_cast<int>(mine.size());
-  std::vector<int> counts(static_cast<std::size_t>(ranks())), offsets(counts.size() + 1, 0);
+  std::vector<int> counts(static_cast<std::size_t>(world_size())), offsets(counts.size() + 1, 0);
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
   for (std::size_t q = 0; q < counts.size(); ++q) offsets[q + 1] = offsets[q] + counts[q];
   std::vector<double> all(static_cast<std::size_t>(offsets.back()));
@@ -135,7 +131,7 @@ TEST(InterfaceMapRanks, DisplacementReachesEveryFluidVertexOfTheInterface) {
   const int split = split_twins(r, imap);
   if (rank_of(MPI_COMM_WORLD) == 0) {
     std::printf("  %d interface vertices, %d with fluid and solid twins on different ranks\n", imap.global_size(), split);
-    if (ranks() > 1) {
+    if (world_size() > 1) {
       EXPECT_GT(split, 0);
     }
   }
@@ -188,15 +184,15 @@ nlohmann::json run_fsi1(MPI_Comm comm, const std::string& tag) {
 }  // namespace
 
 TEST(CouplingFsi1Ranks, SeveralRanksGiveTheOneRankResult) {
-  if (ranks() == 1) GTEST_SKIP() << "needs several ranks";
-  const auto world = run_fsi1(MPI_COMM_WORLD, "np" + std::to_string(ranks()));
+  if (world_size() == 1) GTEST_SKIP() << "needs several ranks";
+  const auto world = run_fsi1(MPI_COMM_WORLD, "np" + std::to_string(world_size()));
   // Every rank repeats the run alone (no rank idles in a barrier meanwhile) and compares.
   const int rank = rank_of(MPI_COMM_WORLD);
   const auto alone = run_fsi1(MPI_COMM_SELF, "np1-rank" + std::to_string(rank));
   for (const char* name : {"ux_A", "uy_A", "drag", "lift", "u_interface_max", "x_interface_max"}) {
     const double a = world[name]["value"], b = alone[name]["value"];
     if (rank == 0)
-      std::printf("  %s: %d ranks %.12e, 1 rank %.12e (relative difference %.1e)\n", name, ranks(), a, b,
+      std::printf("  %s: %d ranks %.12e, 1 rank %.12e (relative difference %.1e)\n", name, world_size(), a, b,
                   std::abs(a - b) / std::abs(b));
     EXPECT_NEAR(a, b, 1e-8 * std::abs(b)) << name;
   }

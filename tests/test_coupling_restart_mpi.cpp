@@ -13,6 +13,7 @@
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
+#include "support/world.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -25,6 +26,7 @@
 #include <sstream>
 
 using namespace fsilab;
+using test::world_size;
 
 namespace {
 
@@ -35,12 +37,6 @@ int rank_of(MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   return rank;
-}
-
-int ranks() {
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  return size;
 }
 
 std::string directory(const std::string& tag) { return std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag; }
@@ -134,7 +130,7 @@ void drop_iqn_columns(const std::string& checkpoint, const std::string& copy) {
   MPI_Barrier(MPI_COMM_WORLD);
 }
 
-std::string np() { return "np" + std::to_string(ranks()); }
+std::string np() { return "np" + std::to_string(world_size()); }
 
 /// Whole run, first half, and the second half resumed from its checkpoint, on all ranks.
 void check_restart(const std::string& strategy) {
@@ -143,7 +139,7 @@ void check_restart(const std::string& strategy) {
   const std::string checkpoint = directory(np() + "-" + strategy + "-first-half") + "/checkpoint.h5";
   const Result resumed = run(MPI_COMM_WORLD, np() + "-" + strategy + "-resumed", strategy, "1", checkpoint);
   expect_same(whole, resumed, 1e-12, strategy);
-  if (ranks() > 1) {
+  if (world_size() > 1) {
     // Every rank resumes the 2-rank checkpoint alone (no rank idles in a barrier meanwhile):
     // the same state, up to the round-off of another partition's sums.
     const std::string tag = np() + "-" + strategy + "-resumed-np1-rank" + std::to_string(rank_of(MPI_COMM_WORLD));

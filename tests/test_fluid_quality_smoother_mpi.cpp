@@ -11,6 +11,7 @@
 #include "core/gmsh_io.hpp"
 #include "core/partition.hpp"
 #include "fluid/quality_smoother.hpp"
+#include "support/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,15 +21,10 @@
 #include <map>
 
 using namespace fsilab;
+using test::world_rank;
 using namespace fsilab::fluid;
 
 namespace {
-
-int world_rank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
 
 // Interior vertices within `radius` of the centre turn about the z axis through it by
 // angle * (1 - r/radius)^2: smooth, exactly the identity near the boundary, and strongly

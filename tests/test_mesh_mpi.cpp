@@ -6,6 +6,7 @@
 #include "core/mesh_source.hpp"
 #include "core/partition.hpp"
 #include "core/probe.hpp"
+#include "support/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,14 +16,9 @@
 #include <fstream>
 
 using namespace fsilab;
+using test::world_rank;
 
 namespace {
-
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
 
 Mesh box(int dim, double h, int level) {
   GlobalMesh g;

@@ -15,12 +15,14 @@
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
 #include "unified/run_unified.hpp"
+#include "support/world.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 using namespace fsilab;
+using test::world_size;
 
 namespace {
 
@@ -43,18 +45,12 @@ nlohmann::json run(const std::string& strategy, MPI_Comm comm, const std::string
   return q;
 }
 
-int ranks() {
-  int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  return size;
-}
-
 }  // namespace
 
 TEST(UnifiedFsi1, SameSteadyStateAsThePartitionedCoupling) {
   // On one rank only: the comparison is the same on two, which the 1 = 2 rank tests of each
   // solver (below, and coupling_fsi1_ranks_np2) cover at a fraction of the cost.
-  if (ranks() > 1) GTEST_SKIP() << "one-rank comparison";
+  if (world_size() > 1) GTEST_SKIP() << "one-rank comparison";
   const auto u = run("unified", MPI_COMM_WORLD, "np1"), p = run("aitken", MPI_COMM_WORLD, "np1");
   const std::pair<const char*, double> tolerance[] = {{"drag", 1e-4}, {"lift", 2e-3}, {"uy_A", 1e-2}, {"ux_A", 1e-2}};
   for (const auto& [name, tol] : tolerance) {
@@ -68,7 +64,7 @@ TEST(UnifiedFsi1, SameSteadyStateAsThePartitionedCoupling) {
 }
 
 TEST(UnifiedFsi1, TwoRanksGiveTheOneRankResult) {
-  if (ranks() == 1) GTEST_SKIP() << "needs two ranks";
+  if (world_size() == 1) GTEST_SKIP() << "needs two ranks";
   const auto world = run("unified", MPI_COMM_WORLD, "np2");
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -85,7 +81,7 @@ TEST(UnifiedFsi1, TwoRanksGiveTheOneRankResult) {
 }
 
 TEST(UnifiedFsi1, KrylovSolvesReachTheDirectSolvesState) {
-  const std::string np = "np" + std::to_string(ranks());
+  const std::string np = "np" + std::to_string(world_size());
   const std::vector<Override> ramp = {{"time.end", "2", "test"}};
   std::vector<Override> krylov = ramp;
   for (const auto& [key, value] : {std::pair{"solver.type", "krylov"}, std::pair{"solver.fill_level", "1"},

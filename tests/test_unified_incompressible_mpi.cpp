@@ -23,6 +23,7 @@
 #include "unified/unified_continuum.hpp"
 
 #include "support/distributed_square.hpp"
+#include "support/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,19 +32,12 @@
 #include <random>
 
 using namespace fsilab;
+using test::max_over;
+using test::sum_over;
+using test::world_rank;
+using test::world_size;
 
 namespace {
-
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 Mesh square_on(MPI_Comm comm, double h) {
   GlobalMesh global;
@@ -51,17 +45,6 @@ Mesh square_on(MPI_Comm comm, double h) {
   MPI_Comm_rank(comm, &rank);
   if (rank == 0) global = unit_box_mesh(2, h, 0);
   return distribute(global, comm);
-}
-
-double max_over(double local, MPI_Comm comm) {
-  double global = 0.0;
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, comm);
-  return global;
-}
-double sum_over(double local, MPI_Comm comm) {
-  double global = 0.0;
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, comm);
-  return global;
 }
 
 double total_area(const Mesh& mesh) {

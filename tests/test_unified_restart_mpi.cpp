@@ -8,6 +8,7 @@
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "unified/run_unified.hpp"
+#include "support/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 #include <vector>
 
 using namespace fsilab;
+using test::world_rank;
 
 namespace {
 
@@ -45,12 +47,6 @@ std::vector<double> run(const std::string& tag, const std::string& end, MPI_Comm
   return values;
 }
 
-int rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
 }  // namespace
 
 TEST(UnifiedRestart, HalfRunCheckpointAndResumeEqualsTheWholeRun) {
@@ -63,10 +59,10 @@ TEST(UnifiedRestart, HalfRunCheckpointAndResumeEqualsTheWholeRun) {
   const auto resumed = run(np + "-resumed", "2", MPI_COMM_WORLD, checkpoint);
   for (std::size_t i = 0; i < whole.size(); ++i) {
     const char* name = i < 4 ? names[i] : "nonlinear iterations";
-    if (rank() == 0) std::printf("  %s: whole %.15e, resumed %.15e\n", name, whole[i], resumed[i]);
+    if (world_rank() == 0) std::printf("  %s: whole %.15e, resumed %.15e\n", name, whole[i], resumed[i]);
     EXPECT_NEAR(whole[i], resumed[i], 1e-12 * std::abs(whole[i])) << name;
   }
-  if (size > 1 && rank() == 0) {
+  if (size > 1 && world_rank() == 0) {
     // The 2-rank checkpoint resumed on one rank: the same state up to the solver's round-off.
     const auto serial = run("np1-resumed-from-np2", "2", MPI_COMM_SELF, checkpoint);
     for (std::size_t i = 0; i < 4; ++i) {
@@ -87,7 +83,7 @@ TEST(UnifiedRestart, TheRateFormsStressIsInTheCheckpoint) {
   const auto resumed = run(np + "-rate-resumed", "2", MPI_COMM_WORLD, checkpoint, rate_form);
   ASSERT_EQ(whole.size(), 6u);  // the four quantities, the iterations and the rate form's drift
   for (std::size_t i = 0; i < whole.size(); ++i) {
-    if (rank() == 0) std::printf("  rate form, value %zu: whole %.15e, resumed %.15e\n", i, whole[i], resumed[i]);
+    if (world_rank() == 0) std::printf("  rate form, value %zu: whole %.15e, resumed %.15e\n", i, whole[i], resumed[i]);
     EXPECT_NEAR(whole[i], resumed[i], 1e-12 * std::abs(whole[i])) << i;
   }
   EXPECT_GT(whole[5], 0.0);  // the drift is there to be carried
