@@ -27,17 +27,13 @@
 #include <set>
 
 using namespace fsilab;
+using test::rank_of;
 using test::world_size;
 
 namespace {
 
 const std::string case_file = std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml";
 
-int rank_of(MPI_Comm comm) {
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  return rank;
-}
 
 /// The fluid and solid regions of the FSI1 mesh, as run_fsi cuts and distributes them.
 struct Regions {

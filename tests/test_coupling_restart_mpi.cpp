@@ -26,6 +26,7 @@
 #include <sstream>
 
 using namespace fsilab;
+using test::rank_of;
 using test::world_size;
 
 namespace {
@@ -33,11 +34,6 @@ namespace {
 const std::string case_file = std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml";
 const char* names[] = {"ux_A", "uy_A", "drag", "lift"};
 
-int rank_of(MPI_Comm comm) {
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  return rank;
-}
 
 std::string directory(const std::string& tag) { return std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag; }
 

@@ -38,14 +38,12 @@ Tensor2<D> step_velocity_gradient(const Tensor2<D>& F_old, const Tensor2<D>& F_n
 template <int D>
 SolidStressResponse<D> rate_form_response(const SolidCellData<D>& cell, const Tensor2<D>& tau_old, double mu,
                                           double k) {
-  constexpr int N = D * D;
   const Tensor2<D> I = Tensor2<D>::Identity();
   const Tensor2<D> F_new = solid_cell_F(cell, k);
   const Tensor2<D> Fm_inv = (0.5 * (F_new + cell.F_old)).inverse();
-  const Tensor2<D> L = (F_new - cell.F_old) / k * Fm_inv;
-  const auto lu = (Eigen::Matrix<double, N, N>::Identity() - 0.5 * k * convected_operator<D>(L)).partialPivLu();
-  const Tensor2<D> rhs = tau_old + k * (mu * (L + L.transpose()) + 0.5 * (L * tau_old + tau_old * L.transpose()));
-  const Tensor2<D> tau_new = unflatten<D>(lu.solve(flatten<D>(rhs)));
+  const Tensor2<D> L = (F_new - cell.F_old) / k * Fm_inv;  // step_velocity_gradient, F̄^{-1} kept
+  const RateStressStep<D> step(tau_old, L, mu, k);
+  const Tensor2<D>& tau_new = step.tau_new;
   const Tensor2<D> H = F_new.inverse().transpose();
   const Tensor2<D> S = tau_old + tau_new;
   const Tensor2<D> left = I - 0.5 * k * L;
@@ -60,7 +58,7 @@ SolidStressResponse<D> rate_form_response(const SolidCellData<D>& cell, const Te
       // dL = (I - k/2 L) d(grad_X Ū) F̄^{-1}; (I - k/2 op(L)) dtau = k (mu (dL + dL^T) + op(dL) S / 2).
       const Tensor2<D> dL = left * (E / k) * Fm_inv;
       const Tensor2<D> dtau = unflatten<D>(
-          lu.solve(flatten<D>(k * (mu * (dL + dL.transpose()) + 0.5 * (dL * S + S * dL.transpose())))));
+          step.lu.solve(flatten<D>(k * (mu * (dL + dL.transpose()) + 0.5 * (dL * S + S * dL.transpose())))));
       const Tensor2<D> dP = dtau * H - tau_new * H * E.transpose() * H;
       for (int a = 0; a < D; ++a)
         for (int J = 0; J < D; ++J) r.A(solid::flat<D>(a, J), solid::flat<D>(b, c)) = dP(a, J);

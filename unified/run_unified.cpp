@@ -107,8 +107,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   const Teuchos::ParameterList solver_list = solver_parameters_from_json(settings.value("solver", json::object()));
   const std::vector<int> fixed = fluid::facet_tags(mesh, cs.at("fixed").get<std::vector<std::string>>());
   const std::vector<double> reference_x = mesh.x;
-  UnifiedContinuum uc(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, unified_settings(settings.at("unified")),
-                      fixed, solver_list);
+  const UnifiedSettings continuum_settings = unified_settings(settings.at("unified"));
+  UnifiedContinuum uc(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings, fixed, solver_list);
   uc.add_velocity_condition(fluid::inflow_condition(mesh, fp.inflow));
   // The solid's clamped edge is a no-slip wall of the continuum.
   std::vector<std::string> walls = fp.no_slip;
@@ -230,8 +230,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   record.set_quantity("cut_backs", {{"total", total_cut_backs}});
   record.set_quantity("quality_smoothings", {{"total", uc.quality_smoothings()}});
   record.set_quantity("stress_state_drift", {{"value", uc.stress_state_drift()}});
-  if (us.at("solid_stress") == "rate") record.set_quantity("rate_stress_drift", {{"value", uc.rate_stress_drift()}});
-  if (us.at("solid_incompressible").get<bool>()) {  // the default run's summary stays as it was
+  if (continuum_settings.rate_form) record.set_quantity("rate_stress_drift", {{"value", uc.rate_stress_drift()}});
+  if (continuum_settings.solid_incompressible) {  // the default run's summary stays as it was
     const auto volume = uc.solid_volume_change();
     record.set_quantity("solid_volume_change", {{"total", volume.total}, {"max_cell", volume.max_cell}});
   }

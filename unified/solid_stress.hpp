@@ -59,14 +59,25 @@ Tensor2<D> unflatten(const Eigen::Matrix<double, D * D, 1>& v) {
 
 /// One midpoint step of the rate form (7): solves
 ///   (tau_n - tau_o)/k = 2 mu sym(L) + L tau_m + tau_m L^T,  tau_m = (tau_n + tau_o)/2,
-/// a linear system in tau_n (D^2 unknowns), (I - k/2 op(L)) vec tau_n = vec rhs.
+/// a linear system in tau_n (D^2 unknowns), (I - k/2 op(L)) vec tau_n = vec rhs. The
+/// factorization is kept: the Newton tangent of the rate form (rate_form_cell.hpp) solves
+/// with the same matrix.
+template <int D>
+struct RateStressStep {
+  static constexpr int N = D * D;
+  Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu;
+  Tensor2<D> tau_new;
+
+  RateStressStep(const Tensor2<D>& tau_old, const Tensor2<D>& L, double mu, double k)
+      : lu(Eigen::Matrix<double, N, N>(Eigen::Matrix<double, N, N>::Identity() - 0.5 * k * convected_operator<D>(L))) {
+    const Tensor2<D> rhs = tau_old + k * (mu * (L + L.transpose()) + 0.5 * (L * tau_old + tau_old * L.transpose()));
+    tau_new = unflatten<D>(lu.solve(flatten<D>(rhs)));
+  }
+};
+
 template <int D>
 Tensor2<D> advance_rate_stress(const Tensor2<D>& tau_old, const Tensor2<D>& L, double mu, double k) {
-  constexpr int N = D * D;
-  const Eigen::Matrix<double, N, N> op = convected_operator<D>(L);
-  const Tensor2<D> rhs = tau_old + k * (mu * (L + L.transpose()) + 0.5 * (L * tau_old + tau_old * L.transpose()));
-  const Eigen::Matrix<double, N, N> A = Eigen::Matrix<double, N, N>::Identity() - 0.5 * k * op;
-  return unflatten<D>(A.partialPivLu().solve(flatten<D>(rhs)));
+  return RateStressStep<D>(tau_old, L, mu, k).tau_new;
 }
 
 /// One Cayley (midpoint) step of D_t F = L F.

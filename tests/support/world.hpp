@@ -5,11 +5,13 @@
 
 namespace fsilab::test {
 
-inline int world_rank() {
+inline int rank_of(MPI_Comm comm) {
   int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_rank(comm, &rank);
   return rank;
 }
+
+inline int world_rank() { return rank_of(MPI_COMM_WORLD); }
 
 inline int world_size() {
   int size = 1;
