@@ -13,10 +13,9 @@ std::string format_duration(double seconds) {
   return fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60);
 }
 
-Progress::Progress(MPI_Comm comm, double end_time, long max_steps, double start_time,
-                   std::ostream& out, double interval_seconds)
+Progress::Progress(MPI_Comm comm, double end_time, long max_steps, std::ostream& out,
+                   double interval_seconds)
     : end_time_(end_time),
-      start_time_(start_time),
       max_steps_(max_steps),
       out_(out),
       interval_(interval_seconds),
@@ -24,18 +23,26 @@ Progress::Progress(MPI_Comm comm, double end_time, long max_steps, double start_
   MPI_Comm_rank(comm, &rank_);
 }
 
-double Progress::fraction_done(const StepReport& report) const {
+void Progress::resumed_from(long step, double time) {
+  start_step_ = step;
+  start_time_ = time;
+}
+
+// The fraction done from (step0, time0): from the start for the percentage, from where this
+// process took over for the ETA, since the elapsed time covers only the steps it ran.
+double Progress::fraction_done(const StepReport& report, long step0, double time0) const {
   double f = 0.0;
-  if (end_time_ > start_time_) f = (report.time - start_time_) / (end_time_ - start_time_);
-  if (max_steps_ > 0) f = std::max(f, static_cast<double>(report.step) / max_steps_);
+  if (end_time_ > time0) f = (report.time - time0) / (end_time_ - time0);
+  if (max_steps_ > step0) f = std::max(f, static_cast<double>(report.step - step0) / (max_steps_ - step0));
   return std::clamp(f, 0.0, 1.0);
 }
 
 std::string Progress::line(const StepReport& report, double elapsed) const {
   std::string text = fmt::format("step {}  t {:.6g}", report.step, report.time);
   if (end_time_ > start_time_) text += fmt::format(" / {:.6g}", end_time_);
-  const double f = fraction_done(report);
+  const double f = fraction_done(report, 0, 0.0);
   if (f > 0.0) text += fmt::format(" ({:.1f}%)", 100.0 * f);
+  const double mine = fraction_done(report, start_step_, start_time_);
 
   // Only the kinds of iteration this solver has; a Poisson solve has no coupling iterations.
   std::string iterations;
@@ -48,7 +55,7 @@ std::string Progress::line(const StepReport& report, double elapsed) const {
   if (!iterations.empty()) text += "  iterations " + iterations;
 
   text += "  elapsed " + format_duration(elapsed);
-  if (f > 0.0 && f < 1.0) text += "  ETA " + format_duration(elapsed * (1.0 - f) / f);
+  if (mine > 0.0 && mine < 1.0) text += "  ETA " + format_duration(elapsed * (1.0 - mine) / mine);
   return text;
 }
 
@@ -56,7 +63,7 @@ void Progress::update(const StepReport& report) {
   if (rank_ != 0) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const bool last = fraction_done(report) >= 1.0;
+  const bool last = fraction_done(report, 0, 0.0) >= 1.0;
   if (last_print_ >= 0.0 && !last && elapsed - last_print_ < interval_) return;
   last_print_ = elapsed;
   out_ << line(report, elapsed) << std::endl;  // flushed: progress is read while it runs

@@ -15,10 +15,14 @@ namespace fsilab {
 
 class Progress {
  public:
-  /// `end_time`: when the run stops in simulated time (<= start_time: unknown); `max_steps`:
-  /// the step cap, if any (0: none). The ETA comes from whichever is nearer to being reached.
-  Progress(MPI_Comm comm, double end_time, long max_steps = 0, double start_time = 0.0,
-           std::ostream& out = std::cout, double interval_seconds = 1.0);
+  /// `end_time`: when the run stops in simulated time (<= 0: unknown); `max_steps`: the step
+  /// cap, if any (0: none). The ETA comes from whichever is nearer to being reached.
+  Progress(MPI_Comm comm, double end_time, long max_steps = 0, std::ostream& out = std::cout,
+           double interval_seconds = 1.0);
+
+  /// A restarted run: the ETA counts from `step` at `time`, where this process took over, so
+  /// that its rate is not spread over steps it never ran (the percentage stays the run's).
+  void resumed_from(long step, double time);
 
   /// Reports a finished step; prints when due.
   void update(const StepReport& report);
@@ -27,11 +31,11 @@ class Progress {
   std::string line(const StepReport& report, double elapsed_seconds) const;
 
  private:
-  double fraction_done(const StepReport& report) const;
+  double fraction_done(const StepReport& report, long step0, double time0) const;
 
   int rank_ = 0;
-  double end_time_, start_time_;
-  long max_steps_;
+  double end_time_, start_time_ = 0.0;
+  long max_steps_, start_step_ = 0;
   std::ostream& out_;
   double interval_;
   std::chrono::steady_clock::time_point start_;

@@ -235,7 +235,8 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
     auto timer = record.phase("checkpoint");
     checkpoint.write((record.directory() / "checkpoint.h5").string(), n, n * dt, saved(totals));
   };
-  Progress progress(fluid_mesh.comm, sc.end_time, steps, (first_step - 1) * dt);
+  Progress progress(fluid_mesh.comm, sc.end_time, steps);
+  progress.resumed_from(first_step - 1, (first_step - 1) * dt);
 
   const la::Vector& residual = ns.residual();
   Eigen::VectorXd forces(static_cast<Eigen::Index>(imap.fluid_owned_vertices().size()) * d);

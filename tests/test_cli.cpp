@@ -264,7 +264,7 @@ TEST(RunRecord, DivergedAndFailedRunsKeepTheirReason) {
 
 TEST(Progress, LineShowsStepTimeIterationsAndEta) {
   std::ostringstream out;
-  fsilab::Progress progress(MPI_COMM_WORLD, 2.0, 0, 0.0, out, 1.0);
+  fsilab::Progress progress(MPI_COMM_WORLD, 2.0, 0, out, 1.0);
   fsilab::StepReport report{10, 0.5, {3, 41, 0}, {}};
   const std::string line = progress.line(report, 30.0);
   expect_contains(line, {"step 10", "t 0.5 / 2", "(25.0%)", "nonlinear 3", "linear 41",
@@ -279,4 +279,14 @@ TEST(Progress, LineShowsStepTimeIterationsAndEta) {
   EXPECT_EQ(shown.find("step 11"), std::string::npos);
   EXPECT_NE(shown.find("step 40"), std::string::npos);
   EXPECT_EQ(fsilab::format_duration(3725), "1:02:05");
+}
+
+// A run resumed at step 500 of 1000 that has taken 60 s for 100 more steps has 4 minutes to
+// go, not the 40 s its 60 % of the whole run would give.
+TEST(Progress, ResumedRunCountsFromTheStepItTookOver) {
+  std::ostringstream out;
+  fsilab::Progress progress(MPI_COMM_WORLD, 10.0, 1000, out, 1.0);
+  progress.resumed_from(500, 5.0);
+  const std::string line = progress.line({600, 6.0, {}, {}}, 60.0);
+  expect_contains(line, {"step 600", "t 6 / 10", "(60.0%)", "ETA 0:04:00"});
 }

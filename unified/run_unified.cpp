@@ -166,6 +166,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   long steps = std::lround(sc.end_time / dt);
   if (sc.max_steps > 0) steps = std::min(steps, sc.max_steps);
   Progress progress(mesh.comm, sc.end_time, steps);
+  progress.resumed_from(first_step - 1, (first_step - 1) * dt);
   std::array<double, 3> probe{0, 0, 0};
   for (std::size_t a = 0; a < sc.probe.size() && a < 3; ++a) probe[a] = sc.probe[a];
   std::vector<std::pair<std::string, double>> last;
