@@ -10,7 +10,7 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
-find_package(Trilinos REQUIRED COMPONENTS Tpetra Belos Ifpack2 MueLu Amesos2 Teuchos)
+find_package(Trilinos REQUIRED COMPONENTS Tpetra Belos Ifpack2 MueLu Amesos2 Teko Teuchos)
 find_package(Eigen3 REQUIRED NO_MODULE)
 set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)

@@ -9,7 +9,8 @@ table.md and charts; then the block between the lines
     <!-- recorded:NAME -->  and  <!-- /recorded:NAME -->
 of RESULTS.md becomes a narrow table of those runs: strategy, level, dt, the --set variant,
 status, steps, iterations per step, CPU seconds, and each relative error the runs report.
-A NAME/columns.txt, one column name per line, picks the columns instead.
+A NAME/columns.txt, one column name per line, picks the columns instead. The variant column
+shows only the settings in which the runs differ; those every run shares head the table.
 """
 import os
 import re
@@ -57,6 +58,16 @@ def order(rows):
     return sorted(rows, key=key)
 
 
+def shared_settings(rows):
+    """Strips from each row's variant the --set words every row has; returns those words."""
+    words = [set((r.get("variant") or "").split()) for r in rows]
+    shared = set.intersection(*words) if words and len(rows) > 1 else set()
+    for r in rows:
+        if r.get("variant") is not None:
+            r["variant"] = " ".join(w for w in r["variant"].split() if w not in shared) or None
+    return sorted(shared)
+
+
 def main():
     fsilab = sys.argv[1] if len(sys.argv) > 1 else "build/fsilab"
     results = os.path.join(HERE, "RESULTS.md")
@@ -69,7 +80,10 @@ def main():
             continue
         subprocess.run([fsilab, "compare", "--tabulate", directory], check=True, stdout=subprocess.DEVNULL)
         rows = order(table.read(os.path.join(directory, "table.csv")))
+        shared = shared_settings(rows)
         block = markdown(rows, columns_of(directory, rows))
+        if shared:
+            block = "Every run: `" + " ".join(shared) + "`.\n\n" + block
         pattern = re.compile(r"(<!-- recorded:%s -->\n)(?:.*?\n)?(<!-- /recorded:%s -->)" % (re.escape(name), re.escape(name)), re.S)
         if not pattern.search(text):
             print(f"regenerate_results.py: {name}: charts and tables redrawn (RESULTS.md has no block for it)")

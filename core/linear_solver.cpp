@@ -1,5 +1,6 @@
 #include "core/linear_solver.hpp"
 
+#include "core/teko_preconditioner.hpp"
 #include "core/umfpack_lu.hpp"
 
 #include <algorithm>
@@ -61,7 +62,8 @@ const std::vector<std::string> known_keys = {
     "type",       "direct package",  "method",   "tolerance", "max iterations",
     "restart",    "preconditioner",  "preconditioner side",   "fill level",
     "overlap",    "relaxation type", "sweeps",   "damping",   "belos",
-    "ifpack2",    "amesos2",         "muelu"};
+    "ifpack2",    "amesos2",         "muelu",    "block sizes", "teko",
+    "teko inverse"};
 
 std::string join(const std::vector<std::string>& words) {
   std::string out;
@@ -110,7 +112,7 @@ ParameterList get_sublist(const ParameterList& p, const std::string& key) {
   return p.sublist(key);
 }
 
-enum class Preconditioner { none, ilu, relaxation, schwarz, muelu };
+enum class Preconditioner { none, ilu, relaxation, schwarz, muelu, teko };
 
 /// The validated settings; everything a package sees is derived from these.
 struct Options {
@@ -128,7 +130,10 @@ struct Options {
   std::string relaxation_type;  // Ifpack2's spelling
   int sweeps = 1;
   double damping = 1.0;
-  ParameterList belos, ifpack2, amesos2, muelu;
+  ParameterList belos, ifpack2, amesos2, muelu, teko;
+  std::string teko_inverse = "SIMPLEC";
+  std::vector<int> block_sizes;  // the interleaved unknowns per node, for Teko
+  bool teko_without_blocks = false;  // Teko asked for on a system of one kind of unknown
 };
 
 // Amesos2 names we may see on some build; only those that Amesos2::query accepts are offered.
@@ -184,12 +189,14 @@ Options read_options(const ParameterList& p) {
                                       {"relaxation", ""},
                                       {"block relaxation", ""},
                                       {"block-jacobi-ilu0", ""},
-                                      {"MueLu", ""}});
+                                      {"MueLu", ""},
+                                      {"Teko", ""}});
   const std::string& name = o.preconditioner_name;
   o.preconditioner = name == "none"         ? Preconditioner::none
                      : name == "ILU"        ? Preconditioner::ilu
                      : name == "relaxation" ? Preconditioner::relaxation
                      : name == "MueLu"      ? Preconditioner::muelu
+                     : name == "Teko"       ? Preconditioner::teko
                                             : Preconditioner::schwarz;
   o.right_preconditioning =
       get_choice(p, "preconditioner side", "right", {{"right", ""}, {"left", ""}}) == "right";
@@ -208,6 +215,19 @@ Options read_options(const ParameterList& p) {
   o.ifpack2 = get_sublist(p, "ifpack2");
   o.amesos2 = get_sublist(p, "amesos2");
   o.muelu = get_sublist(p, "muelu");
+  o.teko = get_sublist(p, "teko");
+  if (p.isParameter("teko inverse")) {
+    if (!p.isType<std::string>("teko inverse")) fail("'teko inverse' must be a string (an entry of the 'teko' library)");
+    o.teko_inverse = p.get<std::string>("teko inverse");
+  }
+  if (p.isParameter("block sizes")) {
+    if (!p.isType<Teuchos::Array<int>>("block sizes"))
+      fail("'block sizes' must be a list of integers, e.g. [2, 1] for (u, v) and p per vertex");
+    const auto sizes = p.get<Teuchos::Array<int>>("block sizes");
+    if (sizes.size() < 2 || std::any_of(sizes.begin(), sizes.end(), [](int n) { return n < 1; }))
+      fail("'block sizes' must list at least two blocks of at least one unknown each");
+    o.block_sizes.assign(sizes.begin(), sizes.end());
+  }
   return o;
 }
 
@@ -305,6 +325,11 @@ std::string describe(const Options& o) {
       return s + " + block Jacobi ILU(" + std::to_string(o.fill_level) + "), overlap " +
              std::to_string(o.overlap);
     case Preconditioner::muelu: return s + " + MueLu";
+    case Preconditioner::teko: {
+      std::string layout;
+      for (int n : o.block_sizes) layout += (layout.empty() ? "" : "+") + std::to_string(n);
+      return s + " + Teko " + o.teko_inverse + " (blocks " + layout + ")";
+    }
   }
   return s;
 }
@@ -503,6 +528,7 @@ struct LinearSolver::Impl {
   std::unique_ptr<GatheredDirectSolver> direct;
   RCP<Ifpack2Preconditioner> ifpack2;
   RCP<MueLuPreconditioner> muelu;
+  std::unique_ptr<TekoPreconditioner> teko;
   RCP<BelosSolver> krylov;
 
   void setup_direct(const RCP<const la::CrsMatrix>& m, bool same_graph);
@@ -531,6 +557,12 @@ void LinearSolver::Impl::setup_preconditioner(const RCP<const la::CrsMatrix>& m,
         muelu = MueLu::CreateTpetraPreconditioner(op, params);
       }
       return;
+    case Preconditioner::teko:
+      if (!teko)
+        teko = std::make_unique<TekoPreconditioner>(options.block_sizes, options.teko, options.teko_inverse,
+                                                    options.fill_level);
+      teko->set_operator(m, same_object);
+      return;
     default:
       // Ifpack2 drops its symbolic setup whenever the matrix object changes, so only an
       // in-place value change skips initialize().
@@ -548,6 +580,7 @@ void LinearSolver::Impl::setup_preconditioner(const RCP<const la::CrsMatrix>& m,
 RCP<const la::Operator> LinearSolver::Impl::preconditioner() const {
   if (!ifpack2.is_null()) return ifpack2;
   if (!muelu.is_null()) return muelu;
+  if (teko) return teko->op();
   return Teuchos::null;
 }
 
@@ -577,8 +610,17 @@ void LinearSolver::Impl::krylov_solve(const la::MultiVector& b, la::MultiVector&
   stats.iterations = krylov->getNumIters();
 }
 
-LinearSolver::LinearSolver(const Teuchos::ParameterList& params) : impl_(std::make_unique<Impl>()) {
+LinearSolver::LinearSolver(const Teuchos::ParameterList& params, std::vector<int> dof_blocks)
+    : impl_(std::make_unique<Impl>()) {
   impl_->options = read_options(params);
+  Options& o = impl_->options;
+  if (o.block_sizes.empty() && dof_blocks.size() >= 2) o.block_sizes = std::move(dof_blocks);
+  if (o.preconditioner == Preconditioner::teko && o.block_sizes.empty()) {
+    // A system of one kind of unknown (the mesh motion shares the case's solver section)
+    // has no blocks to split; ILU(k) is what Teko would apply to its one block.
+    o.preconditioner = Preconditioner::ilu;
+    o.teko_without_blocks = true;
+  }
   if (!impl_->options.direct) {
     Belos::SolverFactory<la::Scalar, la::MultiVector, la::Operator> factory;
     impl_->krylov = factory.create(belos_name(impl_->options.method),
@@ -656,7 +698,10 @@ SolveStats LinearSolver::solve(const la::MultiVector& b, la::MultiVector& x) {
   return stats;
 }
 
-std::string LinearSolver::description() const { return describe(impl_->options); }
+std::string LinearSolver::description() const {
+  const std::string d = describe(impl_->options);
+  return impl_->options.teko_without_blocks ? d + " (Teko asked for; this system has one block)" : d;
+}
 
 // ---------------------------------------------------------------------------------------
 

@@ -13,15 +13,19 @@
 ///   max iterations                                                             [1000]
 ///   restart            GMRES Krylov subspace size                              [50]
 ///   preconditioner     "none" | "ILU" | "relaxation" | "block relaxation" |
-///                      "block-jacobi-ilu0" | "MueLu"                           ["ILU"]
+///                      "block-jacobi-ilu0" | "MueLu" | "Teko"                  ["ILU"]
 ///   preconditioner side  "right" | "left" (left: Belos tests the preconditioned
 ///                      residual; SolveStats still reports the true one)        ["right"]
 ///   fill level         ILU(k) level of fill (ILU, block relaxation)            [0]
 ///   overlap            subdomain overlap (block relaxation, block-jacobi-ilu0) [0]
 ///   relaxation type    "Jacobi" | "SGS" | "GS" (relaxation)                    ["Jacobi"]
 ///   sweeps, damping    relaxation sweeps and damping factor                    [1, 1.0]
-///   belos, ifpack2, amesos2, muelu   sublists passed to the package as they are, over the
-///                      values derived from the keys above (expert settings).
+///   block sizes        Teko: unknowns per node of each interleaved block ([2, 1] is
+///                      (u, v) then p); by default the layout the discretization declares
+///   teko inverse       Teko: the library entry that preconditions                ["SIMPLEC"]
+///   belos, ifpack2, amesos2, muelu, teko   sublists passed to the package as they are, over
+///                      the values derived from the keys above (expert settings; teko: entries
+///                      of Teko's inverse library, see core/teko_preconditioner.hpp).
 /// "ILU" factors each rank's diagonal block (Ifpack2 RILUK works on the local rows), so on
 /// several ranks it is already block Jacobi with ILU(k) blocks; "block-jacobi-ilu0" (the
 /// paper's choice) and its synonym "block relaxation" say so explicitly through Ifpack2's
@@ -34,6 +38,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -59,7 +64,10 @@ struct SolveStats {
 class LinearSolver {
  public:
   /// Validates every key now, so that a bad case file fails before any assembly.
-  explicit LinearSolver(const Teuchos::ParameterList& params);
+  /// `dof_blocks`: how the discretization interleaves its unknowns per node ({2, 1} for
+  /// (u, v, p) in 2D), which a block preconditioner (Teko) splits by; empty for a system of
+  /// one kind of unknown, where "Teko" falls back to ILU(fill level) and says so.
+  explicit LinearSolver(const Teuchos::ParameterList& params, std::vector<int> dof_blocks = {});
   ~LinearSolver();
   LinearSolver(LinearSolver&&) noexcept;
   LinearSolver& operator=(LinearSolver&&) noexcept;

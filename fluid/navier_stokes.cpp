@@ -59,7 +59,7 @@ NavierStokes::NavierStokes(Mesh& mesh, const FluidParameters& parameters, const 
       parameters_(parameters),
       space_(mesh, 1, mesh.dim + 1),
       assembler_(space_),
-      solver_(solver),
+      solver_(solver, {mesh.dim, 1}),  // (u, p) interleaved per vertex
       solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       mesh_velocity_(static_cast<std::size_t>(mesh.num_vertices()) * mesh.dim, 0.0) {

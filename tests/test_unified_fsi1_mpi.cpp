@@ -8,9 +8,9 @@
 // * against the benchmark, the level-0 drag within 5 % (measured +4.7 %; the lift and uy_A
 //   of this coarse wake are far off — benchmarks/RESULTS.md has the mesh study);
 // * on two ranks, the quantities equal those of the same run on one rank to solver tolerance;
-// * with GMRES + ILU(1) in place of the direct solve (per rank: block Jacobi on two), the
-//   ramp's state is the direct solve's to the Krylov tolerance, in as many Newton iterations
-//   or one more.
+// * with GMRES + ILU(1) (per rank: block Jacobi on two) or GMRES + Teko's SIMPLEC on the
+//   (u, p) blocks in place of the direct solve, the ramp's state is the direct solve's to the
+//   Krylov tolerance, in as many Newton iterations or one more.
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
@@ -83,21 +83,25 @@ TEST(UnifiedFsi1, TwoRanksGiveTheOneRankResult) {
 TEST(UnifiedFsi1, KrylovSolvesReachTheDirectSolvesState) {
   const std::string np = "np" + std::to_string(world_size());
   const std::vector<Override> ramp = {{"time.end", "2", "test"}};
-  std::vector<Override> krylov = ramp;
-  for (const auto& [key, value] : {std::pair{"solver.type", "krylov"}, std::pair{"solver.fill_level", "1"},
-                                   std::pair{"solver.tolerance", "1e-9"}, std::pair{"solver.restart", "100"},
-                                   std::pair{"solver.max_iterations", "3000"}})
-    krylov.push_back({key, value, "test"});
   const auto direct = run("unified", MPI_COMM_WORLD, np + "-direct", ramp);
-  const auto gmres = run("unified", MPI_COMM_WORLD, np + "-gmres-ilu1", krylov);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
-    const double a = gmres[name]["value"], b = direct[name]["value"];
-    if (rank == 0) std::printf("  %s: GMRES + ILU(1) %.12e, direct %.12e\n", name, a, b);
-    EXPECT_NEAR(a, b, 1e-6 * std::abs(b)) << name;
+  const int rank = test::world_rank();
+  // ILU(1) of the whole matrix, and Teko's SIMPLEC on the (u, p) blocks the continuum declares.
+  for (const char* preconditioner : {"ILU", "Teko"}) {
+    std::vector<Override> krylov = ramp;
+    for (const auto& [key, value] : {std::pair{"solver.type", "krylov"}, std::pair{"solver.fill_level", "1"},
+                                     std::pair{"solver.tolerance", "1e-9"}, std::pair{"solver.restart", "100"},
+                                     std::pair{"solver.max_iterations", "3000"},
+                                     std::pair{"solver.preconditioner", preconditioner}})
+      krylov.push_back({key, value, "test"});
+    const auto gmres = run("unified", MPI_COMM_WORLD, np + "-gmres-" + preconditioner, krylov);
+    for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
+      const double a = gmres[name]["value"], b = direct[name]["value"];
+      if (rank == 0) std::printf("  %s: GMRES + %s %.12e, direct %.12e\n", name, preconditioner, a, b);
+      EXPECT_NEAR(a, b, 1e-6 * std::abs(b)) << name << " with " << preconditioner;
+    }
+    const int its_direct = direct["nonlinear_iterations"]["total"], its_gmres = gmres["nonlinear_iterations"]["total"];
+    if (rank == 0)
+      std::printf("  Newton iterations over the ramp: direct %d, GMRES + %s %d\n", its_direct, preconditioner, its_gmres);
+    EXPECT_LE(its_gmres, its_direct + 8) << preconditioner;  // one more per step at most
   }
-  const int its_direct = direct["nonlinear_iterations"]["total"], its_gmres = gmres["nonlinear_iterations"]["total"];
-  if (rank == 0) std::printf("  Newton iterations over the ramp: direct %d, GMRES %d\n", its_direct, its_gmres);
-  EXPECT_LE(its_gmres, its_direct + 8);  // one more per step at most
 }

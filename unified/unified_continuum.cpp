@@ -94,7 +94,7 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
       settings_(settings),
       space_(mesh, 1, mesh.dim + 1),
       assembler_(space_),
-      solver_(solver),
+      solver_(solver, {mesh.dim, 1}),  // (u, p) interleaved per vertex
       motion_(mesh, solid_vertex_, fixed, solver),
       solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       fluid_residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),

@@ -1,0 +1,90 @@
+#include "core/teko_preconditioner.hpp"
+
+#include <Teko_InverseLibrary.hpp>
+#include <Teko_StridedTpetraOperator.hpp>
+#include <Teko_TpetraInverseFactoryOperator.hpp>
+#include <Teuchos_ParameterList.hpp>
+
+#include <numeric>
+#include <stdexcept>
+
+namespace fsilab {
+
+using Teuchos::ParameterList;
+using Teuchos::RCP;
+
+namespace {
+
+// SIMPLEC for a stabilized P1-P1 saddle point: the GLS pressure block C is nonzero, so the
+// explicit Schur complement C - B diag(F)^-1 B^T is a usable pressure operator without a
+// separate pressure Laplacian, and ILU(k) suffices for both blocks on the meshes of this
+// project. The row-sum diagonal (SIMPLEC rather than SIMPLE) keeps the convection's
+// off-diagonal weight in diag(F).
+ParameterList default_library(int fill_level) {
+  ParameterList library;
+  ParameterList& ilu = library.sublist("ILU");
+  ilu.set("Type", std::string("Ifpack2"));
+  ilu.set("Prec Type", std::string("RILUK"));
+  ilu.sublist("Ifpack2 Settings").set("fact: iluk level-of-fill", fill_level);
+  ParameterList& simplec = library.sublist("SIMPLEC");
+  simplec.set("Type", std::string("NS SIMPLE"));
+  simplec.set("Inverse Velocity Type", std::string("ILU"));
+  simplec.set("Inverse Pressure Type", std::string("ILU"));
+  simplec.set("Explicit Velocity Inverse Type", std::string("AbsRowSum"));
+  simplec.set("Alpha", 0.9);
+  return library;
+}
+
+}  // namespace
+
+struct TekoPreconditioner::Impl {
+  std::vector<int> blocks;
+  RCP<Teko::InverseFactory> inverse;
+  RCP<Teko::TpetraHelpers::StridedTpetraOperator> strided;
+  RCP<Teko::TpetraHelpers::InverseFactoryOperator> preconditioner;
+};
+
+TekoPreconditioner::TekoPreconditioner(std::vector<int> blocks, const ParameterList& library,
+                                       const std::string& inverse, int fill_level)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->blocks = std::move(blocks);
+  ParameterList entries = default_library(fill_level);
+  entries.setParameters(library);  // the case's entries replace the defaults of the same name
+  if (!entries.isSublist(inverse)) {
+    std::string names;
+    for (auto it = entries.begin(); it != entries.end(); ++it)
+      names += (names.empty() ? "" : ", ") + entries.name(it);
+    throw std::runtime_error("solver: 'teko inverse' \"" + inverse +
+                             "\" is not an entry of the Teko library; its entries are " + names);
+  }
+  try {
+    impl_->inverse = Teko::InverseLibrary::buildFromParameterList(entries)->getInverseFactory(inverse);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("solver: Teko rejected the inverse library (entry \"" + inverse + "\"): " + e.what());
+  }
+}
+
+TekoPreconditioner::~TekoPreconditioner() = default;
+
+void TekoPreconditioner::set_operator(const RCP<const la::CrsMatrix>& matrix, bool same_object) {
+  Impl& s = *impl_;
+  const int per_node = std::accumulate(s.blocks.begin(), s.blocks.end(), 0);
+  if (matrix->getNodeNumRows() % per_node != 0)
+    throw std::runtime_error("solver: the Teko block layout has " + std::to_string(per_node) +
+                             " unknowns per node, but a rank owns " + std::to_string(matrix->getNodeNumRows()) +
+                             " rows, not a multiple of it");
+  // Teko copies the matrix into its blocks; a value change in place only needs them
+  // refreshed, and the inverse rebuilt from them.
+  if (s.strided.is_null() || !same_object) {
+    s.strided = Teuchos::rcp(new Teko::TpetraHelpers::StridedTpetraOperator(s.blocks, matrix));
+    s.preconditioner = Teuchos::rcp(new Teko::TpetraHelpers::InverseFactoryOperator(s.inverse));
+    s.preconditioner->buildInverseOperator(Teuchos::rcp_static_cast<const la::Operator>(s.strided));
+  } else {
+    s.strided->RebuildOps();
+    s.preconditioner->rebuildInverseOperator(Teuchos::rcp_static_cast<const la::Operator>(s.strided));
+  }
+}
+
+RCP<const la::Operator> TekoPreconditioner::op() const { return impl_->preconditioner; }
+
+}  // namespace fsilab
