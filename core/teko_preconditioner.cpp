@@ -49,7 +49,15 @@ TekoPreconditioner::TekoPreconditioner(std::vector<int> blocks, const ParameterL
     : impl_(std::make_unique<Impl>()) {
   impl_->blocks = std::move(blocks);
   ParameterList entries = default_library(fill_level);
-  entries.setParameters(library);  // the case's entries replace the defaults of the same name
+  // A case's entry replaces the default of its name whole (setParameters would merge the two,
+  // leaving keys of the default's Type in an entry of another Type).
+  for (auto it = library.begin(); it != library.end(); ++it) {
+    const std::string& name = library.name(it);
+    if (!library.isSublist(name))
+      throw std::runtime_error("solver: 'teko' entry \"" + name + "\" must be a sublist (an inverse-library entry with a Type)");
+    if (entries.isParameter(name)) entries.remove(name);
+    entries.set(name, library.sublist(name));
+  }
   if (!entries.isSublist(inverse)) {
     std::string names;
     for (auto it = entries.begin(); it != entries.end(); ++it)

@@ -204,6 +204,7 @@ TEST(TekoPreconditioner, BadSettingsNameTheKey) {
   expect_rejected(R"({"preconditioner": "Teko", "teko inverse": "LSC"})",
                   "'teko inverse' \"LSC\" is not an entry of the Teko library; its entries are ILU, SIMPLEC");
   expect_rejected(R"({"preconditioner": "Teko", "block sizes": [3]})", "'block sizes' must list at least two blocks");
+  expect_rejected(R"({"preconditioner": "Teko", "teko": {"SIMPLEC": 1}})", "'teko' entry \"SIMPLEC\" must be a sublist");
   expect_rejected(R"({"preconditioner": "Teko", "block sizes": "2,1"})", "'block sizes' must be a list of integers");
   // A layout that does not tile a rank's rows (4 + 3 per node; 4800 or 2400 rows).
   expect_rejected(R"({"preconditioner": "Teko", "block sizes": [4, 3]})", "unknowns per node");
