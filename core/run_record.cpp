@@ -239,6 +239,60 @@ RunRecord::Cost RunRecord::reduced_cost() const {
   return cost;
 }
 
+RunRecord::Cost RunRecord::with_earlier(Cost cost) const {
+  cost.wall_seconds += earlier_.wall_seconds;
+  cost.cpu_seconds += earlier_.cpu_seconds;
+  cost.peak_rss_mb = std::max(cost.peak_rss_mb, earlier_.peak_rss_mb);
+  for (const auto& [name, phase] : earlier_.phases) {
+    cost.phases[name].wall_seconds += phase.wall_seconds;
+    cost.phases[name].calls += phase.calls;
+  }
+  return cost;
+}
+
+json RunRecord::carried() const {
+  const Cost cost = with_earlier(reduced_cost());
+  std::string text;
+  if (rank_ == 0) {
+    json phases = json::object();
+    for (const auto& [name, phase] : cost.phases) phases[name] = {phase.wall_seconds, phase.calls};
+    const auto counter = [](const Counter& c) { return json{c.total, c.max}; };
+    text = json{{"steps", steps_},
+                {"nonlinear", counter(nonlinear_)},
+                {"linear", counter(linear_)},
+                {"coupling", counter(coupling_)},
+                {"wall_seconds", cost.wall_seconds},
+                {"cpu_seconds", cost.cpu_seconds},
+                {"peak_rss_mb", cost.peak_rss_mb},
+                {"phases", phases}}
+               .dump();
+  }
+  int length = static_cast<int>(text.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, comm_);
+  text.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(text.data(), length, MPI_CHAR, 0, comm_);
+  return json::parse(text);
+}
+
+void RunRecord::resume(long step, const json& earlier) {
+  resumed_after_ = step;
+  whole_run_ = !earlier.is_null();
+  if (!whole_run_) return;
+  steps_ += earlier.at("steps").get<long>();
+  const auto add = [](Counter& c, const json& j) {
+    c.total += j.at(0).get<long>();
+    c.max = std::max(c.max, j.at(1).get<long>());
+  };
+  add(nonlinear_, earlier.at("nonlinear"));
+  add(linear_, earlier.at("linear"));
+  add(coupling_, earlier.at("coupling"));
+  earlier_.wall_seconds = earlier.at("wall_seconds");
+  earlier_.cpu_seconds = earlier.at("cpu_seconds");
+  earlier_.peak_rss_mb = earlier.at("peak_rss_mb");
+  for (const auto& item : earlier.at("phases").items())
+    earlier_.phases[item.key()] = {item.value().at(0).get<double>(), item.value().at(1).get<long>()};
+}
+
 json RunRecord::make_summary(RunStatus status, const std::string& reason, const Cost& cost) const {
   const auto iterations = [this](const Counter& c) {
     return json{{"total", c.total},
@@ -269,11 +323,13 @@ json RunRecord::make_summary(RunStatus status, const std::string& reason, const 
         {"steps", steps_},
         {"phases", phases}}},
       {"quantities", quantities_},
+      {"resumed", resumed_after_ < 0 ? json(nullptr)
+                                     : json{{"after_step", resumed_after_}, {"whole_run", whole_run_}}},
   };
 }
 
 json RunRecord::summary(RunStatus status, const std::string& reason) const {
-  return make_summary(status, reason, local_cost());
+  return make_summary(status, reason, with_earlier(local_cost()));
 }
 
 void RunRecord::write_summary(const json& summary) const {
@@ -282,7 +338,7 @@ void RunRecord::write_summary(const json& summary) const {
 
 void RunRecord::finish(RunStatus status, const std::string& reason) {
   if (finished_) return;  // the first ending stands (a solver may have recorded "diverged")
-  const Cost cost = reduced_cost();
+  const Cost cost = with_earlier(reduced_cost());
   finished_ = true;
   status_ = status;
   write_summary(make_summary(status, reason, cost));
@@ -292,7 +348,7 @@ void RunRecord::fail(const std::string& reason) {
   if (finished_) return;
   finished_ = true;
   status_ = RunStatus::failed;
-  write_summary(make_summary(RunStatus::failed, reason, local_cost()));
+  write_summary(make_summary(RunStatus::failed, reason, with_earlier(local_cost())));
 }
 
 std::map<std::string, std::vector<double>> read_history(const std::filesystem::path& file) {

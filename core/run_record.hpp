@@ -95,6 +95,15 @@ class RunRecord {
   /// may not add a column (std::logic_error).
   void end_step(const StepReport& report);
 
+  /// What a checkpoint keeps of the record, so that a run resumed from it reports the whole
+  /// run: steps, iteration counters and cost so far (CPU summed over the ranks, wall time the
+  /// slowest rank's, the phases). The same value on every rank. Collective.
+  nlohmann::json carried() const;
+  /// A run resumed after `step` from a checkpoint whose carried() is `earlier`. Null: a
+  /// checkpoint written before records were carried; the summary then says that its steps,
+  /// iterations and cost are this process's only ("resumed": {"whole_run": false}).
+  void resume(long step, const nlohmann::json& earlier);
+
   /// Ends the run: reduces the cost figures over the ranks and writes summary.json.
   /// Collective: call it on every rank.
   void finish(RunStatus status, const std::string& reason = "");
@@ -128,6 +137,7 @@ class RunRecord {
 
   Cost local_cost() const;
   Cost reduced_cost() const;
+  Cost with_earlier(Cost cost) const;  ///< the cost so far, the earlier processes' included
   nlohmann::json make_summary(RunStatus status, const std::string& reason, const Cost& cost) const;
   void write_summary(const nlohmann::json& summary) const;
   void write_history_row(const StepReport& report);
@@ -148,6 +158,9 @@ class RunRecord {
   std::map<std::string, Phase> phases_;
   long steps_ = 0;
   Counter nonlinear_, linear_, coupling_;
+  Cost earlier_{0.0, 0.0, 0.0, {}};  ///< what the processes before a restart spent
+  long resumed_after_ = -1;          ///< the checkpoint's step, -1: not resumed
+  bool whole_run_ = true;            ///< the counters and cost cover the steps before it too
 
   std::FILE* history_ = nullptr;
   std::vector<std::string> columns_;  ///< the extra columns, fixed by the first row

@@ -225,6 +225,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
                                            path, state.step, state.time, steps, steps * dt));
     first_step = state.step + 1;
     totals = totals_from(state.metadata.at("run"));
+    record.resume(state.step, state.metadata.at("run").value("record", nlohmann::json()));
     if (fluid_mesh.rank() == 0)
       std::cout << fmt::format("  resumed from {} at step {} (t = {})\n", path, state.step, state.time);
   } else {
@@ -233,7 +234,9 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   const int checkpoint_interval = cs.at("checkpoint_interval");
   auto write_checkpoint = [&](long n) {
     auto timer = record.phase("checkpoint");
-    checkpoint.write((record.directory() / "checkpoint.h5").string(), n, n * dt, saved(totals));
+    json run = saved(totals);
+    run["record"] = record.carried();  // so that a resumed run's summary covers the whole run
+    checkpoint.write((record.directory() / "checkpoint.h5").string(), n, n * dt, run);
   };
   Progress progress(fluid_mesh.comm, sc.end_time, steps);
   progress.resumed_from(first_step - 1, (first_step - 1) * dt);

@@ -40,6 +40,7 @@ std::string directory(const std::string& tag) { return std::string(FSILAB_TEST_O
 struct Result {
   std::vector<double> values;   ///< names[]
   std::map<long, long> coupling;  ///< coupling iterations per step, from history.csv
+  nlohmann::json summary;         ///< steps, iterations, cost, "resumed"
 };
 
 /// Steps and coupling iterations of history.csv (written by rank 0 of the run's communicator).
@@ -67,9 +68,10 @@ Result run(MPI_Comm comm, const std::string& tag, const std::string& strategy, c
   if (!restart.empty()) overrides.push_back({"coupling.restart", restart, "test"});
   RunRecord record(comm, dir);
   coupling::run_fsi(load_case(case_file, overrides), record);
-  const nlohmann::json q = record.summary(RunStatus::completed, "")["quantities"];
-  record.finish(RunStatus::completed);
   Result r;
+  r.summary = record.summary(RunStatus::completed, "");
+  const nlohmann::json& q = r.summary["quantities"];
+  record.finish(RunStatus::completed);
   for (const char* name : names) r.values.push_back(q[name]["value"]);
   MPI_Barrier(comm);  // history.csv is complete
   if (rank_of(comm) == 0) r.coupling = coupling_per_step(dir);
@@ -131,10 +133,18 @@ std::string np() { return "np" + std::to_string(world_size()); }
 /// Whole run, first half, and the second half resumed from its checkpoint, on all ranks.
 void check_restart(const std::string& strategy) {
   const Result whole = run(MPI_COMM_WORLD, np() + "-" + strategy + "-whole", strategy, "1");
-  run(MPI_COMM_WORLD, np() + "-" + strategy + "-first-half", strategy, "0.5");
+  const Result first = run(MPI_COMM_WORLD, np() + "-" + strategy + "-first-half", strategy, "0.5");
   const std::string checkpoint = directory(np() + "-" + strategy + "-first-half") + "/checkpoint.h5";
   const Result resumed = run(MPI_COMM_WORLD, np() + "-" + strategy + "-resumed", strategy, "1", checkpoint);
   expect_same(whole, resumed, 1e-12, strategy);
+  // The resumed run's summary speaks for the whole run: its steps and iterations are the
+  // whole run's, and its cost includes what the first half spent.
+  EXPECT_EQ(resumed.summary["steps"], whole.summary["steps"]);
+  EXPECT_EQ(resumed.summary["iterations"]["coupling"], whole.summary["iterations"]["coupling"]);
+  EXPECT_EQ(resumed.summary["resumed"], (nlohmann::json{{"after_step", 2}, {"whole_run", true}}));
+  EXPECT_TRUE(whole.summary["resumed"].is_null());
+  EXPECT_GE(resumed.summary["cost"]["cpu_seconds"].get<double>(),
+            first.summary["cost"]["cpu_seconds"].get<double>());
   if (world_size() > 1) {
     // Every rank resumes the 2-rank checkpoint alone (no rank idles in a barrier meanwhile):
     // the same state, up to the round-off of another partition's sums.

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <vector>
 
 using namespace fsilab;
@@ -57,6 +58,19 @@ TEST(UnifiedRestart, HalfRunCheckpointAndResumeEqualsTheWholeRun) {
   run(np + "-first-half", "1", MPI_COMM_WORLD);
   const std::string checkpoint = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + np + "-first-half/checkpoint.h5";
   const auto resumed = run(np + "-resumed", "2", MPI_COMM_WORLD, checkpoint);
+  {
+    // The resumed run's summary speaks for the whole run (steps, iterations, cost so far).
+    MPI_Barrier(MPI_COMM_WORLD);  // rank 0 wrote the summaries
+    auto summary = [](const std::string& tag) {
+      std::ifstream in(std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag + "/summary.json");
+      return nlohmann::json::parse(in);
+    };
+    const auto w = summary(np + "-whole"), f = summary(np + "-first-half"), r = summary(np + "-resumed");
+    EXPECT_EQ(r["steps"], w["steps"]);
+    EXPECT_EQ(r["iterations"]["nonlinear"], w["iterations"]["nonlinear"]);
+    EXPECT_EQ(r["resumed"], (nlohmann::json{{"after_step", 4}, {"whole_run", true}}));
+    EXPECT_GT(r["cost"]["cpu_seconds"].get<double>(), f["cost"]["cpu_seconds"].get<double>());
+  }
   for (std::size_t i = 0; i < whole.size(); ++i) {
     const char* name = i < 4 ? names[i] : "nonlinear iterations";
     if (world_rank() == 0) std::printf("  %s: whole %.15e, resumed %.15e\n", name, whole[i], resumed[i]);

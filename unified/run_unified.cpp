@@ -151,6 +151,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     total_cut_backs = m.at("total_cut_backs");
     times = m.at("times").get<std::vector<double>>();
     series = m.at("series").get<std::map<std::string, std::vector<double>>>();
+    record.resume(state.step, m.value("record", json()));
     if (mesh.rank() == 0) std::cout << fmt::format("  resumed from {} at step {} (t = {})\n", path, state.step, state.time);
   }
   const int checkpoint_interval = us.at("checkpoint_interval");
@@ -160,7 +161,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     state.time = t;
     state.step = n;
     state.metadata = {{"dt", dt}, {"total_nonlinear", total_nonlinear}, {"max_nonlinear", max_nonlinear},
-                      {"total_cut_backs", total_cut_backs}, {"times", times}, {"series", series}};
+                      {"total_cut_backs", total_cut_backs}, {"times", times}, {"series", series},
+                      {"record", record.carried()}};  // so that a resumed run's summary covers the whole run
     uc.write_checkpoint((record.directory() / "checkpoint.h5").string(), state);
   };
   long steps = std::lround(sc.end_time / dt);
