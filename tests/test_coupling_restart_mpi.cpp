@@ -154,7 +154,8 @@ void check_restart(const std::string& strategy) {
   }
   if (strategy == "iqn-ils") {
     // The same restart, but the checkpoint forgets the columns of the past steps: the resumed
-    // steps iterate differently, which the comparison above would have caught.
+    // steps converge to another state within the coupling tolerance, which the comparison
+    // above (1e-12) would have caught.
     const std::string forgetful = directory(np() + "-iqn-ils-first-half") + "/checkpoint-without-columns.h5";
     drop_iqn_columns(checkpoint, forgetful);
     const Result amnesiac = run(MPI_COMM_WORLD, np() + "-iqn-ils-resumed-without-columns", strategy, "1", forgetful);
@@ -163,9 +164,10 @@ void check_restart(const std::string& strategy) {
       std::printf("  iqn-ils resumed without the columns: coupling iterations of steps 3, 4: %ld, %ld (whole run %ld, "
                   "%ld); uy_A relative difference %.1e\n",
                   amnesiac.coupling.at(3), amnesiac.coupling.at(4), whole.coupling.at(3), whole.coupling.at(4), change);
-      auto steps_3_4 = [](const Result& r) { return std::make_pair(r.coupling.at(3), r.coupling.at(4)); };
-      EXPECT_NE(steps_3_4(amnesiac), steps_3_4(whole)) << "dropping the IQN-ILS history should change the iterations";
     }
+    // The evidence is the state: iteration counts are small integers that may coincide (on
+    // this case they did until the viscous limit joined delta1), a state off by more than
+    // round-off may not.
     EXPECT_GT(change, 1e-10) << "dropping the IQN-ILS history should change uy_A by more than round-off";
   }
   MPI_Barrier(MPI_COMM_WORLD);

@@ -37,6 +37,12 @@ fluid:
   outflow: [outlet]
   body: [cylinder, interface]
   reference: {drag: 14.295, lift: 0.7638}
+  # The steady state is reached with a pseudo-time step of 0.25 s, and the paper's delta1 is
+  # kappa1 k / rho where the velocity vanishes: at the walls of the cylinder and flag it would
+  # be 25 times that of a steady solve, which moves the drag by +1.3 % on level 2 (CFD1 with
+  # steady_k 0.25 against 0.01). The viscous limit removes the pseudo-step from delta1 at Re 20
+  # (benchmarks/RESULTS.md, "FSI1: the time step in delta1").
+  stabilization: {kappa_nu: 4}
 
 solid:
   law: stvk
