@@ -3,6 +3,7 @@
 // that every run writes through. No test here needs a working solver.
 #include "core/progress.hpp"
 #include "core/run_record.hpp"
+#include "support/json_file.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using fsilab::test::read_json;
 
 namespace {
 
@@ -27,11 +29,6 @@ std::string read_file(const fs::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return json::parse(in);
 }
 
 struct Result {

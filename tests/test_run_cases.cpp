@@ -1,6 +1,8 @@
 // The pipeline end to end through the command line: each verification case runs, completes,
 // and records its quantities; a finer level lowers the error at the element's rate; two
 // ranks give the same result; the fields it writes read back in h5py.
+#include "support/json_file.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -25,8 +27,7 @@ json run(const std::string& args, const std::string& name, const std::string& la
   fs::create_directories(kOut);
   const int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << command;
-  std::ifstream in(dir / "summary.json");
-  return json::parse(in);
+  return fsilab::test::read_json(dir / "summary.json");
 }
 
 double l2(const json& summary) { return summary["quantities"]["l2_error"]["relative"].get<double>(); }

@@ -8,12 +8,12 @@
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "unified/run_unified.hpp"
+#include "support/json_file.hpp"
 #include "support/world.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <vector>
 
 using namespace fsilab;
@@ -62,8 +62,7 @@ TEST(UnifiedRestart, HalfRunCheckpointAndResumeEqualsTheWholeRun) {
     // The resumed run's summary speaks for the whole run (steps, iterations, cost so far).
     MPI_Barrier(MPI_COMM_WORLD);  // rank 0 wrote the summaries
     auto summary = [](const std::string& tag) {
-      std::ifstream in(std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag + "/summary.json");
-      return nlohmann::json::parse(in);
+      return test::read_json(std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag + "/summary.json");
     };
     const auto w = summary(np + "-whole"), f = summary(np + "-first-half"), r = summary(np + "-resumed");
     EXPECT_EQ(r["steps"], w["steps"]);

@@ -8,6 +8,7 @@
 #include "core/partition.hpp"
 #include "core/xdmf_writer.hpp"
 
+#include "support/json_file.hpp"
 #include "support/structured_box.hpp"
 
 #include <gtest/gtest.h>
@@ -54,8 +55,7 @@ std::optional<nlohmann::json> read_back(const std::string& xdmf) {
   const int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << command;
   if (status != 0) return std::nullopt;
-  std::ifstream in(json_path);
-  return nlohmann::json::parse(in);
+  return fsilab::test::read_json(json_path);
 }
 
 std::array<double, 3> row3(const nlohmann::json& values, std::size_t i) {
