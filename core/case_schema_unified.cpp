@@ -21,6 +21,17 @@ void add_unified_keys(Schema& s) {
       .default_to("coupled")
       .one_of({"coupled", "split"})
       .describe("per nonlinear iteration one coupled (U, P) solve, or Unicorn's split: pressure, then momentum");
+  s.string("unified.split_relaxation")
+      .default_to("iqn-ils")
+      .one_of({"none", "constant", "aitken", "iqn-ils"})
+      .describe("the coupling scheme that updates the split sweep's iterate (the sweep as a fixed-point map): "
+                "none (w += dw, which diverges next to a compliant solid at low density ratio), constant omega, "
+                "Aitken, IQN-ILS");
+  s.number("unified.split_omega")
+      .default_to(0.5)
+      .greater_than(0)
+      .at_most(1)
+      .describe("the constant omega; Aitken's first omega and IQN-ILS's first relaxation of each step");
   s.number("unified.quality_threshold")
       .default_to(0.0)
       .at_least(0)

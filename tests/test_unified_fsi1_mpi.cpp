@@ -10,7 +10,10 @@
 // * on two ranks, the quantities equal those of the same run on one rank to solver tolerance;
 // * with GMRES + ILU(1) (per rank: block Jacobi on two) or GMRES + Teko's SIMPLEC on the
 //   (u, p) blocks in place of the direct solve, the ramp's state is the direct solve's to the
-//   Krylov tolerance, in as many Newton iterations or one more.
+//   Krylov tolerance, in as many Newton iterations or one more;
+// * the split iteration (pressure, then momentum) diverges bare and converges under IQN-ILS,
+//   to the coupled solve's state over the ramp (measured: uy_A 7.2e-5, lift 3.2e-5, drag
+//   1.7e-7 apart at its 1e-6 increment tolerance; 16 iterations per step against 4.75).
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
@@ -104,4 +107,33 @@ TEST(UnifiedFsi1, KrylovSolvesReachTheDirectSolvesState) {
       std::printf("  Newton iterations over the ramp: direct %d, GMRES + %s %d\n", its_direct, preconditioner, its_gmres);
     EXPECT_LE(its_gmres, its_direct + 8) << preconditioner;  // one more per step at most
   }
+}
+
+TEST(UnifiedFsi1, SplitIterationConvergesOnlyWhenAccelerated) {
+  // The pressure-first sweep alone diverges next to the compliant flag (its error map's
+  // dominant eigenvalue is about -5 here, unified/split_relaxation.hpp); IQN-ILS on the sweep
+  // as a fixed-point map converges, to the coupled Newton solve's state over the ramp.
+  const std::string np = "np" + std::to_string(world_size());
+  const std::vector<Override> ramp = {{"time.end", "2", "test"}};
+  const auto coupled = run("unified", MPI_COMM_WORLD, np + "-coupled", ramp);
+  std::vector<Override> split = ramp;
+  split.push_back({"unified.iteration", "split", "test"});
+  split.push_back({"unified.max_iterations", "100", "test"});
+  const auto accelerated = run("unified", MPI_COMM_WORLD, np + "-split-iqn", split);
+  const int rank = test::world_rank();
+  for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
+    const double a = accelerated[name]["value"], b = coupled[name]["value"];
+    if (rank == 0) std::printf("  %s: split + IQN-ILS %.10e, coupled %.10e\n", name, a, b);
+    EXPECT_NEAR(a, b, 1e-4 * std::abs(b)) << name;
+  }
+  EXPECT_EQ(accelerated["cut_backs"]["total"].get<int>(), 0);
+  if (rank == 0)
+    std::printf("  nonlinear iterations per step: coupled %.2f, split + IQN-ILS %.2f\n",
+                coupled["nonlinear_iterations"]["mean"].get<double>(),
+                accelerated["nonlinear_iterations"]["mean"].get<double>());
+
+  split.push_back({"unified.split_relaxation", "none", "test"});
+  split.push_back({"unified.max_cut_backs", "1", "test"});
+  split.push_back({"time.end", "0.25", "test"});
+  EXPECT_THROW(run("unified", MPI_COMM_WORLD, np + "-split-bare", split), Diverged);
 }

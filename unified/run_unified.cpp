@@ -33,6 +33,8 @@ UnifiedSettings unified_settings(const json& u) {
   s.quality_threshold = u.at("quality_threshold");
   s.quality_steps = u.at("quality_steps");
   s.split = u.at("iteration") == "split";
+  s.split_relaxation.scheme = u.at("split_relaxation");
+  s.split_relaxation.omega = u.at("split_omega");
   s.solid_incompressible = u.at("solid_incompressible");
   s.rate_form = u.at("solid_stress") == "rate";
   if (s.rate_form && !s.solid_incompressible)
@@ -188,6 +190,9 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     total_nonlinear += r.iterations;
     max_nonlinear = std::max<long>(max_nonlinear, r.iterations);
     total_cut_backs += r.cut_backs;
+    if (mesh.rank() == 0)
+      for (const std::string& cause : r.cut_back_causes)
+        std::cout << fmt::format("  step {} (t = {}) cut back: {}\n", n, t, cause);
     const double fluid_quality = uc.fluid_min_quality();
 
     StepReport row;

@@ -9,10 +9,12 @@
 /// pressure Poisson equation of a projection step, which is why the split converges at all.
 /// It trades one coupled saddle-point solve for two smaller, better-conditioned ones (an
 /// elliptic pressure, a momentum block), at the price of more nonlinear iterations; the
-/// unified solver offers both so that the difference can be measured. Measured so far: on a
-/// channel flow the split reaches the coupled solution in about 5 times the iterations
-/// (tests/test_unified_continuum_mpi.cpp); on Turek–Hron FSI1 its sweep diverges in the
-/// first step even at k = 0.01 s, where the coupled solve takes 3 iterations (RESULTS.md).
+/// unified solver offers both so that the difference can be measured. Next to a compliant
+/// solid the bare sweep diverges (an added-mass mode; split_relaxation.hpp has the measured
+/// spectrum), so the continuum hands each sweep to a coupling scheme as a fixed-point map.
+/// Measured (RESULTS.md): on a channel flow the split with IQN-ILS reaches the coupled
+/// solution in 2.5 times the iterations (bare: 5 times); on FSI1 in 3.5 (level 0) to 7 (level
+/// 1) times the coupled Newton iterations, at 3.8 and 7.3 times its cost.
 
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"

@@ -117,7 +117,10 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
   for (int n = 0; n < space_.num_owned_nodes() && !settings_.solid_incompressible; ++n)
     if (!fluid_vertex[space_.node_vertex(n)]) solid_pressure_dofs_.push_back(n * (d + 1) + d);
   initial_fluid_quality_ = fluid_min_quality();
-  if (settings_.split) split_ = std::make_unique<SplitIteration>(space_, solver);
+  if (settings_.split) {
+    split_ = std::make_unique<SplitIteration>(space_, solver);
+    split_relaxation_ = std::make_unique<SplitRelaxation>(settings_.split_relaxation, d, fluid.rho, mesh.comm);
+  }
   if (settings_.quality_threshold > 0.0) {
     std::vector<int> held;
     for (int v = 0; v < mesh.num_vertices(); ++v)
@@ -260,6 +263,7 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   std::fill(homogeneous.values.begin(), homogeneous.values.end(), 0.0);
   std::vector<char> is_dirichlet(space_.num_owned_dofs(), 0);
   for (int dof : bc.dofs) is_dirichlet[dof] = 1;
+  if (split_relaxation_) split_relaxation_->begin_step(w);
 
   for (int it = 0;; ++it) {
     auto t0 = Clock::now();
@@ -306,7 +310,10 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
     if (!stats.converged)
       throw Diverged(fmt::format("unified: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
                                  stats.relative_residual, stats.message));
-    w.update(1.0, dw, 1.0);
+    if (split_relaxation_)
+      split_relaxation_->update(w, dw);
+    else
+      w.update(1.0, dw, 1.0);
 
     const fluid::RelativeIncrements inc = fluid::relative_increments(
         dw, w, dim(), fluid_.rho, static_cast<double>(space_.num_global_nodes()), mesh_->comm);
@@ -377,6 +384,9 @@ UnifiedStepResult UnifiedContinuum::advance(double t_end, double dt, int depth, 
     second.linear_iterations += first.linear_iterations;
     second.sub_steps += first.sub_steps;
     second.cut_backs = std::max({first.cut_backs, second.cut_backs, depth + 1});
+    second.cut_back_causes.insert(second.cut_back_causes.begin(), first.cut_back_causes.begin(),
+                                  first.cut_back_causes.end());
+    second.cut_back_causes.insert(second.cut_back_causes.begin(), e.what());
     second.assembly_seconds += first.assembly_seconds;
     second.solve_seconds += first.solve_seconds;
     second.mesh_seconds += first.mesh_seconds;

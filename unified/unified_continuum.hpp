@@ -37,6 +37,7 @@
 #include "solid/material.hpp"
 #include "unified/continuum_mesh_motion.hpp"
 #include "unified/split_iteration.hpp"
+#include "unified/split_relaxation.hpp"
 
 #include <Eigen/Dense>
 #include <Teuchos_ParameterList.hpp>
@@ -60,6 +61,8 @@ struct UnifiedSettings {
   /// Each nonlinear iteration one coupled (U, P) solve, or Unicorn's split: pressure, then
   /// momentum (split_iteration.hpp).
   bool split = false;
+  /// The split sweep's relaxation (split_relaxation.hpp); the coupled solve ignores it.
+  SplitRelaxationSettings split_relaxation;
   /// The solid cells share the continuum's pressure and its constraint div u = 0 (the
   /// paper's incompressible leaflets): their stress is the incompressible neo-Hookean of the
   /// law's shear modulus minus p I (solid_pressure.hpp). Off: the law's own stress, the
@@ -83,6 +86,7 @@ struct UnifiedStepResult {
   long linear_iterations = 0;
   int sub_steps = 1;   ///< 2^cuts when the step was cut back
   int cut_backs = 0;
+  std::vector<std::string> cut_back_causes;  ///< why each failed attempt failed, in order
   double velocity_increment = 0.0, pressure_increment = 0.0, residual_norm = 0.0;
   double assembly_seconds = 0.0, solve_seconds = 0.0, mesh_seconds = 0.0;
 };
@@ -179,7 +183,8 @@ class UnifiedContinuum {
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
   std::vector<int> outflow_pressure_dofs_;
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
-  std::unique_ptr<SplitIteration> split_;  ///< when settings_.split  ///< when quality_threshold > 0
+  std::unique_ptr<SplitIteration> split_;  ///< when settings_.split
+  std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split
   double initial_fluid_quality_ = 1.0;
   long quality_smoothings_ = 0;
 
