@@ -5,7 +5,7 @@
 //   P1 solid on the same mesh and time step — the two strategies discretize the same
 //   equations, so they may differ only by the coupling tolerance and the partitioned
 //   solver's lumped interface traction (measured: drag 2.5e-6, lift 2.5e-4, uy_A 1.6e-3, ux_A 5e-4);
-// * against the benchmark, the level-0 drag within 5 % (measured +1.9 %; the lift and uy_A
+// * against the benchmark, the level-0 drag within 3 % (measured +1.9 %; the lift and uy_A
 //   of this coarse wake are far off — benchmarks/RESULTS.md has the mesh study);
 // * on two ranks, the quantities equal those of the same run on one rank to solver tolerance;
 // * with GMRES + ILU(1) (per rank: block Jacobi on two) or GMRES + Teko's SIMPLEC on the
@@ -62,7 +62,7 @@ TEST(UnifiedFsi1, SameSteadyStateAsThePartitionedCoupling) {
     EXPECT_NEAR(vu, vp, tol * std::abs(vp)) << name;
   }
   const double drag_error = u["drag"]["error"]["relative"];
-  EXPECT_LT(std::abs(drag_error), 0.05);
+  EXPECT_LT(std::abs(drag_error), 0.03);
   EXPECT_LE(u["nonlinear_iterations"]["max"].get<int>(), 10);
 }
 
