@@ -52,6 +52,13 @@ void add_fluid_keys(Schema& s) {
       .at_least(1)
       .default_to(25)
       .describe("a step that has not converged by then stops the run as diverged");
+  s.number("fluid.nonlinear.refactor_contraction")
+      .default_to(0.0)
+      .at_least(0)
+      .below(1)
+      .describe("0: a new factorization each iteration; in (0, 1): reuse the factorization (across iterations, "
+                "coupling passes and steps of the same dt) while each iteration shrinks the increment by this "
+                "factor, refactor when it does not");
 
   s.section("fluid.inflow").optional().describe("Dirichlet inflow u = profile(x) waveform(t) e_x");
   s.string_list("fluid.inflow.boundaries").require().describe("facet groups of the inlet");

@@ -32,6 +32,13 @@ void add_unified_keys(Schema& s) {
       .greater_than(0)
       .at_most(1)
       .describe("the constant omega; Aitken's first omega and IQN-ILS's first relaxation of each step");
+  s.number("unified.refactor_contraction")
+      .default_to(0.0)
+      .at_least(0)
+      .below(1)
+      .describe("0: Newton, a new factorization each iteration; in (0, 1): reuse the coupled Jacobian's "
+                "factorization (across iterations and steps of the same dt) while each iteration shrinks the "
+                "increment by this factor, refactor when it does not");
   s.number("unified.quality_threshold")
       .default_to(0.0)
       .at_least(0)

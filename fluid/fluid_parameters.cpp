@@ -38,6 +38,7 @@ FluidParameters fluid_parameters_from_json(const nlohmann::json& f) {
   p.nonlinear.newton = n.at("method") == "newton";
   p.nonlinear.tolerance = n.at("tolerance");
   p.nonlinear.max_iterations = n.at("max_iterations");
+  p.nonlinear.refactor_contraction = n.at("refactor_contraction");
   if (f.contains("inflow")) {
     const auto& in = f.at("inflow");
     p.inflow.boundaries = in.at("boundaries").get<std::vector<std::string>>();

@@ -68,6 +68,10 @@ struct NonlinearSettings {
   bool newton = true;
   double tolerance = 1e-8;
   int max_iterations = 25;
+  /// 0: a new factorization every iteration. In (0, 1): keep the factorization (across
+  /// iterations, coupling passes and steps of the same k) while each iteration shrinks the
+  /// increment by this factor — a chord iteration on the residual, refactored when it stalls.
+  double refactor_contraction = 0.0;
 };
 
 enum class ViscousForm {

@@ -166,6 +166,9 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
   }
   std::vector<char> is_dirichlet(space_.num_owned_dofs(), 0);
   for (int dof : bc.dofs) is_dirichlet[dof] = 1;
+  const bool reuse = nl.refactor_contraction > 0.0;
+  bool refactor = !reuse || factored_k_ != (steady ? 0.0 : k);  // the mass term is 1/k
+  double previous_increment = 0.0;
 
   for (int it = 0;; ++it) {
     auto t0 = Clock::now();
@@ -192,10 +195,25 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
           t, it, result.velocity_increment, result.pressure_increment, nl.tolerance, result.residual_norm));
 
     t0 = Clock::now();
-    Assembler::apply_dirichlet(*A, *b, bc);
-    solver_.set_operator(A);
-    w_new.update(1.0, w, 0.0);
-    const SolveStats stats = solver_.solve(*b, w_new);
+    SolveStats stats;
+    if (refactor) {
+      Assembler::apply_dirichlet(*A, *b, bc);
+      solver_.set_operator(A);
+      factored_k_ = steady ? 0.0 : k;
+      ++result.factorizations;
+      w_new.update(1.0, w, 0.0);
+      stats = solver_.solve(*b, w_new);
+    } else {
+      // The chord step on the residual: A_old dw = -r, dw = 0 where w holds the Dirichlet
+      // values; A_old's Dirichlet rows are identities, as apply_dirichlet left them.
+      la::Vector rhs(*residual_, Teuchos::Copy), dw(space_.owned_map());
+      {
+        auto rv = rhs.getDataNonConst(0);
+        for (std::size_t i = 0; i < rhs.getLocalLength(); ++i) rv[i] = is_dirichlet[i] ? 0.0 : -rv[i];
+      }
+      stats = solver_.solve(rhs, dw);
+      w_new.update(1.0, w, 1.0, dw, 0.0);
+    }
     result.solve_seconds += seconds_since(t0);
     result.linear_iterations += stats.iterations;
     ++result.iterations;
@@ -209,6 +227,11 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
                                                        static_cast<double>(space_.num_global_nodes()), mesh_->comm);
     result.velocity_increment = inc.velocity;
     result.pressure_increment = inc.pressure;
+    if (reuse) {
+      const double size = std::max(inc.velocity, inc.pressure);
+      refactor = it > 0 && size > nl.refactor_contraction * previous_increment;
+      previous_increment = size;
+    }
     w.update(1.0, w_new, 0.0);
   }
 

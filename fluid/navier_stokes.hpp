@@ -61,6 +61,7 @@ struct TractionCondition {
 /// What one step (or the steady solve) did.
 struct StepResult {
   int iterations = 0;         ///< nonlinear iterations (= linear solves)
+  int factorizations = 0;     ///< of the Jacobian (one per iteration unless it is reused)
   long linear_iterations = 0;  ///< Krylov iterations, summed
   double velocity_increment = 0.0, pressure_increment = 0.0;  ///< last relative increments
   double residual_norm = 0.0;  ///< ||r|| on the free dofs at the accepted iterate
@@ -119,6 +120,7 @@ class NavierStokes {
   FunctionSpace space_;
   Assembler assembler_;
   LinearSolver solver_;
+  double factored_k_ = -1.0;  ///< the step of the factorization in solver_ (-1: none to reuse)
   Teuchos::RCP<la::Vector> solution_, residual_;
   std::vector<double> mesh_velocity_;
   VelocityConditions conditions_;

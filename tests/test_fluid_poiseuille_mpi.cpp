@@ -21,6 +21,7 @@
 #include "fluid/navier_stokes.hpp"
 
 #include "support/distributed_square.hpp"
+#include "support/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -149,4 +150,40 @@ TEST(FluidPoiseuille, SymmetryNeedsAStraightAxisParallelGroup) {
   Mesh mesh = distribute(global, MPI_COMM_WORLD);
   EXPECT_EQ(symmetry_axis(mesh, "bottom"), 1);
   EXPECT_THROW(symmetry_axis(mesh, "bent"), std::runtime_error);
+}
+
+TEST(FluidPoiseuille, ReusedFactorizationReachesNewtonsStartUpFlow) {
+  // The channel starting from rest under the pressure drop, 10 steps of 0.02: with the
+  // factorization kept while the iteration contracts (nonlinear.refactor_contraction), each
+  // step reaches Newton's state to the iteration's tolerance with a fraction of its
+  // factorizations (measured: 2 factorizations in 97 iterations, against Newton's 50 in 50; states
+  // 4e-12 apart).
+  std::vector<la::Vector> states;
+  std::vector<int> factorizations, iterations;
+  for (double contraction : {0.0, 0.25}) {
+    Mesh mesh = channel(H, H / 8);
+    FluidParameters p = parameters(ViscousForm::laplacian);
+    p.nonlinear.refactor_contraction = contraction;
+    NavierStokes ns(mesh, p, direct());
+    ns.add_velocity_condition(no_slip_condition(mesh, p.no_slip));
+    ns.add_traction_condition(traction_condition(mesh, p.traction));
+    int f = 0, its = 0;
+    for (int n = 1; n <= 10; ++n) {
+      const StepResult r = ns.step(0.02 * n, 0.02);
+      f += r.factorizations;
+      its += r.iterations;
+    }
+    states.emplace_back(ns.solution(), Teuchos::Copy);
+    factorizations.push_back(f);
+    iterations.push_back(its);
+  }
+  states[1].update(-1.0, states[0], 1.0);
+  const double difference = states[1].normInf() / states[0].normInf();
+  if (test::world_rank() == 0)
+    std::printf("  Newton: %d iterations, %d factorizations; reuse: %d iterations, %d factorizations; "
+                "difference %.2e\n",
+                iterations[0], factorizations[0], iterations[1], factorizations[1], difference);
+  EXPECT_EQ(factorizations[0], iterations[0]);
+  EXPECT_LT(2 * factorizations[1], iterations[1]);
+  EXPECT_LT(difference, 1e-8);
 }

@@ -4,6 +4,9 @@
 // threshold so close to 1 that the first motion crosses it: the smoother runs inside every
 // nonlinear iteration from then on, the steps still converge without cut-backs, the quality is
 // no worse, and the flag's state barely changes (the smoother moves fluid vertices only).
+// Last, the window with the Jacobian's factorization reused while the iteration contracts
+// (unified.refactor_contraction): Newton's state to the iteration's tolerance, with fewer
+// factorizations than half the nonlinear iterations.
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "unified/run_unified.hpp"
@@ -23,13 +26,14 @@ struct Window {
   double min_quality = 1.0, first_quality = 0.0;
 };
 
-Window run(const std::string& tag, const std::string& threshold) {
+Window run(const std::string& tag, const std::string& threshold, const std::string& refactor_contraction = "0") {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag;
   const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi3.yaml",
                                {{"strategy", "unified", "test"},
                                 {"time.dt", "0.01", "test"},
                                 {"time.end", "0.4", "test"},
                                 {"unified.quality_threshold", threshold, "test"},
+                                {"unified.refactor_contraction", refactor_contraction, "test"},
                                 {"output.fields", "false", "test"},
                                 {"output.directory", dir, "test"}});
   RunRecord record(MPI_COMM_WORLD, dir);
@@ -77,5 +81,21 @@ TEST(UnifiedFsi3Window, MeshStaysValidAndTheQualitySmootherRuns) {
     const double a = plain.quantities[name]["value"], b = smoothed.quantities[name]["value"];
     std::printf("  %s: %.6e plain, %.6e smoothed\n", name, a, b);
     EXPECT_NEAR(a, b, 0.01 * std::abs(drag)) << name;
+  }
+}
+
+TEST(UnifiedFsi3Window, ReusedFactorizationReachesNewtonsState) {
+  const Window newton = run("newton", "0"), chord = run("chord", "0", "0.25");
+  const long factorizations = chord.quantities["factorizations"]["total"];
+  const long iterations = chord.quantities["nonlinear_iterations"]["total"];
+  std::printf("  Newton %ld iterations; reuse %ld iterations, %ld factorizations\n",
+              newton.quantities["nonlinear_iterations"]["total"].get<long>(), iterations, factorizations);
+  EXPECT_LT(2 * factorizations, iterations);
+  EXPECT_EQ(chord.quantities["cut_backs"]["total"].get<long>(), 0);
+  EXPECT_FALSE(newton.quantities.contains("factorizations"));  // Newton's summary stays as it was
+  for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
+    const double a = chord.quantities[name]["value"], b = newton.quantities[name]["value"];
+    std::printf("  %s: %.10e reuse, %.10e Newton\n", name, a, b);
+    EXPECT_NEAR(a, b, 1e-5 * std::abs(b)) << name;
   }
 }

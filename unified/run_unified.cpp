@@ -35,6 +35,7 @@ UnifiedSettings unified_settings(const json& u) {
   s.split = u.at("iteration") == "split";
   s.split_relaxation.scheme = u.at("split_relaxation");
   s.split_relaxation.omega = u.at("split_omega");
+  s.refactor_contraction = u.at("refactor_contraction");
   s.solid_incompressible = u.at("solid_incompressible");
   s.rate_form = u.at("solid_stress") == "rate";
   if (s.rate_form && !s.solid_incompressible)
@@ -136,7 +137,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   const json& us = settings.at("unified");
   const double dt = sc.dt;
   long first_step = 1;
-  long total_nonlinear = 0, max_nonlinear = 0, total_cut_backs = 0;
+  long total_nonlinear = 0, max_nonlinear = 0, total_cut_backs = 0, total_factorizations = 0;
   std::vector<double> times;
   std::map<std::string, std::vector<double>> series;
   if (us.contains("restart")) {
@@ -151,6 +152,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     total_nonlinear = m.at("total_nonlinear");
     max_nonlinear = m.at("max_nonlinear");
     total_cut_backs = m.at("total_cut_backs");
+    total_factorizations = m.value("total_factorizations", 0L);
     times = m.at("times").get<std::vector<double>>();
     series = m.at("series").get<std::map<std::string, std::vector<double>>>();
     record.resume(state.step, m.value("record", json()));
@@ -163,7 +165,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     state.time = t;
     state.step = n;
     state.metadata = {{"dt", dt}, {"total_nonlinear", total_nonlinear}, {"max_nonlinear", max_nonlinear},
-                      {"total_cut_backs", total_cut_backs}, {"times", times}, {"series", series},
+                      {"total_cut_backs", total_cut_backs}, {"total_factorizations", total_factorizations},
+                      {"times", times}, {"series", series},
                       {"record", record.carried()}};  // so that a resumed run's summary covers the whole run
     uc.write_checkpoint((record.directory() / "checkpoint.h5").string(), state);
   };
@@ -190,6 +193,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     total_nonlinear += r.iterations;
     max_nonlinear = std::max<long>(max_nonlinear, r.iterations);
     total_cut_backs += r.cut_backs;
+    total_factorizations += r.factorizations;
     if (mesh.rank() == 0)
       for (const std::string& cause : r.cut_back_causes)
         std::cout << fmt::format("  step {} (t = {}) cut back: {}\n", n, t, cause);
@@ -236,6 +240,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   const double mean = steps > 0 ? static_cast<double>(total_nonlinear) / static_cast<double>(steps) : 0.0;
   record.set_quantity("nonlinear_iterations", {{"total", total_nonlinear}, {"mean", mean}, {"max", max_nonlinear}});
   record.set_quantity("cut_backs", {{"total", total_cut_backs}});
+  if (continuum_settings.refactor_contraction > 0.0)  // Newton's equals the nonlinear iterations
+    record.set_quantity("factorizations", {{"total", total_factorizations}});
   record.set_quantity("quality_smoothings", {{"total", uc.quality_smoothings()}});
   record.set_quantity("stress_state_drift", {{"value", uc.stress_state_drift()}});
   if (continuum_settings.rate_form) record.set_quantity("rate_stress_drift", {{"value", uc.rate_stress_drift()}});

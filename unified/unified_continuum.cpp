@@ -264,6 +264,9 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   std::vector<char> is_dirichlet(space_.num_owned_dofs(), 0);
   for (int dof : bc.dofs) is_dirichlet[dof] = 1;
   if (split_relaxation_) split_relaxation_->begin_step(w);
+  const bool reuse = settings_.refactor_contraction > 0.0;
+  bool refactor = !reuse || factored_k_ != k;  // the Jacobian's mass term is 1/k
+  double previous_increment = 0.0;
 
   for (int it = 0;; ++it) {
     auto t0 = Clock::now();
@@ -301,7 +304,11 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
       stats = split_->solve(*J, *rhs, bc.dofs, outflow_pressure_dofs_, dw);
     } else {
       Assembler::apply_dirichlet(*J, *rhs, homogeneous);
-      solver_.set_operator(J);
+      if (refactor) {
+        solver_.set_operator(J);
+        factored_k_ = k;
+        ++result.factorizations;
+      }
       stats = solver_.solve(*rhs, dw);
     }
     result.solve_seconds += seconds_since(t0);
@@ -319,6 +326,11 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
         dw, w, dim(), fluid_.rho, static_cast<double>(space_.num_global_nodes()), mesh_->comm);
     result.velocity_increment = inc.velocity;
     result.pressure_increment = inc.pressure;
+    if (reuse) {
+      const double increment = std::max(inc.velocity, inc.pressure);
+      refactor = it > 0 && increment > settings_.refactor_contraction * previous_increment;
+      previous_increment = increment;
+    }
   }
 
   // Accept: U^n = 2 Ū - U^{n-1}, P^n as solved, F^n of the solid cells from Ū.
@@ -384,6 +396,7 @@ UnifiedStepResult UnifiedContinuum::advance(double t_end, double dt, int depth, 
     second.linear_iterations += first.linear_iterations;
     second.sub_steps += first.sub_steps;
     second.cut_backs = std::max({first.cut_backs, second.cut_backs, depth + 1});
+    second.factorizations += first.factorizations;
     second.cut_back_causes.insert(second.cut_back_causes.begin(), first.cut_back_causes.begin(),
                                   first.cut_back_causes.end());
     second.cut_back_causes.insert(second.cut_back_causes.begin(), e.what());

@@ -63,6 +63,12 @@ struct UnifiedSettings {
   bool split = false;
   /// The split sweep's relaxation (split_relaxation.hpp); the coupled solve ignores it.
   SplitRelaxationSettings split_relaxation;
+  /// The coupled solve's Jacobian reuse. 0: Newton, a new factorization every iteration. In
+  /// (0, 1): keep the factorization (of an earlier iteration or step, same k) while each
+  /// iteration shrinks the increment by at least this factor, and refactor once it does not —
+  /// a chord iteration that trades a few more back-substitutions for far fewer
+  /// factorizations where the Jacobian moves slowly (small steps, FSI2/FSI3).
+  double refactor_contraction = 0.0;
   /// The solid cells share the continuum's pressure and its constraint div u = 0 (the
   /// paper's incompressible leaflets): their stress is the incompressible neo-Hookean of the
   /// law's shear modulus minus p I (solid_pressure.hpp). Off: the law's own stress, the
@@ -86,6 +92,7 @@ struct UnifiedStepResult {
   long linear_iterations = 0;
   int sub_steps = 1;   ///< 2^cuts when the step was cut back
   int cut_backs = 0;
+  int factorizations = 0;  ///< of the coupled Jacobian (Newton: one per iteration)
   std::vector<std::string> cut_back_causes;  ///< why each failed attempt failed, in order
   double velocity_increment = 0.0, pressure_increment = 0.0, residual_norm = 0.0;
   double assembly_seconds = 0.0, solve_seconds = 0.0, mesh_seconds = 0.0;
@@ -186,6 +193,7 @@ class UnifiedContinuum {
   std::unique_ptr<SplitIteration> split_;  ///< when settings_.split
   std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split
   double initial_fluid_quality_ = 1.0;
+  double factored_k_ = 0.0;  ///< the step of the factorization in solver_ (0: none to reuse)
   long quality_smoothings_ = 0;
 
  public:
