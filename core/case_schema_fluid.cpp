@@ -58,7 +58,8 @@ void add_fluid_keys(Schema& s) {
       .below(1)
       .describe("0: a new factorization each iteration; in (0, 1): reuse the factorization (across iterations, "
                 "coupling passes and steps of the same dt) while each iteration shrinks the increment by this "
-                "factor, refactor when it does not");
+                "factor, refactor when it does not (a restart then equals the whole run to the iteration's tolerance, "
+                "not to round-off)");
 
   s.section("fluid.inflow").optional().describe("Dirichlet inflow u = profile(x) waveform(t) e_x");
   s.string_list("fluid.inflow.boundaries").require().describe("facet groups of the inlet");

@@ -38,7 +38,8 @@ void add_unified_keys(Schema& s) {
       .below(1)
       .describe("0: Newton, a new factorization each iteration; in (0, 1): reuse the coupled Jacobian's "
                 "factorization (across iterations and steps of the same dt) while each iteration shrinks the "
-                "increment by this factor, refactor when it does not");
+                "increment by this factor, refactor when it does not (a restart then equals the whole run to the "
+                "iteration's tolerance, not to round-off)");
   s.number("unified.quality_threshold")
       .default_to(0.0)
       .at_least(0)
