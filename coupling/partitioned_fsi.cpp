@@ -93,6 +93,7 @@ bool any_inverted(const Mesh& mesh, long long& first) {
 /// (the checkpoint's "run").
 struct RunTotals {
   long coupling = 0, max_coupling = 0, fluid = 0, solid = 0;
+  long fluid_factorizations = 0;  ///< counted for the summary when the fluid reuses them
   // The quantities of the case, one series each: the probe's displacement (ux_A, uy_A), the
   // force on the body (drag, lift), the flow rates, and the largest interface displacement
   // (what an unstable coupling makes grow) with the reference x of the vertex that has it.
@@ -102,7 +103,8 @@ struct RunTotals {
 
 json saved(const RunTotals& r) {
   return {{"total_coupling", r.coupling}, {"max_coupling", r.max_coupling}, {"total_fluid", r.fluid},
-          {"total_solid", r.solid},       {"times", r.times},               {"series", r.series}};
+          {"total_solid", r.solid},       {"times", r.times},               {"series", r.series},
+          {"total_fluid_factorizations", r.fluid_factorizations}};
 }
 
 RunTotals totals_from(const json& j) {
@@ -111,6 +113,7 @@ RunTotals totals_from(const json& j) {
   r.max_coupling = j.at("max_coupling");
   r.fluid = j.at("total_fluid");
   r.solid = j.at("total_solid");
+  r.fluid_factorizations = j.value("total_fluid_factorizations", 0L);  // absent in older checkpoints
   r.times = j.at("times").get<std::vector<double>>();
   r.series = j.at("series").get<decltype(r.series)>();
   return r;
@@ -278,6 +281,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
       const fluid::StepResult fr = ns.step(t, dt);
       fluid_seconds += seconds_since(t0);
       fluid_iterations += fr.iterations;
+      totals.fluid_factorizations += fr.factorizations;
       linear_iterations += fr.linear_iterations;
       record.add_phase_seconds("fluid_assembly", fr.assembly_seconds);
       record.add_phase_seconds("fluid_solve", fr.solve_seconds);
@@ -376,6 +380,8 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   record.set_quantity("coupling_iterations", {{"total", totals.coupling}, {"mean", mean_coupling}, {"max", totals.max_coupling}});
   record.set_quantity("fluid_newton_iterations", {{"total", totals.fluid}});
   record.set_quantity("solid_newton_iterations", {{"total", totals.solid}});
+  if (settings.at("fluid").at("nonlinear").at("refactor_contraction").get<double>() > 0.0)  // else = fluid Newton
+    record.set_quantity("fluid_factorizations", {{"total", totals.fluid_factorizations}});
   record.set_quantity("coupling_scheme", {{"name", scheme->name()}, {"settings", scheme->settings()}});
   if (fluid_mesh.rank() == 0) {
     std::string line;
