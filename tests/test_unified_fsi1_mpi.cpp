@@ -12,8 +12,9 @@
 //   (u, p) blocks in place of the direct solve, the ramp's state is the direct solve's to the
 //   Krylov tolerance, in as many Newton iterations or one more;
 // * the split iteration (pressure, then momentum) diverges bare and converges under IQN-ILS,
-//   to the coupled solve's state over the ramp (measured: uy_A 7.2e-5, lift 3.2e-5, drag
-//   1.7e-7 apart at its 1e-6 increment tolerance; 16 iterations per step against 4.75).
+//   to the coupled solve's state over the ramp, both iterated to 1e-8 (measured: uy_A 2.7e-7,
+//   lift 4.0e-7, drag 4e-10 apart; at the default 1e-6 the coupled solve's own flag is 7e-5
+//   off, since the increment norm is the flow's; 22 iterations per step against 7.25).
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
@@ -114,7 +115,7 @@ TEST(UnifiedFsi1, SplitIterationConvergesOnlyWhenAccelerated) {
   // dominant eigenvalue is about -5 here, unified/split_relaxation.hpp); IQN-ILS on the sweep
   // as a fixed-point map converges, to the coupled Newton solve's state over the ramp.
   const std::string np = "np" + std::to_string(world_size());
-  const std::vector<Override> ramp = {{"time.end", "2", "test"}};
+  const std::vector<Override> ramp = {{"time.end", "2", "test"}, {"unified.tolerance", "1e-8", "test"}};
   const auto coupled = run("unified", MPI_COMM_WORLD, np + "-coupled", ramp);
   std::vector<Override> split = ramp;
   split.push_back({"unified.iteration", "split", "test"});
@@ -124,7 +125,7 @@ TEST(UnifiedFsi1, SplitIterationConvergesOnlyWhenAccelerated) {
   for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
     const double a = accelerated[name]["value"], b = coupled[name]["value"];
     if (rank == 0) std::printf("  %s: split + IQN-ILS %.10e, coupled %.10e\n", name, a, b);
-    EXPECT_NEAR(a, b, 1e-4 * std::abs(b)) << name;
+    EXPECT_NEAR(a, b, 1e-5 * std::abs(b)) << name;
   }
   EXPECT_EQ(accelerated["cut_backs"]["total"].get<int>(), 0);
   if (rank == 0)
