@@ -380,7 +380,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   record.set_quantity("coupling_iterations", {{"total", totals.coupling}, {"mean", mean_coupling}, {"max", totals.max_coupling}});
   record.set_quantity("fluid_newton_iterations", {{"total", totals.fluid}});
   record.set_quantity("solid_newton_iterations", {{"total", totals.solid}});
-  if (settings.at("fluid").at("nonlinear").at("refactor_contraction").get<double>() > 0.0)  // else = fluid Newton
+  if (fp.nonlinear.refactor_contraction > 0.0)  // else it equals the fluid's Newton iterations
     record.set_quantity("fluid_factorizations", {{"total", totals.fluid_factorizations}});
   record.set_quantity("coupling_scheme", {{"name", scheme->name()}, {"settings", scheme->settings()}});
   if (fluid_mesh.rank() == 0) {

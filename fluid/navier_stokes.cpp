@@ -62,7 +62,8 @@ NavierStokes::NavierStokes(Mesh& mesh, const FluidParameters& parameters, const 
       solver_(solver, {mesh.dim, 1}),  // (u, p) interleaved per vertex
       solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
-      mesh_velocity_(static_cast<std::size_t>(mesh.num_vertices()) * mesh.dim, 0.0) {
+      mesh_velocity_(static_cast<std::size_t>(mesh.num_vertices()) * mesh.dim, 0.0),
+      reuse_(parameters.nonlinear.refactor_contraction) {
 }
 
 void NavierStokes::add_velocity_condition(VelocityCondition condition, const std::vector<int>& only) {
@@ -166,9 +167,7 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
   }
   std::vector<char> is_dirichlet(space_.num_owned_dofs(), 0);
   for (int dof : bc.dofs) is_dirichlet[dof] = 1;
-  const bool reuse = nl.refactor_contraction > 0.0;
-  bool refactor = !reuse || factored_k_ != (steady ? 0.0 : k);  // the mass term is 1/k
-  double previous_increment = 0.0;
+  reuse_.begin_step(steady ? 0.0 : k);
 
   for (int it = 0;; ++it) {
     auto t0 = Clock::now();
@@ -196,10 +195,10 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
 
     t0 = Clock::now();
     SolveStats stats;
-    if (refactor) {
+    if (reuse_.refactor()) {
       Assembler::apply_dirichlet(*A, *b, bc);
       solver_.set_operator(A);
-      factored_k_ = steady ? 0.0 : k;
+      reuse_.factored();
       ++result.factorizations;
       w_new.update(1.0, w, 0.0);
       stats = solver_.solve(*b, w_new);
@@ -227,11 +226,7 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
                                                        static_cast<double>(space_.num_global_nodes()), mesh_->comm);
     result.velocity_increment = inc.velocity;
     result.pressure_increment = inc.pressure;
-    if (reuse) {
-      const double size = std::max(inc.velocity, inc.pressure);
-      refactor = it > 0 && size > nl.refactor_contraction * previous_increment;
-      previous_increment = size;
-    }
+    reuse_.observe(it, std::max(inc.velocity, inc.pressure));
     w.update(1.0, w_new, 0.0);
   }
 

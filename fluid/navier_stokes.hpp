@@ -35,6 +35,7 @@
 /// Not implemented yet: body forces, the split (pressure / momentum) iteration of Unicorn.
 
 #include "core/assembler.hpp"
+#include "core/factorization_reuse.hpp"
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
 #include "fluid/fluid_parameters.hpp"
@@ -120,9 +121,9 @@ class NavierStokes {
   FunctionSpace space_;
   Assembler assembler_;
   LinearSolver solver_;
-  double factored_k_ = -1.0;  ///< the step of the factorization in solver_ (-1: none to reuse)
   Teuchos::RCP<la::Vector> solution_, residual_;
   std::vector<double> mesh_velocity_;
+  FactorizationReuse reuse_;  ///< of the factorization in solver_
   VelocityConditions conditions_;
   std::vector<TractionCondition> tractions_;
   int pinned_dof_ = -1;  ///< owned local dof of the pinned pressure, or -1

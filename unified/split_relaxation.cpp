@@ -25,7 +25,7 @@ nlohmann::json scheme_settings(const SplitRelaxationSettings& s) {
 }  // namespace
 
 SplitRelaxation::SplitRelaxation(const SplitRelaxationSettings& settings, int dim, double rho, MPI_Comm comm)
-    : settings_(settings), dim_(dim), rho_(rho), comm_(comm) {
+    : dim_(dim), rho_(rho), comm_(comm) {
   if (!(settings.omega > 0.0 && settings.omega <= 1.0))
     throw std::invalid_argument(
         fmt::format("unified: the split relaxation factor must be in (0, 1], got {}", settings.omega));

@@ -49,7 +49,6 @@ class SplitRelaxation {
   void update(la::Vector& w, const la::Vector& dw);
 
  private:
-  SplitRelaxationSettings settings_;
   int dim_;
   double rho_;
   MPI_Comm comm_;

@@ -95,6 +95,7 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
       space_(mesh, 1, mesh.dim + 1),
       assembler_(space_),
       solver_(solver, {mesh.dim, 1}),  // (u, p) interleaved per vertex
+      reuse_(settings.refactor_contraction),
       motion_(mesh, solid_vertex_, fixed, solver),
       solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       fluid_residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
@@ -264,9 +265,7 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   std::vector<char> is_dirichlet(space_.num_owned_dofs(), 0);
   for (int dof : bc.dofs) is_dirichlet[dof] = 1;
   if (split_relaxation_) split_relaxation_->begin_step(w);
-  const bool reuse = settings_.refactor_contraction > 0.0;
-  bool refactor = !reuse || factored_k_ != k;  // the Jacobian's mass term is 1/k
-  double previous_increment = 0.0;
+  reuse_.begin_step(k);
 
   for (int it = 0;; ++it) {
     auto t0 = Clock::now();
@@ -304,9 +303,9 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
       stats = split_->solve(*J, *rhs, bc.dofs, outflow_pressure_dofs_, dw);
     } else {
       Assembler::apply_dirichlet(*J, *rhs, homogeneous);
-      if (refactor) {
+      if (reuse_.refactor()) {
         solver_.set_operator(J);
-        factored_k_ = k;
+        reuse_.factored();
         ++result.factorizations;
       }
       stats = solver_.solve(*rhs, dw);
@@ -326,11 +325,7 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
         dw, w, dim(), fluid_.rho, static_cast<double>(space_.num_global_nodes()), mesh_->comm);
     result.velocity_increment = inc.velocity;
     result.pressure_increment = inc.pressure;
-    if (reuse) {
-      const double increment = std::max(inc.velocity, inc.pressure);
-      refactor = it > 0 && increment > settings_.refactor_contraction * previous_increment;
-      previous_increment = increment;
-    }
+    reuse_.observe(it, std::max(inc.velocity, inc.pressure));
   }
 
   // Accept: U^n = 2 Ū - U^{n-1}, P^n as solved, F^n of the solid cells from Ū.

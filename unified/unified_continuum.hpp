@@ -29,6 +29,7 @@
 
 #include "core/assembler.hpp"
 #include "core/checkpoint.hpp"
+#include "core/factorization_reuse.hpp"
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
 #include "fluid/fluid_parameters.hpp"
@@ -179,6 +180,7 @@ class UnifiedContinuum {
   FunctionSpace space_;
   Assembler assembler_;
   LinearSolver solver_;
+  FactorizationReuse reuse_;  ///< of the coupled Jacobian's factorization in solver_
   ContinuumMeshMotion motion_;
   Teuchos::RCP<la::Vector> solution_, fluid_residual_;
   std::vector<double> mesh_velocity_;
@@ -193,7 +195,6 @@ class UnifiedContinuum {
   std::unique_ptr<SplitIteration> split_;  ///< when settings_.split
   std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split
   double initial_fluid_quality_ = 1.0;
-  double factored_k_ = 0.0;  ///< the step of the factorization in solver_ (0: none to reuse)
   long quality_smoothings_ = 0;
 
  public:
