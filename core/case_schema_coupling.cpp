@@ -29,6 +29,11 @@ void add_coupling_keys(Schema& s) {
       .optional()
       .describe("problem fsi: resume from this checkpoint.h5 (relative to the working directory); the case "
                 "(mesh, dt, strategy and its settings) must be the same");
+  s.boolean("coupling.restart_new_dt")
+      .default_to(false)
+      .describe("problem fsi: let a restart go on with the case's dt when the checkpoint was written with another "
+                "(a time-step study from a settled periodic state; the predictor restarts from the last state and "
+                "the scheme from nothing); otherwise a different dt is an error");
   s.boolean("coupling.verbose").default_to(false).describe("print each step's coupling residuals");
   s.free_section("coupling.convergence")
       .describe("relative_tolerance [1e-6], absolute_tolerance [1e-12], max_iterations [100], "

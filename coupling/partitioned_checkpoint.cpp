@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <deque>
 #include <memory>
 #include <stdexcept>
@@ -85,7 +87,7 @@ void PartitionedCheckpoint::write(const std::string& path, long step, double tim
   write_checkpoint(path, *fluid_mesh_, state, vectors);
 }
 
-CheckpointState PartitionedCheckpoint::read(const std::string& path) {
+CheckpointState PartitionedCheckpoint::read(const std::string& path, bool new_dt_allowed, double* written_dt) {
   const std::string where = "coupling.restart: " + path;
   CheckpointState state;
   try {
@@ -101,8 +103,13 @@ CheckpointState PartitionedCheckpoint::read(const std::string& path) {
                                          where, m.value("kind", "none")));
   json expected = identity();
   if (m.at("case").value("strategy", "") != scheme_->name()) expected.erase("scheme_settings");  // of course they differ
+  const double old_dt = m.at("case").value("dt", dt_);
+  const bool new_dt = std::abs(old_dt - dt_) > 1e-14 * dt_;
+  if (written_dt) *written_dt = old_dt;
+  if (new_dt_allowed) expected.erase("dt");
   if (const std::string d = differences(m.at("case"), expected); !d.empty())
-    throw std::runtime_error(fmt::format("{} was written for another case: {}", where, d));
+    throw std::runtime_error(fmt::format("{} was written for another case: {}{}", where, d,
+                                         new_dt ? " (another dt resumes with coupling.restart_new_dt: true)" : ""));
 
   const FunctionSpace& S = solid_->solid().space();
   std::vector<VectorPtr> kept;
@@ -128,10 +135,12 @@ CheckpointState PartitionedCheckpoint::read(const std::string& path) {
     return x;
   };
   std::deque<InterfaceVector> states;
-  for (std::size_t i = 0; i < n_predictor; ++i) states.push_back(interface_vector(3 + i));
+  for (std::size_t i = 0; i < (new_dt ? std::min<std::size_t>(n_predictor, 1) : n_predictor); ++i)
+    states.push_back(interface_vector(3 + i));
+  predictor_->restore(std::move(states));
+  if (new_dt) return state;  // the scheme as constructed: nothing carried over
   CarriedState carried{m.at("scheme"), {}};
   for (std::size_t j = 0; j < n_scheme; ++j) carried.vectors.push_back(interface_vector(3 + n_predictor + j));
-  predictor_->restore(std::move(states));
   scheme_->restore(carried);
   return state;
 }

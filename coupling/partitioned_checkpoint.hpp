@@ -53,7 +53,13 @@ class PartitionedCheckpoint {
   /// Puts the state of `path` back into the solvers, predictor and scheme; the returned
   /// metadata holds "run" as written. Throws std::runtime_error "coupling.restart: <path> ..."
   /// for a missing file, a checkpoint of another kind or case, or another mesh. Collective.
-  CheckpointState read(const std::string& path);
+  ///
+  /// With `new_dt_allowed`, a checkpoint written with another dt resumes too (a time-step study
+  /// from a settled state): the fluid's and the solid's states are the same at any step, but
+  /// the predictor keeps only its newest state (the older ones are spaced by the old step) and
+  /// the scheme starts afresh (what it carried, IQN-ILS's columns or Aitken's omega, was learnt
+  /// on the old step's fixed-point map). `*written_dt`, when given, receives the checkpoint's dt.
+  CheckpointState read(const std::string& path, bool new_dt_allowed = false, double* written_dt = nullptr);
 
  private:
   /// The settings a checkpoint must share with this case to resume it.

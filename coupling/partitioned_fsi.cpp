@@ -210,39 +210,52 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
                              solid_mesh.num_global_cells, op.space().num_global_dofs(), sc.degree, imap.global_size());
 
   const double dt = sc.dt;
-  long steps = std::lround(sc.end_time / dt);
-  if (sc.max_steps > 0) steps = std::min(steps, sc.max_steps);
 
   // --- start at rest, or resume a checkpoint with the totals it had. After every object that
   // reads the reference mesh at construction (smoother, interface positions), since the
-  // checkpoint moves the fluid mesh to where it stood.
+  // checkpoint moves the fluid mesh to where it stood. Step n ends at t0 + (n - n0) dt: (n0, t0)
+  // is (0, 0), or the checkpoint's when the run goes on from one with another time step.
   PartitionedCheckpoint checkpoint(fluid_mesh, ns, solid, imap, predictor, *scheme, dt);
   RunTotals totals;
-  long first_step = 1;
+  long n0 = 0, first_step = 1;
+  double t0 = 0.0;
   if (cs.contains("restart")) {
     const std::string path = cs.at("restart");
-    const CheckpointState state = checkpoint.read(path);
-    if (state.step > steps)
-      throw std::runtime_error(fmt::format("coupling.restart: {} is at step {} (t = {}), past this case's end at step {} "
-                                           "(t = {}): raise time.end",
-                                           path, state.step, state.time, steps, steps * dt));
+    double written_dt = dt;
+    const CheckpointState state = checkpoint.read(path, cs.at("restart_new_dt").get<bool>(), &written_dt);
+    const bool new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
+    if (new_dt) {
+      n0 = state.step;
+      t0 = state.time;
+    }
     first_step = state.step + 1;
     totals = totals_from(state.metadata.at("run"));
     record.resume(state.step, state.metadata.at("run").value("record", nlohmann::json()));
     if (fluid_mesh.rank() == 0)
-      std::cout << fmt::format("  resumed from {} at step {} (t = {})\n", path, state.step, state.time);
+      std::cout << fmt::format("  resumed from {} at step {} (t = {}){}\n", path, state.step, state.time,
+                               new_dt ? fmt::format(", dt {} -> {}: predictor from the last state, {} starts afresh",
+                                                    written_dt, dt, scheme->name())
+                                      : "");
   } else {
     predictor.push(imap.new_vector());
   }
+  const auto time_of = [&](long n) { return t0 + static_cast<double>(n - n0) * dt; };
+  long steps = n0 + std::lround((sc.end_time - t0) / dt);
+  if (sc.max_steps > 0) steps = std::min(steps, sc.max_steps);
+  if (first_step > steps + 1)
+    throw std::runtime_error(fmt::format("coupling.restart: {} is at step {} (t = {}), past this case's end at step {} "
+                                         "(t = {}): raise time.end",
+                                         cs.at("restart").get<std::string>(), first_step - 1, time_of(first_step - 1),
+                                         steps, time_of(steps)));
   const int checkpoint_interval = cs.at("checkpoint_interval");
   auto write_checkpoint = [&](long n) {
     auto timer = record.phase("checkpoint");
     json run = saved(totals);
     run["record"] = record.carried();  // so that a resumed run's summary covers the whole run
-    checkpoint.write((record.directory() / "checkpoint.h5").string(), n, n * dt, run);
+    checkpoint.write((record.directory() / "checkpoint.h5").string(), n, time_of(n), run);
   };
   Progress progress(fluid_mesh.comm, sc.end_time, steps);
-  progress.resumed_from(first_step - 1, (first_step - 1) * dt);
+  progress.resumed_from(first_step - 1, time_of(first_step - 1));
 
   const la::Vector& residual = ns.residual();
   Eigen::VectorXd forces(static_cast<Eigen::Index>(imap.fluid_owned_vertices().size()) * d);
@@ -254,7 +267,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   };
 
   for (long n = first_step; n <= steps; ++n) {
-    const double t = n * dt;
+    const double t = time_of(n);
     const std::vector<double> x_old = fluid_mesh.x;
     const la::Vector u_old(ns.solution(), Teuchos::Copy);
     bool solid_stepped = false;

@@ -9,7 +9,8 @@
 // metadata lists no IQN-ILS columns takes other iteration counts and ends elsewhere (uy_A
 // about 1e-7 apart, against the 1e-12 asked). On 2 ranks the 2-rank checkpoint is also resumed on 1 rank
 // (interface entries move to the rank owning their solid vertex). A checkpoint of another
-// case is refused with the file and what differs.
+// case is refused with the file and what differs, and so is another dt unless
+// coupling.restart_new_dt asks for it (then the clock goes on from the checkpoint's time).
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
@@ -54,7 +55,7 @@ std::map<long, long> coupling_per_step(const std::string& dir) {
 }
 
 Result run(MPI_Comm comm, const std::string& tag, const std::string& strategy, const std::string& end,
-           const std::string& restart = "", const std::string& level = "0") {
+           const std::string& restart = "", const std::string& level = "0", const std::vector<Override>& more = {}) {
   const std::string dir = directory(tag);
   std::vector<Override> overrides = {{"strategy", strategy, "test"},
                                      {"time.dt", "0.25", "test"},
@@ -66,6 +67,7 @@ Result run(MPI_Comm comm, const std::string& tag, const std::string& strategy, c
                                      {"output.fields", "false", "test"},
                                      {"output.directory", dir, "test"}};
   if (!restart.empty()) overrides.push_back({"coupling.restart", restart, "test"});
+  overrides.insert(overrides.end(), more.begin(), more.end());  // later entries win
   RunRecord record(comm, dir);
   coupling::run_fsi(load_case(case_file, overrides), record);
   Result r;
@@ -198,4 +200,53 @@ TEST(CouplingRestart, ACheckpointOfAnotherCaseIsRefused) {
   const std::string other_mesh = refusal("iqn-ils", "1");
   if (rank_of(MPI_COMM_WORLD) == 0) std::printf("  %s\n", other_mesh.c_str());
   EXPECT_NE(other_mesh.find("fluid_cells: checkpoint"), std::string::npos) << other_mesh;
+}
+
+TEST(CouplingRestart, ANewTimeStepIsRefusedUnlessAskedForAndThenKeepsTheClock) {
+  // A time-step study may go on from a settled state with a smaller step; by accident it is an
+  // error, since the resumed run would silently be another discretization.
+  const std::string checkpoint = directory(np() + "-iqn-ils-first-half") + "/checkpoint.h5";
+  if (!std::filesystem::exists(checkpoint)) run(MPI_COMM_WORLD, np() + "-iqn-ils-first-half", "iqn-ils", "0.5");
+  const std::vector<Override> half_step = {{"time.dt", "0.125", "test"}};
+  std::string refusal;
+  try {
+    run(MPI_COMM_WORLD, np() + "-dt-refused", "iqn-ils", "1", checkpoint, "0", half_step);
+  } catch (const std::runtime_error& e) {
+    refusal = e.what();
+  }
+  if (rank_of(MPI_COMM_WORLD) == 0) std::printf("  %s\n", refusal.c_str());
+  EXPECT_NE(refusal.find("dt: checkpoint 0.25, this case 0.125"), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("coupling.restart_new_dt"), std::string::npos) << refusal;
+
+  // Asked for with the checkpoint's own dt, the option changes nothing: the whole run again.
+  const std::vector<Override> asked = {{"coupling.restart_new_dt", "true", "test"}};
+  const Result whole = run(MPI_COMM_WORLD, np() + "-dt-whole", "iqn-ils", "1");
+  const Result same = run(MPI_COMM_WORLD, np() + "-dt-same", "iqn-ils", "1", checkpoint, "0", asked);
+  expect_same(whole, same, 1e-12, "restart_new_dt with the same dt");
+
+  // With the new step: four steps of 0.125 after two of 0.25, ending at t = 1 on the clock.
+  std::vector<Override> halved = half_step;
+  halved.insert(halved.end(), asked.begin(), asked.end());
+  const Result resumed = run(MPI_COMM_WORLD, np() + "-dt-halved", "iqn-ils", "1", checkpoint, "0", halved);
+  EXPECT_EQ(resumed.summary["steps"], 2 + 4);
+  EXPECT_EQ(resumed.summary["resumed"]["after_step"], 2);
+  if (rank_of(MPI_COMM_WORLD) == 0) {
+    const auto history = read_history(directory(np() + "-dt-halved") + "/history.csv");
+    const std::vector<double> expected = {0.625, 0.75, 0.875, 1.0};
+    ASSERT_EQ(history.at("time").size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(history.at("time")[i], expected[i], 1e-14);
+  }
+  // The resumed state is the fine step's: FSI1's slow ramp is quasi-steady, so the state at
+  // t = 1 forgets the two coarse steps before it. Against the whole run at dt 0.125, the drag
+  // and uy_A are ten times closer than the whole run at dt 0.25 is (measured: 60 to 120 times).
+  const Result fine = run(MPI_COMM_WORLD, np() + "-dt-fine", "iqn-ils", "1", "", "0", half_step);
+  for (std::size_t i : {1u, 2u}) {  // uy_A, drag; ux_A (5e-6 m) and lift (4e-3 N) are small here and remember the coarse steps
+    const double off_resumed = std::abs(resumed.values[i] - fine.values[i]);
+    const double off_coarse = std::abs(whole.values[i] - fine.values[i]);
+    if (rank_of(MPI_COMM_WORLD) == 0)
+      std::printf("  %s at t = 1: dt 0.125 %.6e, resumed 0.25 -> 0.125 %.6e, dt 0.25 %.6e\n", names[i],
+                  fine.values[i], resumed.values[i], whole.values[i]);
+    EXPECT_LT(off_resumed, 0.1 * off_coarse) << names[i];
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
 }
