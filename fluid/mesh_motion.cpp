@@ -3,7 +3,8 @@
 #include "core/lagrange.hpp"
 
 #include <cmath>
-#include <map>
+#include <memory>
+#include <set>
 
 namespace fsilab::fluid {
 
@@ -49,29 +50,27 @@ LinearSmoother::LinearSmoother(Mesh& mesh, std::vector<BoundaryMotion> moving, c
     for (int dof : assembler_.boundary_dofs(m.markers)) moving_dofs_.push_back(dof);
     moving_offsets_.push_back(moving_dofs_.size());
   }
-  fixed_dofs_ = assembler_.boundary_dofs(fixed);
+  std::set<int> prescribed(moving_dofs_.begin(), moving_dofs_.end());
+  for (int dof : assembler_.boundary_dofs(fixed)) prescribed.insert(dof);
+  elimination_ = std::make_unique<DirichletElimination>(matrix_, std::vector<int>(prescribed.begin(), prescribed.end()));
+  solver_.set_operator(elimination_->eliminated());
 }
 
 void LinearSmoother::move_to(double t, double k, std::vector<double>& mesh_velocity) {
   const int d = mesh_->dim;
-  // Fixed first, so that a vertex shared with a moving boundary moves.
-  std::map<int, double> values;
-  for (int dof : fixed_dofs_) values[dof] = 0.0;
-  for (std::size_t m = 0; m < moving_.size(); ++m)
-    for (std::size_t i = moving_offsets_[m]; i < moving_offsets_[m + 1]; ++i) {
-      const int dof = moving_dofs_[i], v = space_.node_vertex(dof / d);
-      std::array<double, 3> X{0, 0, 0};
-      for (int a = 0; a < d; ++a) X[a] = reference_[static_cast<std::size_t>(v) * d + a];
-      values[dof] = moving_[m].displacement(X, t)[dof % d];
-    }
-  DirichletBC bc;
-  for (const auto& [dof, g] : values) bc.dofs.push_back(dof), bc.values.push_back(g);
-
-  // The reference matrix is kept; the Dirichlet rows are imposed on a copy.
-  Teuchos::RCP<la::CrsMatrix> A = Teuchos::rcp(new la::CrsMatrix(*matrix_, Teuchos::Copy));
-  la::Vector b(space_.owned_map()), displacement(space_.owned_map());
-  Assembler::apply_dirichlet(*A, b, bc);
-  solver_.set_operator(A);
+  // g: the boundaries' displacements at t, zero on the fixed facets (a vertex on both moves).
+  la::Vector g(space_.owned_map()), b(space_.owned_map()), displacement(space_.owned_map());
+  {
+    auto gv = g.getDataNonConst(0);
+    for (std::size_t m = 0; m < moving_.size(); ++m)
+      for (std::size_t i = moving_offsets_[m]; i < moving_offsets_[m + 1]; ++i) {
+        const int dof = moving_dofs_[i], v = space_.node_vertex(dof / d);
+        std::array<double, 3> X{0, 0, 0};
+        for (int a = 0; a < d; ++a) X[a] = reference_[static_cast<std::size_t>(v) * d + a];
+        gv[dof] = moving_[m].displacement(X, t)[dof % d];
+      }
+  }
+  elimination_->rhs(g, b);
   solver_.solve(b, displacement);
 
   la::Vector ghosted(space_.overlap_map());

@@ -4,13 +4,16 @@
 ///   -div(E grad d) = 0,  E = 1/|K| (stiffer in small cells, so that the small cells near a
 ///   body move almost rigidly and the large ones far away absorb the deformation),
 /// with d prescribed on moving boundaries and zero on the other marked boundaries. The
-/// problem lives on the reference mesh, so its matrix is assembled and factored once; each
-/// move is one solve. The mesh velocity is M = (x^n - x^{n-1}) / k, exactly the discrete rate
-/// of the vertex positions, so that the sum of k M over the steps is the displacement.
+/// problem lives on the reference mesh and its prescribed dofs never change, so its matrix is
+/// assembled, eliminated and factored once; each move is the lifting and one solve (a coupling
+/// iteration moves the mesh every time: one factorization per run, not per iteration). The
+/// mesh velocity is M = (x^n - x^{n-1}) / k, exactly the discrete rate of the vertex
+/// positions, so that the sum of k M over the steps is the displacement.
 ///
 /// The nonlinear quality-based smoother of §3.5.2 is fluid/quality_smoother.hpp.
 
 #include "core/assembler.hpp"
+#include "core/dirichlet_elimination.hpp"
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
 
@@ -18,6 +21,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace fsilab::fluid {
@@ -49,8 +53,9 @@ class LinearSmoother {
   FunctionSpace space_;            ///< P1 vector
   Assembler assembler_;
   Teuchos::RCP<la::FECrsMatrix> matrix_;
+  std::unique_ptr<DirichletElimination> elimination_;  ///< of the moving and the fixed dofs
   LinearSolver solver_;
-  std::vector<int> moving_dofs_, fixed_dofs_;
+  std::vector<int> moving_dofs_;
   std::vector<std::size_t> moving_offsets_;
 };
 

@@ -2,6 +2,9 @@
 
 #include "fluid/mesh_motion.hpp"
 
+#include <memory>
+#include <utility>
+
 namespace fsilab::unified {
 
 ContinuumMeshMotion::ContinuumMeshMotion(Mesh& mesh, const std::vector<char>& solid_vertex,
@@ -25,17 +28,10 @@ ContinuumMeshMotion::ContinuumMeshMotion(Mesh& mesh, const std::vector<char>& so
   for (int dof : assembler_.boundary_dofs(fixed))
     if (!prescribed[dof]) fixed_dofs_.push_back(dof);
 
-  DirichletBC bc;
-  for (int dof : solid_dofs_) bc.dofs.push_back(dof), bc.values.push_back(0.0);
-  for (int dof : fixed_dofs_) bc.dofs.push_back(dof), bc.values.push_back(0.0);
-  eliminated_ = Teuchos::rcp(new la::CrsMatrix(*matrix_, Teuchos::Copy));
-  la::Vector scratch(space_.owned_map());
-  Assembler::apply_dirichlet(*eliminated_, scratch, bc);
-  la::Vector diagonal(space_.owned_map());
-  eliminated_->getLocalDiagCopy(diagonal);
-  auto dv = diagonal.getData(0);
-  for (int dof : solid_dofs_) solid_diagonal_.push_back(dv[dof]);
-  solver_.set_operator(eliminated_);
+  std::vector<int> prescribed_dofs = solid_dofs_;
+  prescribed_dofs.insert(prescribed_dofs.end(), fixed_dofs_.begin(), fixed_dofs_.end());
+  elimination_ = std::make_unique<DirichletElimination>(matrix_, std::move(prescribed_dofs));
+  solver_.set_operator(elimination_->eliminated());
 }
 
 void ContinuumMeshMotion::smooth_from(const std::vector<double>& base) {
@@ -49,15 +45,7 @@ void ContinuumMeshMotion::smooth_from(const std::vector<double>& base) {
       gv[dof] = mesh_->x[i] - base[i];
     }
   }
-  // The lifting of the symmetric elimination, b = -A g off the prescribed rows, and the
-  // prescribed rows' own scale on them (what apply_dirichlet would have produced).
-  matrix_->apply(g, b, Teuchos::NO_TRANS, -1.0, 0.0);
-  {
-    auto bv = b.getDataNonConst(0);
-    auto gv = g.getData(0);
-    for (int dof : fixed_dofs_) bv[dof] = 0.0;
-    for (std::size_t k = 0; k < solid_dofs_.size(); ++k) bv[solid_dofs_[k]] = solid_diagonal_[k] * gv[solid_dofs_[k]];
-  }
+  elimination_->rhs(g, b);
   displacement.update(1.0, g, 0.0);
   solver_.solve(b, displacement);
 

@@ -11,11 +11,13 @@
 /// makes this the difference between one factorization per step and one per run.
 
 #include "core/assembler.hpp"
+#include "core/dirichlet_elimination.hpp"
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace fsilab::unified {
@@ -43,11 +45,10 @@ class ContinuumMeshMotion {
   std::vector<double> reference_;  ///< X, Mesh::x layout
   FunctionSpace space_;            ///< P1 vector
   Assembler assembler_;
-  Teuchos::RCP<la::FECrsMatrix> matrix_;  ///< before elimination: the lifting needs it
-  Teuchos::RCP<la::CrsMatrix> eliminated_;
+  Teuchos::RCP<la::FECrsMatrix> matrix_;
+  std::unique_ptr<DirichletElimination> elimination_;  ///< of the solid and the fixed dofs
   LinearSolver solver_;
   std::vector<int> solid_dofs_, fixed_dofs_;  ///< owned dofs
-  std::vector<double> solid_diagonal_;        ///< the eliminated rows' diagonal (their scale)
 };
 
 }  // namespace fsilab::unified
