@@ -3,6 +3,9 @@ one curve per strategy (and variant) over mesh levels / time steps, the Pareto f
 
 The front is the set of runs that no other run beats on both axes: for any accuracy, the
 cheapest way there. A strategy's curve that lies on it is the one to use at that accuracy.
+Errors within 1 % of each other count as the same accuracy: strategies that converge to one
+discrete state differ in the error's third or fourth digit by their coupling tolerance, and
+that should not put a run costing four times as much on the front.
 """
 import math
 from collections import defaultdict
@@ -15,11 +18,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import table  # noqa: E402
 
 
+SAME_ACCURACY = 0.01  # relative difference of two errors below which neither is more accurate
+
+
 def pareto_front(points):
     """Points (cost, error) that no other point beats in both, by rising cost."""
     front, best = [], math.inf
     for cost, error in sorted(points):
-        if error < best:
+        if error < best * (1.0 - SAME_ACCURACY):
             front.append((cost, error))
             best = error
     return front
