@@ -23,7 +23,6 @@ class DirichletElimination {
 
   /// A with the rows and columns of the prescribed dofs eliminated.
   Teuchos::RCP<const la::CrsMatrix> eliminated() const { return eliminated_; }
-  const std::vector<int>& dofs() const { return dofs_; }
 
   /// b for the Dirichlet values g: g holds them at the prescribed dofs and zero elsewhere.
   void rhs(const la::Vector& g, la::Vector& b) const;
