@@ -87,7 +87,7 @@ void PartitionedCheckpoint::write(const std::string& path, long step, double tim
   write_checkpoint(path, *fluid_mesh_, state, vectors);
 }
 
-CheckpointState PartitionedCheckpoint::read(const std::string& path, bool new_dt_allowed, double* written_dt) {
+CheckpointState PartitionedCheckpoint::read(const std::string& path, bool new_dt_allowed, bool* new_dt_out) {
   const std::string where = "coupling.restart: " + path;
   CheckpointState state;
   try {
@@ -103,9 +103,7 @@ CheckpointState PartitionedCheckpoint::read(const std::string& path, bool new_dt
                                          where, m.value("kind", "none")));
   json expected = identity();
   if (m.at("case").value("strategy", "") != scheme_->name()) expected.erase("scheme_settings");  // of course they differ
-  const double old_dt = m.at("case").value("dt", dt_);
-  const bool new_dt = std::abs(old_dt - dt_) > 1e-14 * dt_;
-  if (written_dt) *written_dt = old_dt;
+  const bool new_dt = std::abs(m.at("case").value("dt", dt_) - dt_) > 1e-14 * dt_;
   if (new_dt_allowed) expected.erase("dt");
   if (const std::string d = differences(m.at("case"), expected); !d.empty())
     throw std::runtime_error(fmt::format("{} was written for another case: {}{}", where, d,
@@ -138,6 +136,7 @@ CheckpointState PartitionedCheckpoint::read(const std::string& path, bool new_dt
   for (std::size_t i = 0; i < (new_dt ? std::min<std::size_t>(n_predictor, 1) : n_predictor); ++i)
     states.push_back(interface_vector(3 + i));
   predictor_->restore(std::move(states));
+  if (new_dt_out) *new_dt_out = new_dt;
   if (new_dt) return state;  // the scheme as constructed: nothing carried over
   CarriedState carried{m.at("scheme"), {}};
   for (std::size_t j = 0; j < n_scheme; ++j) carried.vectors.push_back(interface_vector(3 + n_predictor + j));

@@ -58,8 +58,9 @@ class PartitionedCheckpoint {
   /// from a settled state): the fluid's and the solid's states are the same at any step, but
   /// the predictor keeps only its newest state (the older ones are spaced by the old step) and
   /// the scheme starts afresh (what it carried, IQN-ILS's columns or Aitken's omega, was learnt
-  /// on the old step's fixed-point map). `*written_dt`, when given, receives the checkpoint's dt.
-  CheckpointState read(const std::string& path, bool new_dt_allowed = false, double* written_dt = nullptr);
+  /// on the old step's fixed-point map). `*new_dt`, when given, says whether that happened (the
+  /// checkpoint's dt is in the returned metadata, "case"/"dt").
+  CheckpointState read(const std::string& path, bool new_dt_allowed = false, bool* new_dt = nullptr);
 
  private:
   /// The settings a checkpoint must share with this case to resume it.

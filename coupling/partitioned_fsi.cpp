@@ -221,9 +221,8 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
   double t0 = 0.0;
   if (cs.contains("restart")) {
     const std::string path = cs.at("restart");
-    double written_dt = dt;
-    const CheckpointState state = checkpoint.read(path, cs.at("restart_new_dt").get<bool>(), &written_dt);
-    const bool new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
+    bool new_dt = false;
+    const CheckpointState state = checkpoint.read(path, cs.at("restart_new_dt").get<bool>(), &new_dt);
     if (new_dt) {
       n0 = state.step;
       t0 = state.time;
@@ -234,7 +233,8 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
     if (fluid_mesh.rank() == 0)
       std::cout << fmt::format("  resumed from {} at step {} (t = {}){}\n", path, state.step, state.time,
                                new_dt ? fmt::format(", dt {} -> {}: predictor from the last state, {} starts afresh",
-                                                    written_dt, dt, scheme->name())
+                                                    state.metadata.at("case").at("dt").get<double>(), dt,
+                                                    scheme->name())
                                       : "");
   } else {
     predictor.push(imap.new_vector());

@@ -21,16 +21,14 @@ ContinuumMeshMotion::ContinuumMeshMotion(Mesh& mesh, const std::vector<char>& so
 
   // The solid wins over a fixed facet at a shared vertex (the flag's clamp touches the
   // cylinder, which is fixed: both prescribe zero there, so the order is only for clarity).
-  std::vector<char> prescribed(space_.num_owned_dofs(), 0);
+  std::vector<char> is_solid(space_.num_owned_dofs(), 0);
   for (int n = 0; n < space_.num_owned_nodes(); ++n)
     if (solid_vertex[space_.node_vertex(n)])
-      for (int a = 0; a < d; ++a) solid_dofs_.push_back(n * d + a), prescribed[n * d + a] = 1;
+      for (int a = 0; a < d; ++a) solid_dofs_.push_back(n * d + a), is_solid[n * d + a] = 1;
+  std::vector<int> prescribed = solid_dofs_;
   for (int dof : assembler_.boundary_dofs(fixed))
-    if (!prescribed[dof]) fixed_dofs_.push_back(dof);
-
-  std::vector<int> prescribed_dofs = solid_dofs_;
-  prescribed_dofs.insert(prescribed_dofs.end(), fixed_dofs_.begin(), fixed_dofs_.end());
-  elimination_ = std::make_unique<DirichletElimination>(matrix_, std::move(prescribed_dofs));
+    if (!is_solid[dof]) prescribed.push_back(dof);
+  elimination_ = std::make_unique<DirichletElimination>(matrix_, std::move(prescribed));
   solver_.set_operator(elimination_->eliminated());
 }
 

@@ -48,7 +48,7 @@ class ContinuumMeshMotion {
   Teuchos::RCP<la::FECrsMatrix> matrix_;
   std::unique_ptr<DirichletElimination> elimination_;  ///< of the solid and the fixed dofs
   LinearSolver solver_;
-  std::vector<int> solid_dofs_, fixed_dofs_;  ///< owned dofs
+  std::vector<int> solid_dofs_;  ///< owned dofs
 };
 
 }  // namespace fsilab::unified
