@@ -45,6 +45,11 @@ public:
   /// Sum kernel(c, Ae) over the rank's cells into A (which must be open for assembly).
   template <int N, class Kernel>
   void add_cells(la::FECrsMatrix& A, Kernel&& kernel) const;
+  /// The same with the matrix optional: without one, the kernel still fills Ae for its own use
+  /// (a residual A(w) w - b(w) needs the element matrix, not the global one) and nothing is
+  /// summed.
+  template <int N, class Kernel>
+  void add_cells(la::FECrsMatrix* A, Kernel&& kernel) const;
   /// Sum kernel(c, be) over the rank's cells into b (open for assembly).
   template <int N, class Kernel>
   void add_cells(la::FEMultiVector& b, Kernel&& kernel) const;
@@ -123,6 +128,20 @@ void Assembler::add_cells(la::FECrsMatrix& A, Kernel&& kernel) const {
     Ae.setZero();
     kernel(c, Ae);
     sum_into(csr, c, Ae.data());  // row-major storage
+  }
+}
+
+template <int N, class Kernel>
+void Assembler::add_cells(la::FECrsMatrix* A, Kernel&& kernel) const {
+  if (A) {
+    add_cells<N>(*A, kernel);
+    return;
+  }
+  ElementMatrix<N> Ae(dofs_per_cell_, dofs_per_cell_);
+  const int ncells = space_->mesh().num_cells();
+  for (int c = 0; c < ncells; ++c) {
+    Ae.setZero();
+    kernel(c, Ae);
   }
 }
 

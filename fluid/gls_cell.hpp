@@ -25,6 +25,9 @@ struct FluidCellData {
   double abs_det = 0.0;                ///< |det J| of the reference-to-cell map
   double h = 0.0;                      ///< longest edge
   Eigen::Matrix<double, D + 1, D> w, u_old, m;  ///< iterate Ū, previous U^{n-1}, mesh velocity M
+  /// Iterate pressure P. Only the Newton matrix reads it (the streamline test function's
+  /// derivative multiplies the momentum residual); the residual A(w) w - b(w) never does.
+  Eigen::Matrix<double, D + 1, 1> p = Eigen::Matrix<double, D + 1, 1>::Zero();
 };
 
 /// What the kernel needs beyond the cell: material, time step and options.
@@ -74,6 +77,7 @@ void add_gls_cell(const FluidCellData<D>& cell, const GlsCoefficients& co, const
                         std::sqrt(1.0 / (co.k_delta * co.k_delta) + beta_delta.squaredNorm() / (h * h) + viscous * viscous);
   const double delta2 = co.stabilization.kappa2 * rho * h * u_delta.norm();
   const Eigen::Matrix<double, D, D> grad_w = w.transpose() * G;  // (grad w)_ab = d w_a / d x_b
+  const Eigen::Matrix<double, D, 1> grad_p = G.transpose() * cell.p;
 
   // Terms constant over the cell: viscosity, grad-div.
   const Eigen::Matrix<double, Nodes, Nodes> GG = G * G.transpose();
@@ -94,10 +98,15 @@ void add_gls_cell(const FluidCellData<D>& cell, const GlsCoefficients& co, const
     const Eigen::Matrix<double, 1, D> u_old_q = phi.transpose() * cell.u_old;
     const Eigen::Matrix<double, Nodes, 1> bG = G * beta.transpose();     // beta . grad phi_i
     const Eigen::Matrix<double, D, 1> conv_w = grad_w * w_q.transpose();  // (w . grad) w
+    // The GLS momentum residual rho (beta . grad) w + grad p, which the streamline test
+    // function delta1 rho beta . grad v multiplies; its derivative in beta is a Newton term.
+    const Eigen::Matrix<double, D, 1> gls_residual = rho * grad_w * beta.transpose() + grad_p;
+    const Eigen::Matrix<double, Nodes, 1> wG = G * w_q.transpose();  // w . grad phi_i
     for (int i = 0; i < Nodes; ++i) {
       for (int a = 0; a < D; ++a) {
         be[i * C + a] += wq * mass * phi[i] * u_old_q[a];
-        if (co.newton) be[i * C + a] += wq * rho * conv_w[a] * (phi[i] + delta1 * rho * bG[i]);
+        if (co.newton)
+          be[i * C + a] += wq * (rho * conv_w[a] * (phi[i] + delta1 * rho * bG[i]) + delta1 * rho * wG[i] * gls_residual[a]);
       }
       if (co.newton) be[i * C + D] += wq * delta1 * rho * G.row(i).dot(conv_w);
       for (int j = 0; j < Nodes; ++j) {
@@ -111,10 +120,12 @@ void add_gls_cell(const FluidCellData<D>& cell, const GlsCoefficients& co, const
         }
         Ae(i * C + D, j * C + D) += wq * delta1 * GG(i, j);
         if (co.newton) {
-          // (delta_u . grad) w in the Galerkin term and in the GLS residual.
+          // (delta_u . grad) w in the Galerkin term and in the GLS residual, and
+          // (delta_u . grad) v in the streamline test function.
           for (int a = 0; a < D; ++a)
             for (int e = 0; e < D; ++e)
-              Ae(i * C + a, j * C + e) += wq * rho * phi[j] * grad_w(a, e) * (phi[i] + delta1 * rho * bG[i]);
+              Ae(i * C + a, j * C + e) += wq * rho * phi[j] *
+                                          (grad_w(a, e) * (phi[i] + delta1 * rho * bG[i]) + delta1 * G(i, e) * gls_residual[a]);
           for (int e = 0; e < D; ++e)
             Ae(i * C + D, j * C + e) += wq * delta1 * rho * phi[j] * G.row(i).dot(grad_w.col(e));
         }

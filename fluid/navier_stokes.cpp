@@ -100,10 +100,13 @@ DirichletBC NavierStokes::dirichlet(double t, double k, bool steady) const {
 }
 
 template <int D>
-void NavierStokes::assemble(la::FECrsMatrix& A, la::FEMultiVector& b, const la::Vector& w_ghosted,
+void NavierStokes::assemble(la::FECrsMatrix* A, la::FEMultiVector& b, const la::Vector& w_ghosted,
                             const la::Vector& old_ghosted, double k, bool steady) const {
   constexpr int Nodes = D + 1, C = D + 1, N = Nodes * C;
-  const GlsCoefficients co = gls_coefficients(parameters_, k, steady);
+  GlsCoefficients co = gls_coefficients(parameters_, k, steady);
+  // The Newton terms of A(w) w and b(w) cancel exactly, so the residual alone is the Picard
+  // one: the same value, with fewer terms and less round-off.
+  if (!A) co.newton = false;
   const ReferenceTabulation tab(D, 1, 2);
   const auto w_values = w_ghosted.getData(0);
   const auto old_values = old_ghosted.getData(0);
@@ -118,14 +121,21 @@ void NavierStokes::assemble(la::FECrsMatrix& A, la::FEMultiVector& b, const la::
     cell.G = p1_gradients<D>(map.J_inv_T);
     cell.abs_det = std::abs(map.det);
     cell.h = mesh.cell_diameter(c);
-    for (int i = 0; i < Nodes; ++i)
+    for (int i = 0; i < Nodes; ++i) {
       for (int a = 0; a < D; ++a) {
         cell.w(i, a) = w_values[dofs[i * C + a]];
         cell.u_old(i, a) = old_values[dofs[i * C + a]];
         cell.m(i, a) = mesh_velocity_[static_cast<std::size_t>(v[i]) * D + a];
       }
+      cell.p[i] = w_values[dofs[i * C + D]];
+    }
     ElementVector<N> be = ElementVector<N>::Zero();
     add_gls_cell<D>(cell, co, tab, Ae, be);
+    if (!A) {  // residual only: b - A(w) w, cell by cell, no global matrix filled and applied
+      ElementVector<N> we;
+      for (int i = 0; i < N; ++i) we[i] = w_values[dofs[i]];
+      be.noalias() -= Ae * we;
+    }
     for (int i = 0; i < N; ++i) b_values[dofs[i]] += be[i];
   });
 }
@@ -170,22 +180,29 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
   reuse_.begin_step(steady ? 0.0 : k);
 
   for (int it = 0;; ++it) {
+    const bool converged = it > 0 && result.velocity_increment < nl.tolerance && result.pressure_increment < nl.tolerance;
+    // The matrix is needed only to be factored; a chord iteration, and the check of the
+    // accepted iterate, need the residual alone.
+    const bool factor = !converged && reuse_.refactor();
     auto t0 = Clock::now();
     space_.to_ghosted(w, w_ghosted);
-    auto A = assembler_.new_matrix();
+    Teuchos::RCP<la::FECrsMatrix> A = factor ? assembler_.new_matrix() : Teuchos::null;
     auto b_fe = assembler_.new_rhs();
-    if (dim() == 2) assemble<2>(*A, *b_fe, w_ghosted, old_ghosted, k, steady);
-    else assemble<3>(*A, *b_fe, w_ghosted, old_ghosted, k, steady);
+    if (dim() == 2) assemble<2>(A.get(), *b_fe, w_ghosted, old_ghosted, k, steady);
+    else assemble<3>(A.get(), *b_fe, w_ghosted, old_ghosted, k, steady);
     if (!tractions_.empty()) add_tractions(b_fe->getDataNonConst(0).getRawPtr(), t, k, steady);
-    Assembler::finish(*A);
     auto b = Assembler::finish(*b_fe);
     // r = A(w) w - b(w): the nonlinear residual at w (exact for Picard and Newton alike).
-    A->apply(w, *residual_);
-    residual_->update(-1.0, *b, 1.0);
+    if (factor) {
+      Assembler::finish(*A);
+      A->apply(w, *residual_);
+      residual_->update(-1.0, *b, 1.0);
+    } else {
+      residual_->update(-1.0, *b, 0.0);  // b holds b - A(w) w already
+    }
     result.residual_norm = free_norm(*residual_, is_dirichlet, mesh_->comm);
     result.assembly_seconds += seconds_since(t0);
 
-    const bool converged = it > 0 && result.velocity_increment < nl.tolerance && result.pressure_increment < nl.tolerance;
     if (converged) break;
     if (!std::isfinite(result.residual_norm) || it >= nl.max_iterations)
       throw Diverged(fmt::format(
@@ -195,7 +212,7 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
 
     t0 = Clock::now();
     SolveStats stats;
-    if (reuse_.refactor()) {
+    if (factor) {
       Assembler::apply_dirichlet(*A, *b, bc);
       solver_.set_operator(A);
       reuse_.factored();
@@ -208,7 +225,8 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
       la::Vector rhs(*residual_, Teuchos::Copy), dw(space_.owned_map());
       {
         auto rv = rhs.getDataNonConst(0);
-        for (std::size_t i = 0; i < rhs.getLocalLength(); ++i) rv[i] = is_dirichlet[i] ? 0.0 : -rv[i];
+        const std::size_t n = rhs.getLocalLength();
+        for (std::size_t i = 0; i < n; ++i) rv[i] = is_dirichlet[i] ? 0.0 : -rv[i];
       }
       stats = solver_.solve(rhs, dw);
       w_new.update(1.0, w, 1.0, dw, 0.0);

@@ -110,8 +110,10 @@ class NavierStokes {
  private:
   StepResult iterate(double t, double k, bool steady);
   DirichletBC dirichlet(double t, double k, bool steady) const;
+  /// The linearization at the iterate: A(w) into A and b(w) into b; with no A, b - A(w) w
+  /// (minus the residual) into b.
   template <int D>
-  void assemble(la::FECrsMatrix& A, la::FEMultiVector& b, const la::Vector& iterate_ghosted,
+  void assemble(la::FECrsMatrix* A, la::FEMultiVector& b, const la::Vector& iterate_ghosted,
                 const la::Vector& previous_ghosted, double k, bool steady) const;
   /// Adds -(p n, v) over the traction facets to b (local values, owned + shared).
   void add_tractions(double* b, double t, double k, bool steady) const;

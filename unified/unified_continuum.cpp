@@ -207,10 +207,12 @@ void UnifiedContinuum::move_mesh(const la::Vector& w_ghosted, const std::vector<
 }
 
 template <int D>
-bool UnifiedContinuum::assemble(la::FECrsMatrix& J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
+bool UnifiedContinuum::assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
                                 const la::Vector& w_ghosted, const la::Vector& old_ghosted, double k) const {
   constexpr int Nodes = D + 1, C = D + 1, N = Nodes * C;
-  const fluid::GlsCoefficients co = fluid::gls_coefficients(fluid_, k, false);
+  fluid::GlsCoefficients co = fluid::gls_coefficients(fluid_, k, false);
+  // Without J only the residual is wanted, and there the fluid's Newton terms cancel exactly.
+  if (!J) co.newton = false;
   const ReferenceTabulation tab(D, 1, 2);
   const auto w_values = w_ghosted.getData(0);
   const auto old_values = old_ghosted.getData(0);
@@ -268,6 +270,7 @@ bool UnifiedContinuum::assemble(la::FECrsMatrix& J, la::FEMultiVector& rhs, la::
         cell.u_old(i, a) = old_values[dofs[i * C + a]];
         cell.m(i, a) = mesh_velocity_[static_cast<std::size_t>(v[i]) * D + a];
       }
+      cell.p[i] = w_values[dofs[i * C + D]];
       for (int a = 0; a < C; ++a) we[i * C + a] = w_values[dofs[i * C + a]];
     }
     fluid::add_gls_cell<D>(cell, co, tab, Ae, be);
@@ -303,18 +306,23 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   reuse_.begin_step(k);
 
   for (int it = 0;; ++it) {
+    const bool converged =
+        it > 0 && result.velocity_increment < settings_.tolerance && result.pressure_increment < settings_.tolerance;
+    // The Jacobian is needed to be factored or by the split iteration; a chord iteration and
+    // the check of the accepted iterate need the residual alone.
+    const bool jacobian = !converged && (split_ || reuse_.refactor());
     auto t0 = Clock::now();
     space_.to_ghosted(w, w_ghosted);
     move_mesh(w_ghosted, x_old, k);
     result.mesh_seconds += seconds_since(t0);
 
     t0 = Clock::now();
-    auto J = assembler_.new_matrix();
+    Teuchos::RCP<la::FECrsMatrix> J = jacobian ? assembler_.new_matrix() : Teuchos::null;
     auto rhs_fe = assembler_.new_rhs();
     auto r_fe = assembler_.new_rhs();
-    const bool valid = dim() == 2 ? assemble<2>(*J, *rhs_fe, *r_fe, w_ghosted, old_ghosted, k)
-                                  : assemble<3>(*J, *rhs_fe, *r_fe, w_ghosted, old_ghosted, k);
-    Assembler::finish(*J);
+    const bool valid = dim() == 2 ? assemble<2>(J.get(), *rhs_fe, *r_fe, w_ghosted, old_ghosted, k)
+                                  : assemble<3>(J.get(), *rhs_fe, *r_fe, w_ghosted, old_ghosted, k);
+    if (jacobian) Assembler::finish(*J);
     auto rhs = Assembler::finish(*rhs_fe);
     fluid_residual_ = Assembler::finish(*r_fe);
     result.residual_norm = fluid::free_norm(*rhs, is_dirichlet, mesh_->comm);
@@ -323,8 +331,6 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
       throw Diverged(fmt::format("unified: a cell inverted at t = {} (iteration {}, step {:.3e}; {})", t, it, k,
                                  worst_fluid_cell()));
 
-    const bool converged =
-        it > 0 && result.velocity_increment < settings_.tolerance && result.pressure_increment < settings_.tolerance;
     if (converged) break;
     if (!std::isfinite(result.residual_norm) || it >= settings_.max_iterations)
       throw Diverged(fmt::format(
@@ -338,11 +344,14 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
     if (split_) {
       stats = split_->solve(*J, *rhs, bc.dofs, outflow_pressure_dofs_, dw);
     } else {
-      Assembler::apply_dirichlet(*J, *rhs, homogeneous);
-      if (reuse_.refactor()) {
+      if (jacobian) {
+        Assembler::apply_dirichlet(*J, *rhs, homogeneous);
         solver_.set_operator(J);
         reuse_.factored();
         ++result.factorizations;
+      } else {  // the kept factorization's Dirichlet rows are identities: dw = 0 there
+        auto rv = rhs->getDataNonConst(0);
+        for (int dof : bc.dofs) rv[dof] = 0.0;
       }
       stats = solver_.solve(*rhs, dw);
     }

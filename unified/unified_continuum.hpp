@@ -165,8 +165,9 @@ class UnifiedContinuum {
   /// attempt(), and on failure two half steps from `start`, recursively.
   UnifiedStepResult advance(double t_end, double dt, int depth, const Snapshot& start);
   UnifiedStepResult attempt(double t, double k);
+  /// J dw = rhs = -r at the iterate (J omitted: the residual alone); false if a cell inverted.
   template <int D>
-  bool assemble(la::FECrsMatrix& J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
+  bool assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
                 const la::Vector& w_ghosted, const la::Vector& old_ghosted, double k) const;
   void move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k);
   DirichletBC dirichlet(double t, double k) const;
