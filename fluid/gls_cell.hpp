@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <vector>
 
 namespace fsilab::fluid {
 
@@ -29,6 +30,38 @@ struct FluidCellData {
   /// derivative multiplies the momentum residual); the residual A(w) w - b(w) never does.
   Eigen::Matrix<double, D + 1, 1> p = Eigen::Matrix<double, D + 1, 1>::Zero();
 };
+
+/// Cell data from the cell's affine map and longest edge, its vertices, its dofs (the
+/// Assembler's vertex-major (Ū, P) numbering) and the nodal values of the iterate, of U^{n-1}
+/// and of the mesh velocity (dim values per vertex). Both solvers gather through this, so that
+/// neither can leave out a field the kernel reads.
+template <int D>
+FluidCellData<D> fluid_cell_data(const AffineMap<D>& map, double h, const int* vertices, const int* dofs,
+                                 const double* w, const double* u_old, const std::vector<double>& mesh_velocity) {
+  constexpr int C = D + 1;
+  FluidCellData<D> cell;
+  cell.G = p1_gradients<D>(map.J_inv_T);
+  cell.abs_det = std::abs(map.det);
+  cell.h = h;
+  for (int i = 0; i <= D; ++i) {
+    for (int a = 0; a < D; ++a) {
+      cell.w(i, a) = w[dofs[i * C + a]];
+      cell.u_old(i, a) = u_old[dofs[i * C + a]];
+      cell.m(i, a) = mesh_velocity[static_cast<std::size_t>(vertices[i]) * D + a];
+    }
+    cell.p[i] = w[dofs[i * C + D]];
+  }
+  return cell;
+}
+
+/// The iterate's values at the cell's dofs, in the kernel's order: A(w) w - b(w) is the
+/// cell's residual with them.
+template <int D>
+ElementVector<(D + 1) * (D + 1)> cell_iterate(const double* w, const int* dofs) {
+  ElementVector<(D + 1) * (D + 1)> we;
+  for (int i = 0; i < (D + 1) * (D + 1); ++i) we[i] = w[dofs[i]];
+  return we;
+}
 
 /// What the kernel needs beyond the cell: material, time step and options.
 struct GlsCoefficients {

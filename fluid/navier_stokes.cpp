@@ -117,25 +117,12 @@ void NavierStokes::assemble(la::FECrsMatrix* A, la::FEMultiVector& b, const la::
     const int* v = mesh.cell_vertices(c);
     const int* dofs = assembler_.cell_dofs(c);
     const AffineMap<D> map([&](int i) { return mesh.vertex(v[i]); });
-    FluidCellData<D> cell;
-    cell.G = p1_gradients<D>(map.J_inv_T);
-    cell.abs_det = std::abs(map.det);
-    cell.h = mesh.cell_diameter(c);
-    for (int i = 0; i < Nodes; ++i) {
-      for (int a = 0; a < D; ++a) {
-        cell.w(i, a) = w_values[dofs[i * C + a]];
-        cell.u_old(i, a) = old_values[dofs[i * C + a]];
-        cell.m(i, a) = mesh_velocity_[static_cast<std::size_t>(v[i]) * D + a];
-      }
-      cell.p[i] = w_values[dofs[i * C + D]];
-    }
+    const FluidCellData<D> cell = fluid_cell_data<D>(map, mesh.cell_diameter(c), v, dofs, w_values.getRawPtr(),
+                                                     old_values.getRawPtr(), mesh_velocity_);
     ElementVector<N> be = ElementVector<N>::Zero();
     add_gls_cell<D>(cell, co, tab, Ae, be);
-    if (!A) {  // residual only: b - A(w) w, cell by cell, no global matrix filled and applied
-      ElementVector<N> we;
-      for (int i = 0; i < N; ++i) we[i] = w_values[dofs[i]];
-      be.noalias() -= Ae * we;
-    }
+    // Residual only: b - A(w) w, cell by cell, no global matrix filled and applied.
+    if (!A) be.noalias() -= Ae * cell_iterate<D>(w_values.getRawPtr(), dofs);
     for (int i = 0; i < N; ++i) b_values[dofs[i]] += be[i];
   });
 }

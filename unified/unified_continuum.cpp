@@ -259,24 +259,12 @@ bool UnifiedContinuum::assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::
     }
     const AffineMap<D> map([&](int i) { return mesh.vertex(v[i]); });
     if (map.det <= 0.0) inverted = true;
-    fluid::FluidCellData<D> cell;
-    cell.G = p1_gradients<D>(map.J_inv_T);
-    cell.abs_det = std::abs(map.det);
-    cell.h = mesh.cell_diameter(c);
-    ElementVector<N> we;
-    for (int i = 0; i < Nodes; ++i) {
-      for (int a = 0; a < D; ++a) {
-        cell.w(i, a) = w_values[dofs[i * C + a]];
-        cell.u_old(i, a) = old_values[dofs[i * C + a]];
-        cell.m(i, a) = mesh_velocity_[static_cast<std::size_t>(v[i]) * D + a];
-      }
-      cell.p[i] = w_values[dofs[i * C + D]];
-      for (int a = 0; a < C; ++a) we[i * C + a] = w_values[dofs[i * C + a]];
-    }
+    const fluid::FluidCellData<D> cell = fluid::fluid_cell_data<D>(
+        map, mesh.cell_diameter(c), v, dofs, w_values.getRawPtr(), old_values.getRawPtr(), mesh_velocity_);
     fluid::add_gls_cell<D>(cell, co, tab, Ae, be);
     // The fluid kernel gives A(w) and b(w) with A(w) w - b(w) its residual; the continuum
     // solves for the increment, J dw = -r.
-    const ElementVector<N> re = Ae * we - be;
+    const ElementVector<N> re = Ae * fluid::cell_iterate<D>(w_values.getRawPtr(), dofs) - be;
     for (int i = 0; i < N; ++i) {
       rhs_values[dofs[i]] -= re[i];
       r_values[dofs[i]] += re[i];
