@@ -62,9 +62,10 @@ target_include_directories(fsilab_core SYSTEM PUBLIC
 fsilab_module(fsilab_verification verification fsilab_core)
 fsilab_module(fsilab_fluid fluid fsilab_core)
 fsilab_module(fsilab_solid solid fsilab_core SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial)
-fsilab_module(fsilab_coupling coupling fsilab_fluid fsilab_solid fsilab_core SUNDIALS::kinsol SUNDIALS::nvecserial)
-fsilab_module(fsilab_unified unified fsilab_coupling fsilab_fluid fsilab_solid fsilab_core)
-set(FSILAB_MODULES fsilab_coupling fsilab_unified fsilab_fluid fsilab_solid fsilab_verification fsilab_core)
+fsilab_module(fsilab_fixed_point fixed_point fsilab_core SUNDIALS::kinsol SUNDIALS::nvecserial)
+fsilab_module(fsilab_coupling coupling fsilab_fixed_point fsilab_fluid fsilab_solid fsilab_core)
+fsilab_module(fsilab_unified unified fsilab_fixed_point fsilab_fluid fsilab_solid fsilab_core)
+set(FSILAB_MODULES fsilab_coupling fsilab_unified fsilab_fixed_point fsilab_fluid fsilab_solid fsilab_verification fsilab_core)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(fsilab ${app_sources})

@@ -1,6 +1,6 @@
 // The case-file keys of the partitioned coupling (coupling/partitioned_fsi.hpp): its section
 // of the schema. The method is DESIGN §3.3; the scheme's own keys are read by
-// coupling/factory.cpp (make_acceleration, criteria_from_json), which rejects unknown ones.
+// fixed_point/factory.cpp (make_acceleration, criteria_from_json), which rejects unknown ones.
 #include "core/case_schema.hpp"
 
 namespace fsilab {
@@ -37,7 +37,7 @@ void add_coupling_keys(Schema& s) {
   s.boolean("coupling.verbose").default_to(false).describe("print each step's coupling residuals");
   s.free_section("coupling.convergence")
       .describe("relative_tolerance [1e-6], absolute_tolerance [1e-12], max_iterations [100], "
-                "divergence_factor [1e4], stall_window [10] (coupling/convergence.hpp)");
+                "divergence_factor [1e4], stall_window [10] (fixed_point/convergence.hpp)");
   s.free_section("coupling.constant").describe("omega [0.5]");
   s.free_section("coupling.aitken")
       .describe("initial_omega [0.5], omega_max [10], first_omega initial|previous, stall_omega [1e-8]");

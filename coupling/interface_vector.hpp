@@ -1,64 +1,11 @@
 #pragma once
-/// Coupling data on the fluid–solid interface: each rank holds the values of the interface
-/// unknowns it owns (displacement or velocity components of its interface nodes, in an order
-/// the caller chooses and keeps), and the vector knows the communicator over which it is split.
-///
-/// Every reduction over ranks goes through the few functions declared here (preCICE's
-/// utils::IntraComm::dot), so that the schemes read like their equations —
-/// `omega = -omega * dot(r_old, dr) / dot(dr, dr)` — and are parallel-correct by construction.
-/// Element-wise arithmetic acts on the rank-local part only and needs no communication.
-///
-/// Ownership: the communicator is not owned (it must outlive the vector); values are owned.
-/// All ranks of the communicator must call a reduction together (they are collective).
+/// In the partitioned driver the fixed-point iterate is the interface data: the displacement
+/// components of the interface vertices each rank owns (interface_map.hpp fixes the order).
 
-#include <mpi.h>
-
-#include <Eigen/Core>
+#include "fixed_point/vector.hpp"
 
 namespace fsilab::coupling {
 
-class InterfaceVector {
- public:
-  InterfaceVector() = default;
-  /// `local_size` zeros on this rank.
-  InterfaceVector(MPI_Comm comm, Eigen::Index local_size);
-  InterfaceVector(MPI_Comm comm, Eigen::VectorXd local_values);
-
-  /// Zeros with the layout (communicator, local size) of `like`.
-  static InterfaceVector zeros_like(const InterfaceVector& like);
-
-  MPI_Comm comm() const { return comm_; }
-  Eigen::Index local_size() const { return values_.size(); }
-  Eigen::Index global_size() const;  ///< collective
-  Eigen::VectorXd& local() { return values_; }
-  const Eigen::VectorXd& local() const { return values_; }
-
-  InterfaceVector& operator+=(const InterfaceVector& other);
-  InterfaceVector& operator-=(const InterfaceVector& other);
-  InterfaceVector& operator*=(double factor);
-
- private:
-  MPI_Comm comm_ = MPI_COMM_NULL;
-  Eigen::VectorXd values_;
-};
-
-InterfaceVector operator+(InterfaceVector a, const InterfaceVector& b);
-InterfaceVector operator-(InterfaceVector a, const InterfaceVector& b);
-InterfaceVector operator*(double factor, InterfaceVector a);
-
-/// aᵀb over all ranks.
-double dot(const InterfaceVector& a, const InterfaceVector& b);
-/// Euclidean norm over all ranks.
-double norm(const InterfaceVector& a);
-/// max |a_i| over all ranks.
-double max_norm(const InterfaceVector& a);
-/// Whether every entry on every rank is finite (one reduction).
-bool all_finite(const InterfaceVector& a);
-
-// The reduction helpers themselves, for the schemes that reduce several numbers at once
-// (IQN-ILS: Qᵀv is one reduction of m local dot products, not m reductions).
-double sum_over_ranks(MPI_Comm comm, double local_value);
-void sum_over_ranks(MPI_Comm comm, Eigen::Ref<Eigen::VectorXd> local_values);  ///< in place
-double max_over_ranks(MPI_Comm comm, double local_value);
+using InterfaceVector = fixed_point::Vector;
 
 }  // namespace fsilab::coupling

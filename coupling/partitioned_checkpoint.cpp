@@ -39,7 +39,7 @@ std::string differences(const json& found, const json& expected) {
 
 PartitionedCheckpoint::PartitionedCheckpoint(Mesh& fluid_mesh, fluid::NavierStokes& fluid,
                                              solid::CouplingInterface& solid, const InterfaceMap& interface,
-                                             InterfacePredictor& predictor, Acceleration& scheme, double dt)
+                                             InterfacePredictor& predictor, fixed_point::Acceleration& scheme, double dt)
     : fluid_mesh_(&fluid_mesh), fluid_(&fluid), solid_(&solid), interface_(&interface), predictor_(&predictor),
       scheme_(&scheme), dt_(dt) {}
 
@@ -72,7 +72,7 @@ void PartitionedCheckpoint::write(const std::string& path, long step, double tim
   };
   const auto& states = predictor_->states();
   for (std::size_t i = 0; i < states.size(); ++i) add_interface_vector("predictor", i, states[i]);
-  const CarriedState carried = scheme_->carried_state();
+  const fixed_point::CarriedState carried = scheme_->carried_state();
   for (std::size_t j = 0; j < carried.vectors.size(); ++j) add_interface_vector("scheme", j, carried.vectors[j]);
 
   CheckpointState state;
@@ -138,7 +138,7 @@ CheckpointState PartitionedCheckpoint::read(const std::string& path, bool new_dt
   predictor_->restore(std::move(states));
   if (new_dt_out) *new_dt_out = new_dt;
   if (new_dt) return state;  // the scheme as constructed: nothing carried over
-  CarriedState carried{m.at("scheme"), {}};
+  fixed_point::CarriedState carried{m.at("scheme"), {}};
   for (std::size_t j = 0; j < n_scheme; ++j) carried.vectors.push_back(interface_vector(3 + n_predictor + j));
   scheme_->restore(carried);
   return state;

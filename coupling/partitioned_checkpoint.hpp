@@ -8,9 +8,9 @@
 ///   vector "fluid"       U^n, P^n
 ///   "solid_u", "solid_v", "solid_a"   the solid's generalized-α state at t^n
 ///   "predictor_<i>"      the predictor's converged interface states, i = 0 the newest
-///   "scheme_<j>"         the scheme's carried vectors (CarriedState::vectors: IQN-ILS's columns)
+///   "scheme_<j>"         the scheme's carried vectors (fixed_point::CarriedState::vectors: IQN-ILS's columns)
 ///   metadata             "kind" (fsi-partitioned), "case" (what must match on restart),
-///                        "scheme" (CarriedState::values), the vector counts, and "run": what
+///                        "scheme" (fixed_point::CarriedState::values), the vector counts, and "run": what
 ///                        the time loop adds (its counters and series, for the summary).
 /// An interface vector is rank-local (InterfaceMap: an entry lives on the rank owning its solid
 /// vertex), so it is stored as a field of the solid's space, nonzero at the interface vertices
@@ -27,7 +27,7 @@
 /// degree, the predictor order, the scheme's settings.
 
 #include "core/checkpoint.hpp"
-#include "coupling/acceleration.hpp"
+#include "fixed_point/acceleration.hpp"
 #include "coupling/interface_map.hpp"
 #include "coupling/predictor.hpp"
 #include "fluid/navier_stokes.hpp"
@@ -43,7 +43,7 @@ namespace fsilab::coupling {
 class PartitionedCheckpoint {
  public:
   PartitionedCheckpoint(Mesh& fluid_mesh, fluid::NavierStokes& fluid, solid::CouplingInterface& solid,
-                        const InterfaceMap& interface, InterfacePredictor& predictor, Acceleration& scheme,
+                        const InterfaceMap& interface, InterfacePredictor& predictor, fixed_point::Acceleration& scheme,
                         double dt);
 
   /// Writes the state after step `step` (time `time`) to `path`, with `run` (the time loop's
@@ -71,7 +71,7 @@ class PartitionedCheckpoint {
   solid::CouplingInterface* solid_;
   const InterfaceMap* interface_;
   InterfacePredictor* predictor_;
-  Acceleration* scheme_;
+  fixed_point::Acceleration* scheme_;
   double dt_;
 };
 

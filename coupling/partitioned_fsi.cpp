@@ -9,7 +9,7 @@
 #include "core/progress.hpp"
 #include "core/quantity.hpp"
 #include "core/time_series.hpp"
-#include "coupling/factory.hpp"
+#include "fixed_point/factory.hpp"
 #include "coupling/interface_map.hpp"
 #include "coupling/partitioned_checkpoint.hpp"
 #include "coupling/predictor.hpp"
@@ -200,8 +200,8 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
                   {{"u", fluid_mesh.num_global_vertices * d}, {"p", fluid_mesh.num_global_vertices},
                    {"displacement", op.space().num_global_dofs()}, {"interface", n_if}});
 
-  std::unique_ptr<Acceleration> scheme = make_acceleration(strategy, cs.value(strategy, json::object()));
-  const ConvergenceCriteria criteria = criteria_from_json(cs.value("convergence", json::object()));
+  std::unique_ptr<fixed_point::Acceleration> scheme = fixed_point::make_acceleration(strategy, cs.value(strategy, json::object()));
+  const fixed_point::ConvergenceCriteria criteria = fixed_point::criteria_from_json(cs.value("convergence", json::object()));
   InterfacePredictor predictor(cs.at("predictor_order").get<int>());
   const bool verbose = cs.at("verbose").get<bool>();
   if (fluid_mesh.rank() == 0)
@@ -275,7 +275,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
     long linear_iterations = 0;
     double fluid_seconds = 0, solid_seconds = 0, motion_seconds = 0;
 
-    const FixedPointMap H = [&](const InterfaceVector& x, InterfaceVector& x_tilde) {
+    const fixed_point::FixedPointMap H = [&](const InterfaceVector& x, InterfaceVector& x_tilde) {
       fluid_mesh.x = x_old;
       ns.solution().assign(u_old);
       if (solid_stepped) solid.restore();
@@ -315,7 +315,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
     };
 
     InterfaceVector x = predictor.predict();
-    const CouplingReport report = scheme->solve_step(H, x, criteria);
+    const fixed_point::IterationReport report = scheme->solve_step(H, x, criteria);
     record.add_phase_seconds("fluid", fluid_seconds);
     record.add_phase_seconds("solid", solid_seconds);
     record.add_phase_seconds("mesh_motion", motion_seconds);
@@ -326,7 +326,7 @@ void run_fsi(const CaseFile& case_file, RunRecord& record) {
       std::cout << fmt::format("  step {} t {:.4f}: {} {} its, residuals{}\n", n, t, report.scheme,
                                report.iterations, res);
     }
-    if (!report.converged() && report.status != CouplingStatus::single_pass)
+    if (!report.converged() && report.status != fixed_point::IterationStatus::single_pass)
       throw Diverged(fmt::format("step {} (t = {}): coupling {}: {}", n, t, to_string(report.status), report.reason));
     predictor.push(x);
 

@@ -2,7 +2,7 @@
 /// The partitioned Dirichlet–Neumann FSI problem ("fsi" in app/problems.cpp; DESIGN §2, §3.3).
 ///
 /// One step t^{n-1} -> t^n: the predictor gives x^0, the interface displacement; the scheme
-/// (coupling/factory.hpp, the case's `strategy`) iterates x = H(x) by solve_step, with
+/// (fixed_point/factory.hpp, the case's `strategy`) iterates x = H(x) by solve_step, with
 ///   H(x): fluid mesh back to x^{n-1}, fluid state back to U^{n-1}, solid back to its state at
 ///         t^{n-1} (after the first pass of the step) ->
 ///         fluid mesh motion (LinearSmoother) with the interface at x, mesh velocity M ->

@@ -3,7 +3,7 @@
 #include "core/progress.hpp"
 #include "core/quantity.hpp"
 #include "coupling/added_mass_model.hpp"
-#include "coupling/factory.hpp"
+#include "fixed_point/factory.hpp"
 #include "coupling/predictor.hpp"
 
 #include <fmt/format.h>
@@ -46,9 +46,9 @@ void run_added_mass_model(const CaseFile& case_file, RunRecord& record) {
   record.set_quantity("prediction", prediction.to_json());
 
   const bool monolithic = strategy == "unified";
-  std::unique_ptr<Acceleration> scheme;
-  if (!monolithic) scheme = make_acceleration(strategy, cs.value(strategy, json::object()));
-  const ConvergenceCriteria criteria = criteria_from_json(cs.value("convergence", json::object()));
+  std::unique_ptr<fixed_point::Acceleration> scheme;
+  if (!monolithic) scheme = fixed_point::make_acceleration(strategy, cs.value(strategy, json::object()));
+  const fixed_point::ConvergenceCriteria criteria = fixed_point::criteria_from_json(cs.value("convergence", json::object()));
   InterfacePredictor predictor(order);
   predictor.push(InterfaceVector(MPI_COMM_SELF, Eigen::VectorXd::Zero(wall.modes())));
   if (record.rank() == 0)
@@ -67,12 +67,12 @@ void run_added_mass_model(const CaseFile& case_file, RunRecord& record) {
       wall.advance(wall.monolithic_step());
       row.iterations.nonlinear = 1;  // one linear solve, exact
     } else {
-      const FixedPointMap H = [&wall](const InterfaceVector& x, InterfaceVector& x_tilde) {
+      const fixed_point::FixedPointMap H = [&wall](const InterfaceVector& x, InterfaceVector& x_tilde) {
         x_tilde.local() = wall.pass(x.local());
       };
       InterfaceVector x = predictor.predict();
-      const CouplingReport report = scheme->solve_step(H, x, criteria);
-      if (!report.converged() && report.status != CouplingStatus::single_pass)
+      const fixed_point::IterationReport report = scheme->solve_step(H, x, criteria);
+      if (!report.converged() && report.status != fixed_point::IterationStatus::single_pass)
         throw Diverged(fmt::format("step {} (t = {:.6g} s): coupling {}: {}", n, wall.time() + dt,
                                    to_string(report.status), report.reason));
       predictor.push(x);

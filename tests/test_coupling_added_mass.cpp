@@ -21,9 +21,10 @@
 
 #include <cmath>
 
-#include "coupling/factory.hpp"
+#include "fixed_point/factory.hpp"
 
 using namespace fsilab::coupling;
+using namespace fsilab::fixed_point;
 
 namespace {
 
@@ -72,7 +73,7 @@ InterfaceVector scalar(double value) {
 
 /// Runs `steps` steps with `scheme` from the predictor u_n (explicit: the lagged predictor);
 /// returns max |u| and fills the per-step reports.
-double run(Piston& piston, Acceleration& scheme, int steps, std::vector<CouplingReport>& reports,
+double run(Piston& piston, Acceleration& scheme, int steps, std::vector<fixed_point::IterationReport>& reports,
            const ConvergenceCriteria& criteria = {}) {
   double largest = 0.0;
   for (int n = 0; n < steps; ++n) {
@@ -97,7 +98,7 @@ TEST(CouplingAddedMass, UndampedIterationDivergesAboveTheCriticalRatioAndConverg
   Piston above{1.1};
   InterfaceVector x = scalar(0.0);
   const auto diverged = undamped->solve_step(above.map(), x, criteria);
-  EXPECT_EQ(diverged.status, CouplingStatus::diverged) << diverged.reason;
+  EXPECT_EQ(diverged.status, fixed_point::IterationStatus::diverged) << diverged.reason;
   EXPECT_FALSE(diverged.reason.empty());
   ASSERT_GE(diverged.residual_norms.size(), 5u);
   for (std::size_t i = 1; i < diverged.residual_norms.size(); ++i)
@@ -134,9 +135,9 @@ TEST(CouplingAddedMass, ExplicitCouplingIsUnstableAboveTheCriticalRatioInTime) {
   for (double ratio : {0.9, 1.1}) {
     Piston piston{ratio};
     auto explicit_coupling = make_acceleration("explicit");
-    std::vector<CouplingReport> reports;
+    std::vector<fixed_point::IterationReport> reports;
     const double largest = run(piston, *explicit_coupling, steps, reports);
-    for (const auto& r : reports) EXPECT_EQ(r.status, CouplingStatus::single_pass);
+    for (const auto& r : reports) EXPECT_EQ(r.status, fixed_point::IterationStatus::single_pass);
     const double bound = reference(ratio);
     if (ratio < critical_ratio)
       EXPECT_LT(largest, 1.5 * bound) << "ratio " << ratio;
@@ -157,7 +158,7 @@ TEST(CouplingAddedMass, AitkenIqnIlsAndAndersonConvergeAtRatio10) {
     InterfaceVector x = scalar(0.0);
     const auto report =
         make_acceleration("constant", {{"omega", 1.0}})->solve_step(piston.map(), x, {});
-    EXPECT_EQ(report.status, CouplingStatus::diverged);
+    EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged);
     EXPECT_LE(report.iterations, 6);
   }
   ConvergenceCriteria criteria;
@@ -166,7 +167,7 @@ TEST(CouplingAddedMass, AitkenIqnIlsAndAndersonConvergeAtRatio10) {
   for (const char* name : {"aitken", "iqn-ils", "anderson"}) {
     Piston piston{ratio};
     auto scheme = make_acceleration(name);
-    std::vector<CouplingReport> reports;
+    std::vector<fixed_point::IterationReport> reports;
     run(piston, *scheme, steps, reports, criteria);
     int most = 0;
     for (const auto& r : reports) {

@@ -5,7 +5,7 @@
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "coupling/added_mass_model.hpp"
-#include "coupling/factory.hpp"
+#include "fixed_point/factory.hpp"
 #include "coupling/run_added_mass_model.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +14,7 @@
 
 using namespace fsilab;
 using namespace fsilab::coupling;
+using namespace fsilab::fixed_point;
 
 namespace {
 
@@ -36,7 +37,7 @@ int run_scheme(AddedMassModel& model, Acceleration& scheme, int steps, const Con
   int most = 0;
   for (int n = 0; n < steps; ++n) {
     InterfaceVector x(MPI_COMM_SELF, model.displacement());
-    const CouplingReport report = scheme.solve_step(map_of(model), x, criteria);
+    const fixed_point::IterationReport report = scheme.solve_step(map_of(model), x, criteria);
     EXPECT_TRUE(report.converged()) << scheme.name() << " step " << n << ": " << report.reason;
     most = std::max(most, report.iterations);
     model.advance(x.local());
@@ -78,9 +79,9 @@ TEST(CouplingAddedMassModel, UndampedIterationFailsExactlyBelowThePredictedCriti
     AddedMassModel model(at_ratio(factor * critical), dt);
     model.advance(model.monolithic_step());  // a state with a load and a motion
     InterfaceVector x(MPI_COMM_SELF, model.displacement());
-    const CouplingReport report = undamped->solve_step(map_of(model), x, criteria);
+    const fixed_point::IterationReport report = undamped->solve_step(map_of(model), x, criteria);
     if (factor < 1.0)
-      EXPECT_EQ(report.status, CouplingStatus::diverged) << report.reason;
+      EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged) << report.reason;
     else
       EXPECT_TRUE(report.converged()) << report.reason;
   }
@@ -96,7 +97,7 @@ TEST(CouplingAddedMassModel, BestConstantRelaxationContractsAtThePredictedRate) 
   auto relaxed = make_acceleration("constant", {{"omega", p.optimal_omega}});
   model.advance(model.monolithic_step());
   InterfaceVector x(MPI_COMM_SELF, model.displacement());
-  const CouplingReport report = relaxed->solve_step(map_of(model), x, criteria);
+  const fixed_point::IterationReport report = relaxed->solve_step(map_of(model), x, criteria);
   ASSERT_TRUE(report.converged()) << report.reason;
   // The map is diagonal in the modes, so every iteration shrinks |r| by at most the rate.
   const auto& r = report.residual_norms;

@@ -8,9 +8,10 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "coupling/factory.hpp"
+#include "fixed_point/factory.hpp"
 
 using namespace fsilab::coupling;
+using namespace fsilab::fixed_point;
 
 namespace {
 
@@ -80,7 +81,7 @@ FixedPointMap distributed_map(const Problem& p, const Rows& rows) {
 }
 
 struct Solve {
-  CouplingReport report;
+  fixed_point::IterationReport report;
   Eigen::VectorXd x;  ///< the whole interface
 };
 

@@ -7,13 +7,14 @@
 #include <cmath>
 
 #include "core/run_record.hpp"
-#include "coupling/aitken.hpp"
-#include "coupling/anderson_kinsol.hpp"
-#include "coupling/factory.hpp"
-#include "coupling/iqn_ils.hpp"
+#include "fixed_point/aitken.hpp"
+#include "fixed_point/anderson_kinsol.hpp"
+#include "fixed_point/factory.hpp"
+#include "fixed_point/iqn_ils.hpp"
 #include "coupling/predictor.hpp"
 
 using namespace fsilab::coupling;
+using namespace fsilab::fixed_point;
 
 namespace {
 
@@ -139,7 +140,7 @@ TEST(CouplingAitken, OmegaCollapseIsAStall) {
   criteria.stall_window = 0;            // the ω test alone
   InterfaceVector x = vec({0.0});
   const auto report = aitken.solve_step(H, x, criteria);
-  EXPECT_EQ(report.status, CouplingStatus::stalled) << report.reason;
+  EXPECT_EQ(report.status, fixed_point::IterationStatus::stalled) << report.reason;
   EXPECT_NE(report.reason.find("collapsed towards 0"), std::string::npos) << report.reason;
   EXPECT_LT(std::abs(report.updates.back().omega), 1e-3);
   EXPECT_EQ(report.residual_norms.size(), static_cast<std::size_t>(report.iterations));
@@ -260,11 +261,11 @@ TEST(CouplingLoop, NonFiniteAndThrowingMapsAreResults) {
     auto scheme = make_acceleration(name);
     InterfaceVector x = vec({1, 2});
     auto report = scheme->solve_step(nan_map, x, {});
-    EXPECT_EQ(report.status, CouplingStatus::diverged) << name;
+    EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged) << name;
     EXPECT_NE(report.reason.find("not finite"), std::string::npos) << name << ": " << report.reason;
     EXPECT_EQ(report.residual_norms.size(), 1u) << name;
     report = scheme->solve_step(throwing, x, {});
-    EXPECT_EQ(report.status, CouplingStatus::diverged) << name;
+    EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged) << name;
     EXPECT_NE(report.reason.find("inverted cell 17"), std::string::npos)
         << name << ": " << report.reason;
   }
@@ -277,14 +278,14 @@ TEST(CouplingLoop, IterationCapAndExplicitSinglePass) {
   ConvergenceCriteria seven;
   seven.max_iterations = 7;
   const auto capped = constant->solve_step(H, x, seven);
-  EXPECT_EQ(capped.status, CouplingStatus::iteration_cap);
+  EXPECT_EQ(capped.status, fixed_point::IterationStatus::iteration_cap);
   EXPECT_EQ(capped.iterations, 7);
   EXPECT_EQ(capped.residual_norms.size(), 7u);
 
   auto explicit_coupling = make_acceleration("explicit");
   x = vec({0});
   const auto pass = explicit_coupling->solve_step(H, x, {});
-  EXPECT_EQ(pass.status, CouplingStatus::single_pass);
+  EXPECT_EQ(pass.status, fixed_point::IterationStatus::single_pass);
   EXPECT_EQ(pass.iterations, 1);
   expect_near(x, {1.0});  // x = H(x_pred)
 }
@@ -312,7 +313,7 @@ TEST(CouplingAnderson, KinsolDrivesTheIteration) {
   ConvergenceCriteria two;
   two.max_iterations = 2;
   const auto one = damped.solve_step(H, y, two);
-  EXPECT_EQ(one.status, CouplingStatus::iteration_cap);
+  EXPECT_EQ(one.status, fixed_point::IterationStatus::iteration_cap);
   expect_near(y, {0.75, 1.625});
 }
 
@@ -373,7 +374,7 @@ TEST(CouplingPredictor, ExactOnPolynomialsOfItsOrder) {
   EXPECT_THROW(InterfacePredictor(3), std::invalid_argument);
 }
 
-TEST(CouplingReport, JsonRecordOfAStep) {
+TEST(fixed_point::IterationReport, JsonRecordOfAStep) {
   const auto H = affine_map(Eigen::Vector2d(-0.5, 0.25).asDiagonal(), Eigen::Vector2d(1, 2));
   InterfaceVector x = vec({0, 0});
   const auto json = make_acceleration("aitken")->solve_step(H, x, {}).to_json();

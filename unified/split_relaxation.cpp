@@ -1,6 +1,6 @@
 #include "unified/split_relaxation.hpp"
 
-#include "coupling/factory.hpp"
+#include "fixed_point/factory.hpp"
 
 #include <fmt/format.h>
 
@@ -29,7 +29,7 @@ SplitRelaxation::SplitRelaxation(const SplitRelaxationSettings& settings, int di
   if (!(settings.omega > 0.0 && settings.omega <= 1.0))
     throw std::invalid_argument(
         fmt::format("unified: the split relaxation factor must be in (0, 1], got {}", settings.omega));
-  if (settings.scheme != "none") scheme_ = coupling::make_acceleration(settings.scheme, scheme_settings(settings));
+  if (settings.scheme != "none") scheme_ = fixed_point::make_acceleration(settings.scheme, scheme_settings(settings));
 }
 
 SplitRelaxation::~SplitRelaxation() = default;
@@ -49,7 +49,7 @@ void SplitRelaxation::begin_step(const la::Vector& w0) {
   velocity_scale_ = u_rms > 0.0 ? u_rms : 1.0;
   pressure_scale_ = std::max(p_rms, rho_ * velocity_scale_ * velocity_scale_);
   if (!(pressure_scale_ > 0.0)) pressure_scale_ = 1.0;
-  if (scheme_) scheme_->begin_step(coupling::InterfaceVector(comm_, static_cast<Eigen::Index>(w0.getLocalLength())));
+  if (scheme_) scheme_->begin_step(fixed_point::Vector(comm_, static_cast<Eigen::Index>(w0.getLocalLength())));
 }
 
 void SplitRelaxation::update(la::Vector& w, const la::Vector& dw) {
@@ -59,7 +59,7 @@ void SplitRelaxation::update(la::Vector& w, const la::Vector& dw) {
   }
   const int nc = dim_ + 1;
   const auto n = static_cast<Eigen::Index>(w.getLocalLength());
-  coupling::InterfaceVector x(comm_, n), x_tilde(comm_, n);
+  fixed_point::Vector x(comm_, n), x_tilde(comm_, n);
   auto wv = w.getDataNonConst(0);
   auto dv = dw.getData(0);
   auto scale = [&](Eigen::Index i) { return static_cast<int>(i) % nc == dim_ ? pressure_scale_ : velocity_scale_; };

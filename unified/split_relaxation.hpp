@@ -14,7 +14,7 @@
 /// w += omega dw converges for omega < 2/(1 + L), and a Krylov-like accelerator better still.
 ///
 /// So the sweep is treated as the fixed-point map H(w) = w + dw of the step and handed to the
-/// partitioned solver's schemes (coupling/acceleration.hpp) — constant relaxation, Aitken's
+/// partitioned solver's schemes (fixed_point/acceleration.hpp) — constant relaxation, Aitken's
 /// Δ², IQN-ILS — on the whole (U, P) vector instead of the interface. Their vectors are the
 /// iterate scaled by the step's start (velocity by its rms U, pressure by max(rms p, rho U²)),
 /// so that the least squares and Aitken's inner product do not depend on the units.
@@ -27,7 +27,7 @@
 #include <memory>
 #include <string>
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 class Acceleration;
 }
 
@@ -53,7 +53,7 @@ class SplitRelaxation {
   double rho_;
   MPI_Comm comm_;
   double velocity_scale_ = 1.0, pressure_scale_ = 1.0;
-  std::unique_ptr<coupling::Acceleration> scheme_;  ///< null for "none"
+  std::unique_ptr<fixed_point::Acceleration> scheme_;  ///< null for "none"
 };
 
 }  // namespace fsilab::unified

@@ -1,6 +1,6 @@
 // The common fixed-point loop of one coupling step: evaluate H, measure the residual, stop by
 // the rules of ConvergenceMonitor, or let the scheme compute the next iterate.
-#include "coupling/acceleration.hpp"
+#include "fixed_point/acceleration.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 
 #include "core/run_record.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 namespace {
 
@@ -28,12 +28,12 @@ class ScopedTimer {
 
 }  // namespace
 
-CouplingReport Acceleration::solve_step(const FixedPointMap& H, InterfaceVector& x,
+IterationReport Acceleration::solve_step(const FixedPointMap& H, Vector& x,
                                         const ConvergenceCriteria& criteria) {
-  CouplingReport report;
+  IterationReport report;
   report.scheme = name();
   ConvergenceMonitor monitor(criteria, report);
-  InterfaceVector x_tilde = InterfaceVector::zeros_like(x);
+  Vector x_tilde = Vector::zeros_like(x);
   {
     ScopedTimer timer(report.acceleration_seconds);
     begin_step(x);
@@ -49,10 +49,10 @@ CouplingReport Acceleration::solve_step(const FixedPointMap& H, InterfaceVector&
     const auto status = monitor.record(norm(x_tilde - x), norm(x_tilde));
     ScopedTimer timer(report.acceleration_seconds);
     if (status) {
-      if (*status == CouplingStatus::converged) end_step(x, x_tilde);
+      if (*status == IterationStatus::converged) end_step(x, x_tilde);
       break;
     }
-    const InterfaceVector x_k = x;
+    const Vector x_k = x;
     report.updates.push_back(accelerate(x, x_tilde));
     if (const auto why = stall_reason(); !why.empty()) {
       x = x_k;  // keep x consistent with the last evaluation of H
@@ -63,9 +63,9 @@ CouplingReport Acceleration::solve_step(const FixedPointMap& H, InterfaceVector&
   return report;
 }
 
-void Acceleration::begin_step(const InterfaceVector&) {}
+void Acceleration::begin_step(const Vector&) {}
 
-void Acceleration::end_step(const InterfaceVector&, const InterfaceVector&) {}
+void Acceleration::end_step(const Vector&, const Vector&) {}
 
 void Acceleration::restore(const CarriedState& state) {
   if (!state.values.empty() || !state.vectors.empty())
@@ -74,4 +74,4 @@ void Acceleration::restore(const CarriedState& state) {
                     state.values.dump()));
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

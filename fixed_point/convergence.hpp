@@ -1,11 +1,11 @@
 #pragma once
-/// When one step's coupling iteration stops, and what it reports.
+/// When one step's fixed-point iteration stops, and what it reports.
 ///
 /// The residual of iteration k is r_k = H(x_k) − x_k = x̃_k − x_k, measured in the Euclidean
-/// norm over the whole interface (all ranks). The iteration
+/// norm over the whole iterate (all ranks). The iteration
 ///   converges  when |r_k| ≤ absolute_tolerance  or  |r_k| ≤ relative_tolerance · |x̃_k|
 ///              (preCICE's absolute and relative convergence measures: relative to the
-///              interface state, not to |r_0|, so a good predictor does not tighten it);
+///              iterate, not to |r_0|, so a good predictor does not tighten it);
 ///   diverges   when r_k is not finite (NaN, Inf), when |r_k| > divergence_factor · |r_0|,
 ///              or when, with no new smallest residual for stall_window iterations, the
 ///              residual also grew over that window; H may also throw fsilab::Diverged
@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 struct ConvergenceCriteria {
   double relative_tolerance = 1e-6;   ///< on |r_k| / |x̃_k|
@@ -36,14 +36,14 @@ struct ConvergenceCriteria {
 /// Throws std::invalid_argument naming the first value out of range.
 void validate(const ConvergenceCriteria& criteria);
 
-enum class CouplingStatus {
+enum class IterationStatus {
   converged,
   diverged,
   stalled,
   iteration_cap,
   single_pass,  ///< explicit coupling: one pass of H, not iterated (nothing to converge)
 };
-std::string to_string(CouplingStatus status);
+std::string to_string(IterationStatus status);
 
 /// What one update x_k → x_{k+1} did, for the per-iteration log.
 struct AccelerationInfo {
@@ -55,17 +55,17 @@ struct AccelerationInfo {
   std::vector<std::string> notes;  ///< events, in words: a filtered column, a capped ω, ...
 };
 
-/// One step's coupling iteration.
-struct CouplingReport {
+/// One step's fixed-point iteration.
+struct IterationReport {
   std::string scheme;
-  CouplingStatus status = CouplingStatus::iteration_cap;
+  IterationStatus status = IterationStatus::iteration_cap;
   std::string reason;                     ///< why it stopped, in words
   int iterations = 0;                     ///< evaluations of H
   std::vector<double> residual_norms;     ///< |r_k|, k = 0 .. iterations−1
   std::vector<AccelerationInfo> updates;  ///< one per update x_k → x_{k+1}
   double acceleration_seconds = 0.0;      ///< wall time in the scheme itself (H excluded)
 
-  bool converged() const { return status == CouplingStatus::converged; }
+  bool converged() const { return status == IterationStatus::converged; }
   /// Every note of every update, in order ("iteration 3: ...").
   std::vector<std::string> notes() const;
   /// {"scheme", "status", "reason", "iterations", "residuals", "omega", "columns", "notes"}:
@@ -79,21 +79,21 @@ struct CouplingReport {
 /// iteration must stop (and report.reason says why), std::nullopt to go on.
 class ConvergenceMonitor {
  public:
-  ConvergenceMonitor(const ConvergenceCriteria& criteria, CouplingReport& report);
+  ConvergenceMonitor(const ConvergenceCriteria& criteria, IterationReport& report);
 
   /// |r_k| and |x̃_k| of the evaluation just made (collective values, equal on all ranks).
-  std::optional<CouplingStatus> record(double residual_norm, double x_tilde_norm);
+  std::optional<IterationStatus> record(double residual_norm, double x_tilde_norm);
   /// The scheme named a stall (Aitken ω → 0): stop with that reason.
-  CouplingStatus stalled(const std::string& reason);
+  IterationStatus stalled(const std::string& reason);
   /// H threw fsilab::Diverged.
-  CouplingStatus diverged(const std::string& reason);
+  IterationStatus diverged(const std::string& reason);
 
  private:
-  CouplingStatus stop(CouplingStatus status, std::string reason);
+  IterationStatus stop(IterationStatus status, std::string reason);
 
   ConvergenceCriteria criteria_;
-  CouplingReport& report_;
+  IterationReport& report_;
   int best_iteration_ = 0;  ///< where the smallest residual so far was
 };
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

@@ -1,10 +1,11 @@
 #pragma once
-/// The coupling schemes of the partitioned solver behind one small interface (the shape of
-/// preCICE's acceleration::Acceleration).
+/// Fixed-point acceleration behind one small interface (the shape of preCICE's
+/// acceleration::Acceleration). Physics-free: the partitioned driver (coupling/) iterates the
+/// Dirichlet–Neumann map on the interface displacement with it, the unified solver's split
+/// iteration (unified/split_relaxation.hpp) its pressure–momentum sweep on the whole (U, P).
 ///
-/// Dirichlet–Neumann coupling of one time step is the fixed point x = H(x) on the interface
-/// data x (displacement or velocity): H passes x to the fluid (mesh motion, flow solve),
-/// hands the fluid traction to the solid, and returns the solid's interface data x̃ = H(x).
+/// One step's problem is the fixed point x = H(x) (in coupling: H passes x to the fluid, hands
+/// the fluid traction to the solid, and returns the solid's interface data x̃ = H(x)).
 /// A scheme turns the pair (x_k, x̃_k) into the next iterate x_{k+1}:
 ///   explicit  x_{k+1} = x̃_k, one pass per step             (explicit_coupling.hpp)
 ///   constant  x_{k+1} = x_k + ω r_k                         (constant_relaxation.hpp)
@@ -32,22 +33,22 @@
 #include <string>
 #include <vector>
 
-#include "coupling/convergence.hpp"
-#include "coupling/interface_vector.hpp"
+#include "fixed_point/convergence.hpp"
+#include "fixed_point/vector.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 /// One Dirichlet–Neumann pass: x̃ = H(x). x_tilde arrives sized like x. It is called on all
 /// ranks together; it may throw fsilab::Diverged (on every rank), which ends the step as
 /// diverged.
-using FixedPointMap = std::function<void(const InterfaceVector& x, InterfaceVector& x_tilde)>;
+using FixedPointMap = std::function<void(const Vector& x, Vector& x_tilde)>;
 
 /// What a scheme keeps from one step to the next: scalars in `values` (Aitken's last ω; the
 /// step and iteration each IQN-ILS column came from) and rank-local interface vectors (the
 /// IQN-ILS columns), in an order that `values` describes.
 struct CarriedState {
   nlohmann::json values = nlohmann::json::object();
-  std::vector<InterfaceVector> vectors;
+  std::vector<Vector> vectors;
 };
 
 class Acceleration {
@@ -63,18 +64,18 @@ class Acceleration {
   /// is the last iterate and the last call of H was H(x), so the sub-solvers hold the state
   /// of x (explicit coupling: x = H(x_pred), its one pass). The report says whether it converged
   /// and why it stopped; a failure is a result, not an exception. Collective.
-  virtual CouplingReport solve_step(const FixedPointMap& H, InterfaceVector& x,
+  virtual IterationReport solve_step(const FixedPointMap& H, Vector& x,
                                     const ConvergenceCriteria& criteria);
 
   // The per-iteration part, called by the common loop of solve_step.
 
   /// A new step starts from the predictor x0: forget the previous step's iterates, keep what
   /// carries across steps.
-  virtual void begin_step(const InterfaceVector& x0);
+  virtual void begin_step(const Vector& x0);
   /// x holds x_k and becomes x_{k+1}; x_tilde = H(x_k).
-  virtual AccelerationInfo accelerate(InterfaceVector& x, const InterfaceVector& x_tilde) = 0;
+  virtual AccelerationInfo accelerate(Vector& x, const Vector& x_tilde) = 0;
   /// The step converged at (x, x̃ = H(x)) without a further update: keep what carries.
-  virtual void end_step(const InterfaceVector& x, const InterfaceVector& x_tilde);
+  virtual void end_step(const Vector& x, const Vector& x_tilde);
   /// Why the scheme cannot make progress (Aitken's ω collapsed), or empty; asked after each
   /// update.
   virtual std::string stall_reason() const { return {}; }
@@ -86,4 +87,4 @@ class Acceleration {
   virtual void reset() {}
 };
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

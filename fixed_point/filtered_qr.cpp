@@ -1,10 +1,10 @@
-#include "coupling/filtered_qr.hpp"
+#include "fixed_point/filtered_qr.hpp"
 
 #include <cmath>
 
-#include "coupling/interface_vector.hpp"
+#include "fixed_point/vector.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 FilteredQR filtered_qr(MPI_Comm comm, const Eigen::MatrixXd& V, double filter_tolerance) {
   const Eigen::Index rows = V.rows(), columns = V.cols();
@@ -39,4 +39,4 @@ FilteredQR filtered_qr(MPI_Comm comm, const Eigen::MatrixXd& V, double filter_to
   return qr;
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

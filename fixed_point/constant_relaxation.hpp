@@ -4,9 +4,9 @@
 /// converges iff ρ(I + ω(J − I)) < 1, so on the added-mass problem (J = −m_a/m_s) it needs
 /// ω < 2/(1 + m_a/m_s). Nothing carries across steps.
 
-#include "coupling/acceleration.hpp"
+#include "fixed_point/acceleration.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 struct ConstantRelaxationSettings {
   double omega = 0.5;  ///< relaxation factor, > 0
@@ -17,10 +17,10 @@ class ConstantRelaxation final : public Acceleration {
   explicit ConstantRelaxation(const ConstantRelaxationSettings& settings = {});
   std::string name() const override { return "constant"; }
   nlohmann::json settings() const override;
-  AccelerationInfo accelerate(InterfaceVector& x, const InterfaceVector& x_tilde) override;
+  AccelerationInfo accelerate(Vector& x, const Vector& x_tilde) override;
 
  private:
   ConstantRelaxationSettings settings_;
 };
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

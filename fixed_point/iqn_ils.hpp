@@ -20,9 +20,9 @@
 
 #include <deque>
 
-#include "coupling/acceleration.hpp"
+#include "fixed_point/acceleration.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 struct IqnIlsSettings {
   double initial_relaxation = 0.1;  ///< ω0 of a first iteration without columns
@@ -37,10 +37,10 @@ class IqnIls final : public Acceleration {
   std::string name() const override { return "iqn-ils"; }
   nlohmann::json settings() const override;
 
-  void begin_step(const InterfaceVector& x0) override;
-  AccelerationInfo accelerate(InterfaceVector& x, const InterfaceVector& x_tilde) override;
+  void begin_step(const Vector& x0) override;
+  AccelerationInfo accelerate(Vector& x, const Vector& x_tilde) override;
   /// Keeps the converged iteration's columns too.
-  void end_step(const InterfaceVector& x, const InterfaceVector& x_tilde) override;
+  void end_step(const Vector& x, const Vector& x_tilde) override;
 
   /// values {"step", "column_steps", "column_iterations"}; vectors v_0, w_0, v_1, w_1, ...
   /// (newest first).
@@ -56,15 +56,15 @@ class IqnIls final : public Acceleration {
     long step;             ///< the step that made it
     int iteration;         ///< and its iteration
   };
-  void add_column(const InterfaceVector& r, const InterfaceVector& x_tilde);
+  void add_column(const Vector& r, const Vector& x_tilde);
   void drop_expired_columns();
 
   IqnIlsSettings settings_;
   std::deque<Column> columns_;  ///< newest first
   long step_ = -1;              ///< the current step, counted by begin_step
   int iteration_ = 0;           ///< evaluations of H seen in this step
-  InterfaceVector previous_residual_, previous_x_tilde_;
+  Vector previous_residual_, previous_x_tilde_;
   MPI_Comm comm_ = MPI_COMM_NULL;  ///< of the interface (not owned)
 };
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

@@ -1,11 +1,11 @@
-#include "coupling/aitken.hpp"
+#include "fixed_point/aitken.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <stdexcept>
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 AitkenRelaxation::AitkenRelaxation(const AitkenSettings& settings) : settings_(settings) {
   if (!(settings.omega_max > 0.0))
@@ -34,11 +34,11 @@ double AitkenRelaxation::capped(double omega, AccelerationInfo& info) const {
   return cap;
 }
 
-void AitkenRelaxation::begin_step(const InterfaceVector&) { iteration_ = 0; }
+void AitkenRelaxation::begin_step(const Vector&) { iteration_ = 0; }
 
-AccelerationInfo AitkenRelaxation::accelerate(InterfaceVector& x, const InterfaceVector& x_tilde) {
+AccelerationInfo AitkenRelaxation::accelerate(Vector& x, const Vector& x_tilde) {
   AccelerationInfo info;
-  InterfaceVector r = x_tilde - x;
+  Vector r = x_tilde - x;
   if (iteration_ == 0) {
     if (settings_.first_omega == FirstOmega::previous && have_previous_step_) {
       info.notes.push_back(
@@ -50,7 +50,7 @@ AccelerationInfo AitkenRelaxation::accelerate(InterfaceVector& x, const Interfac
     }
   } else {
     // Küttler & Wall (2008) eq. (44), with previous_residual_ = r_k and r = r_{k+1}.
-    const InterfaceVector dr = r - previous_residual_;
+    const Vector dr = r - previous_residual_;
     const double dr_dr = dot(dr, dr);
     if (dr_dr > 0.0)
       omega_ = capped(-omega_ * dot(previous_residual_, dr) / dr_dr, info);
@@ -92,4 +92,4 @@ void AitkenRelaxation::reset() {
   iteration_ = 0;
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

@@ -15,7 +15,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 struct FilteredQR {
   Eigen::MatrixXd Q;      ///< local rows × kept columns, orthonormal over all ranks
@@ -32,4 +32,4 @@ struct FilteredQR {
 /// Collective over comm. V: the rank-local rows of the columns.
 FilteredQR filtered_qr(MPI_Comm comm, const Eigen::MatrixXd& V, double filter_tolerance);
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

@@ -1,10 +1,10 @@
-#include "coupling/constant_relaxation.hpp"
+#include "fixed_point/constant_relaxation.hpp"
 
 #include <fmt/format.h>
 
 #include <stdexcept>
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 ConstantRelaxation::ConstantRelaxation(const ConstantRelaxationSettings& settings)
     : settings_(settings) {
@@ -15,8 +15,8 @@ ConstantRelaxation::ConstantRelaxation(const ConstantRelaxationSettings& setting
 
 nlohmann::json ConstantRelaxation::settings() const { return {{"omega", settings_.omega}}; }
 
-AccelerationInfo ConstantRelaxation::accelerate(InterfaceVector& x,
-                                                const InterfaceVector& x_tilde) {
+AccelerationInfo ConstantRelaxation::accelerate(Vector& x,
+                                                const Vector& x_tilde) {
   const double omega = settings_.omega;
   x.local() += omega * (x_tilde.local() - x.local());
   AccelerationInfo info;
@@ -24,4 +24,4 @@ AccelerationInfo ConstantRelaxation::accelerate(InterfaceVector& x,
   return info;
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

@@ -1,4 +1,4 @@
-#include "coupling/factory.hpp"
+#include "fixed_point/factory.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "coupling/aitken.hpp"
-#include "coupling/anderson_kinsol.hpp"
-#include "coupling/constant_relaxation.hpp"
-#include "coupling/explicit_coupling.hpp"
-#include "coupling/iqn_ils.hpp"
+#include "fixed_point/aitken.hpp"
+#include "fixed_point/anderson_kinsol.hpp"
+#include "fixed_point/constant_relaxation.hpp"
+#include "fixed_point/explicit_coupling.hpp"
+#include "fixed_point/iqn_ils.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 namespace {
 
@@ -138,4 +138,4 @@ ConvergenceCriteria criteria_from_json(const nlohmann::json& json) {
   return c;
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

@@ -1,4 +1,4 @@
-#include "coupling/anderson_kinsol.hpp"
+#include "fixed_point/anderson_kinsol.hpp"
 
 #include <fmt/format.h>
 #include <kinsol/kinsol.h>
@@ -10,9 +10,9 @@
 #include <stdexcept>
 
 #include "core/run_record.hpp"
-#include "coupling/kinsol_nvector.hpp"
+#include "fixed_point/kinsol_nvector.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 namespace {
 
@@ -21,8 +21,8 @@ struct Iteration {
   const FixedPointMap& H;
   const AndersonSettings& settings;
   ConvergenceMonitor& monitor;
-  CouplingReport& report;
-  InterfaceVector last_x;    ///< the last x given to H
+  IterationReport& report;
+  Vector last_x;    ///< the last x given to H
   bool stopped = false;      ///< the monitor ended the step
   std::exception_ptr error;  ///< an exception of H other than fsilab::Diverged
   std::chrono::steady_clock::time_point returned_from_kinsol;
@@ -47,8 +47,8 @@ int fixed_point_function(N_Vector u, N_Vector g, void* user_data) {
   const auto now = std::chrono::steady_clock::now();
   it.report.acceleration_seconds +=
       std::chrono::duration<double>(now - it.returned_from_kinsol).count();
-  const InterfaceVector& x = interface_vector(u);
-  InterfaceVector& x_tilde = interface_vector(g);
+  const Vector& x = vector_of(u);
+  Vector& x_tilde = vector_of(g);
   if (it.report.iterations > 0)
     it.report.updates.push_back(update_info(it.settings, it.report.iterations));
   it.last_x = x;
@@ -107,13 +107,13 @@ nlohmann::json AndersonKinsol::settings() const {
   return {{"m", settings_.m}, {"damping", settings_.damping}, {"delay", settings_.delay}};
 }
 
-AccelerationInfo AndersonKinsol::accelerate(InterfaceVector&, const InterfaceVector&) {
+AccelerationInfo AndersonKinsol::accelerate(Vector&, const Vector&) {
   throw std::logic_error("anderson: KINSOL drives its own iteration; call solve_step");
 }
 
-CouplingReport AndersonKinsol::solve_step(const FixedPointMap& H, InterfaceVector& x,
+IterationReport AndersonKinsol::solve_step(const FixedPointMap& H, Vector& x,
                                           const ConvergenceCriteria& criteria) {
-  CouplingReport report;
+  IterationReport report;
   report.scheme = name();
   ConvergenceMonitor monitor(criteria, report);
   Iteration it{H, settings_, monitor, report, x, false, nullptr, std::chrono::steady_clock::now()};
@@ -121,7 +121,7 @@ CouplingReport AndersonKinsol::solve_step(const FixedPointMap& H, InterfaceVecto
 
   KinsolObjects k;
   check(SUNContext_Create(nullptr, &k.context), "SUNContext_Create");
-  k.u = make_interface_nvector(x, k.context);
+  k.u = make_fixed_point_nvector(x, k.context);
   k.scale = N_VClone(k.u);
   N_VConst(1.0, k.scale);
   k.memory = KINCreate(k.context);
@@ -155,4 +155,4 @@ CouplingReport AndersonKinsol::solve_step(const FixedPointMap& H, InterfaceVecto
   return report;
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

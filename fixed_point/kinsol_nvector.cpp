@@ -1,13 +1,13 @@
-#include "coupling/kinsol_nvector.hpp"
+#include "fixed_point/kinsol_nvector.hpp"
 
 #include <cmath>
 #include <new>
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 namespace {
 
-Eigen::VectorXd& values(N_Vector v) { return interface_vector(v).local(); }
+Eigen::VectorXd& values(N_Vector v) { return vector_of(v).local(); }
 
 N_Vector_ID get_id(N_Vector) { return SUNDIALS_NVEC_CUSTOM; }
 
@@ -26,7 +26,7 @@ N_Vector clone(N_Vector w) {
   N_Vector v = clone_empty(w);
   if (v == nullptr) return nullptr;
   try {
-    v->content = new InterfaceVector(InterfaceVector::zeros_like(interface_vector(w)));
+    v->content = new Vector(Vector::zeros_like(vector_of(w)));
   } catch (...) {
     N_VFreeEmpty(v);
     return nullptr;
@@ -36,18 +36,18 @@ N_Vector clone(N_Vector w) {
 
 void destroy(N_Vector v) {
   if (v == nullptr) return;
-  delete static_cast<InterfaceVector*>(v->content);
+  delete static_cast<Vector*>(v->content);
   v->content = nullptr;
   N_VFreeEmpty(v);
 }
 
 void space(N_Vector v, sunindextype* real_words, sunindextype* integer_words) {
-  *real_words = static_cast<sunindextype>(interface_vector(v).local_size());
+  *real_words = static_cast<sunindextype>(vector_of(v).local_size());
   *integer_words = 1;
 }
 
 sunindextype global_length(N_Vector v) {
-  return static_cast<sunindextype>(interface_vector(v).global_size());
+  return static_cast<sunindextype>(vector_of(v).global_size());
 }
 
 void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
@@ -64,13 +64,13 @@ void inverse(N_Vector x, N_Vector z) { values(z) = values(x).cwiseInverse(); }
 void add_constant(N_Vector x, realtype b, N_Vector z) { values(z) = values(x).array() + b; }
 
 realtype dot_product(N_Vector x, N_Vector y) {
-  return dot(interface_vector(x), interface_vector(y));
+  return dot(vector_of(x), vector_of(y));
 }
-realtype maximum_norm(N_Vector x) { return max_norm(interface_vector(x)); }
+realtype maximum_norm(N_Vector x) { return max_norm(vector_of(x)); }
 
 /// Σ (x_i w_i)² over all ranks.
 double weighted_square_sum(N_Vector x, N_Vector w) {
-  return sum_over_ranks(interface_vector(x).comm(),
+  return sum_over_ranks(vector_of(x).comm(),
                         values(x).cwiseProduct(values(w)).squaredNorm());
 }
 realtype wrms_norm(N_Vector x, N_Vector w) {
@@ -78,22 +78,22 @@ realtype wrms_norm(N_Vector x, N_Vector w) {
 }
 realtype wl2_norm(N_Vector x, N_Vector w) { return std::sqrt(weighted_square_sum(x, w)); }
 realtype l1_norm(N_Vector x) {
-  return sum_over_ranks(interface_vector(x).comm(), values(x).cwiseAbs().sum());
+  return sum_over_ranks(vector_of(x).comm(), values(x).cwiseAbs().sum());
 }
 realtype minimum(N_Vector x) {
   const auto& v = values(x);
   const double local = v.size() ? v.minCoeff() : HUGE_VAL;
-  return -max_over_ranks(interface_vector(x).comm(), -local);
+  return -max_over_ranks(vector_of(x).comm(), -local);
 }
 
 }  // namespace
 
-InterfaceVector& interface_vector(N_Vector v) { return *static_cast<InterfaceVector*>(v->content); }
+Vector& vector_of(N_Vector v) { return *static_cast<Vector*>(v->content); }
 
-N_Vector make_interface_nvector(const InterfaceVector& initial, SUNContext context) {
+N_Vector make_fixed_point_nvector(const Vector& initial, SUNContext context) {
   N_Vector v = N_VNewEmpty(context);
   if (v == nullptr) throw std::bad_alloc();
-  v->content = new InterfaceVector(initial);
+  v->content = new Vector(initial);
   N_Vector_Ops ops = v->ops;
   ops->nvgetvectorid = get_id;
   ops->nvclone = clone;
@@ -118,4 +118,4 @@ N_Vector make_interface_nvector(const InterfaceVector& initial, SUNContext conte
   return v;
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

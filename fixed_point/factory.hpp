@@ -1,5 +1,5 @@
 #pragma once
-/// Builds a coupling scheme from its strategy name and a JSON object of settings (a case
+/// Builds a fixed-point scheme from its strategy name and a JSON object of settings (a case
 /// file's coupling section): the one place where text becomes settings structs, so the
 /// schemes never parse. Keys (defaults in brackets; see each scheme's header):
 ///   explicit   (none)
@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "coupling/acceleration.hpp"
+#include "fixed_point/acceleration.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 /// "explicit", "constant", "aitken", "iqn-ils", "anderson".
 const std::vector<std::string>& scheme_names();
@@ -31,4 +31,4 @@ std::unique_ptr<Acceleration> make_acceleration(
 
 ConvergenceCriteria criteria_from_json(const nlohmann::json& settings);
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

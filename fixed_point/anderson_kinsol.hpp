@@ -10,13 +10,13 @@
 /// accelerate(), which throws. Its stopping rules are ours: H is wrapped in a callback that
 /// measures the residual with ConvergenceMonitor and, when the step must stop, returns a
 /// failure code to KINSOL (KINSOL's own test, on the step length, is switched off). The
-/// interface data live in an N_Vector over InterfaceVector (kinsol_nvector.hpp), so KINSOL's
+/// interface data live in an N_Vector over Vector (kinsol_nvector.hpp), so KINSOL's
 /// reductions are parallel. Nothing carries across steps: KINSOL starts its Anderson history
 /// afresh in every KINSol call, i.e. every step.
 
-#include "coupling/acceleration.hpp"
+#include "fixed_point/acceleration.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 struct AndersonSettings {
   int m = 5;             ///< Anderson depth: residual differences kept (KINSetMAA)
@@ -30,13 +30,13 @@ class AndersonKinsol final : public Acceleration {
   std::string name() const override { return "anderson"; }
   nlohmann::json settings() const override;
 
-  CouplingReport solve_step(const FixedPointMap& H, InterfaceVector& x,
+  IterationReport solve_step(const FixedPointMap& H, Vector& x,
                             const ConvergenceCriteria& criteria) override;
   /// Throws std::logic_error: KINSOL drives its own iteration; call solve_step.
-  AccelerationInfo accelerate(InterfaceVector& x, const InterfaceVector& x_tilde) override;
+  AccelerationInfo accelerate(Vector& x, const Vector& x_tilde) override;
 
  private:
   AndersonSettings settings_;
 };
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

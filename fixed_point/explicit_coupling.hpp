@@ -6,9 +6,9 @@
 /// single_pass and the one residual |H(x) − x|, a measure of the splitting error; a non-finite
 /// result or a throwing H is still reported as diverged.
 
-#include "coupling/acceleration.hpp"
+#include "fixed_point/acceleration.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 class ExplicitCoupling final : public Acceleration {
  public:
@@ -16,10 +16,10 @@ class ExplicitCoupling final : public Acceleration {
   nlohmann::json settings() const override { return nlohmann::json::object(); }
 
   /// One pass: x ← H(x). On return the last call of H was H(x_pred), not H(x).
-  CouplingReport solve_step(const FixedPointMap& H, InterfaceVector& x,
+  IterationReport solve_step(const FixedPointMap& H, Vector& x,
                             const ConvergenceCriteria& criteria) override;
   /// x_{k+1} = x̃_k (ω = 1).
-  AccelerationInfo accelerate(InterfaceVector& x, const InterfaceVector& x_tilde) override;
+  AccelerationInfo accelerate(Vector& x, const Vector& x_tilde) override;
 };
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

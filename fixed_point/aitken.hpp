@@ -8,9 +8,9 @@
 /// only thing carried across steps. A step whose |ω| falls below stall_omega stops as stalled
 /// ("Aitken ω collapsed towards 0"), since updates of size ω r no longer move the iterate.
 
-#include "coupling/acceleration.hpp"
+#include "fixed_point/acceleration.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 enum class FirstOmega { initial, previous };
 
@@ -27,8 +27,8 @@ class AitkenRelaxation final : public Acceleration {
   std::string name() const override { return "aitken"; }
   nlohmann::json settings() const override;
 
-  void begin_step(const InterfaceVector& x0) override;
-  AccelerationInfo accelerate(InterfaceVector& x, const InterfaceVector& x_tilde) override;
+  void begin_step(const Vector& x0) override;
+  AccelerationInfo accelerate(Vector& x, const Vector& x_tilde) override;
   std::string stall_reason() const override;
 
   /// {"omega": the last ω of the previous step, or null before the first step}.
@@ -45,7 +45,7 @@ class AitkenRelaxation final : public Acceleration {
   double omega_ = 0.0;
   bool have_previous_step_ = false;  ///< omega_ holds a previous step's last ω
   int iteration_ = 0;                ///< updates done in this step
-  InterfaceVector previous_residual_;
+  Vector previous_residual_;
 };
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

@@ -1,12 +1,12 @@
-#include "coupling/iqn_ils.hpp"
+#include "fixed_point/iqn_ils.hpp"
 
 #include <fmt/format.h>
 
 #include <stdexcept>
 
-#include "coupling/filtered_qr.hpp"
+#include "fixed_point/filtered_qr.hpp"
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
 IqnIls::IqnIls(const IqnIlsSettings& settings) : settings_(settings) {
   if (!(settings.initial_relaxation > 0.0))
@@ -36,14 +36,14 @@ void IqnIls::drop_expired_columns() {
     columns_.pop_back();
 }
 
-void IqnIls::begin_step(const InterfaceVector& x0) {
+void IqnIls::begin_step(const Vector& x0) {
   comm_ = x0.comm();
   drop_expired_columns();  // a step that ended without end_step (it did not converge)
   ++step_;
   iteration_ = 0;
 }
 
-void IqnIls::add_column(const InterfaceVector& r, const InterfaceVector& x_tilde) {
+void IqnIls::add_column(const Vector& r, const Vector& x_tilde) {
   if (iteration_ > 0) {
     columns_.push_front({r.local() - previous_residual_.local(),
                          x_tilde.local() - previous_x_tilde_.local(), step_, iteration_});
@@ -54,9 +54,9 @@ void IqnIls::add_column(const InterfaceVector& r, const InterfaceVector& x_tilde
   ++iteration_;
 }
 
-AccelerationInfo IqnIls::accelerate(InterfaceVector& x, const InterfaceVector& x_tilde) {
+AccelerationInfo IqnIls::accelerate(Vector& x, const Vector& x_tilde) {
   AccelerationInfo info;
-  const InterfaceVector r = x_tilde - x;
+  const Vector r = x_tilde - x;
   add_column(r, x_tilde);
 
   Eigen::MatrixXd V(x.local_size(), columns_.size());
@@ -94,7 +94,7 @@ AccelerationInfo IqnIls::accelerate(InterfaceVector& x, const InterfaceVector& x
   return info;
 }
 
-void IqnIls::end_step(const InterfaceVector& x, const InterfaceVector& x_tilde) {
+void IqnIls::end_step(const Vector& x, const Vector& x_tilde) {
   add_column(x_tilde - x, x_tilde);
   drop_expired_columns();
 }
@@ -135,4 +135,4 @@ void IqnIls::reset() {
   iteration_ = 0;
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point

@@ -1,48 +1,48 @@
-#include "coupling/interface_vector.hpp"
+#include "fixed_point/vector.hpp"
 
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
-namespace fsilab::coupling {
+namespace fsilab::fixed_point {
 
-InterfaceVector::InterfaceVector(MPI_Comm comm, Eigen::Index local_size)
+Vector::Vector(MPI_Comm comm, Eigen::Index local_size)
     : comm_(comm), values_(Eigen::VectorXd::Zero(local_size)) {}
 
-InterfaceVector::InterfaceVector(MPI_Comm comm, Eigen::VectorXd local_values)
+Vector::Vector(MPI_Comm comm, Eigen::VectorXd local_values)
     : comm_(comm), values_(std::move(local_values)) {}
 
-InterfaceVector InterfaceVector::zeros_like(const InterfaceVector& like) {
-  return InterfaceVector(like.comm_, like.local_size());
+Vector Vector::zeros_like(const Vector& like) {
+  return Vector(like.comm_, like.local_size());
 }
 
-Eigen::Index InterfaceVector::global_size() const {
+Eigen::Index Vector::global_size() const {
   long long local = values_.size(), global = 0;
   MPI_Allreduce(&local, &global, 1, MPI_LONG_LONG, MPI_SUM, comm_);
   return static_cast<Eigen::Index>(global);
 }
 
-InterfaceVector& InterfaceVector::operator+=(const InterfaceVector& other) {
+Vector& Vector::operator+=(const Vector& other) {
   assert(other.local_size() == local_size());
   values_ += other.values_;
   return *this;
 }
 
-InterfaceVector& InterfaceVector::operator-=(const InterfaceVector& other) {
+Vector& Vector::operator-=(const Vector& other) {
   assert(other.local_size() == local_size());
   values_ -= other.values_;
   return *this;
 }
 
-InterfaceVector& InterfaceVector::operator*=(double factor) {
+Vector& Vector::operator*=(double factor) {
   values_ *= factor;
   return *this;
 }
 
-InterfaceVector operator+(InterfaceVector a, const InterfaceVector& b) { return a += b; }
-InterfaceVector operator-(InterfaceVector a, const InterfaceVector& b) { return a -= b; }
-InterfaceVector operator*(double factor, InterfaceVector a) { return a *= factor; }
+Vector operator+(Vector a, const Vector& b) { return a += b; }
+Vector operator-(Vector a, const Vector& b) { return a -= b; }
+Vector operator*(double factor, Vector a) { return a *= factor; }
 
 double sum_over_ranks(MPI_Comm comm, double local_value) {
   double global = 0.0;
@@ -62,21 +62,21 @@ double max_over_ranks(MPI_Comm comm, double local_value) {
   return global;
 }
 
-double dot(const InterfaceVector& a, const InterfaceVector& b) {
+double dot(const Vector& a, const Vector& b) {
   assert(a.local_size() == b.local_size());
   return sum_over_ranks(a.comm(), a.local().dot(b.local()));
 }
 
-double norm(const InterfaceVector& a) { return std::sqrt(dot(a, a)); }
+double norm(const Vector& a) { return std::sqrt(dot(a, a)); }
 
-double max_norm(const InterfaceVector& a) {
+double max_norm(const Vector& a) {
   const double local = a.local_size() ? a.local().cwiseAbs().maxCoeff() : 0.0;
   return max_over_ranks(a.comm(), local);
 }
 
-bool all_finite(const InterfaceVector& a) {
+bool all_finite(const Vector& a) {
   const double bad = a.local().allFinite() ? 0.0 : 1.0;
   return max_over_ranks(a.comm(), bad) == 0.0;
 }
 
-}  // namespace fsilab::coupling
+}  // namespace fsilab::fixed_point
