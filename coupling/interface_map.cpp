@@ -226,6 +226,15 @@ void InterfaceMap::scatter_to_fluid(const InterfaceVector& x, Eigen::Ref<Eigen::
   }
 }
 
+void InterfaceMap::scatter_to_fluid_vertices(const InterfaceVector& x, std::vector<double>& by_vertex) const {
+  const std::vector<double> all = allgather(x.local(), entry_counts_);
+  for (std::size_t i = 0; i < fluid_vertices_.size(); ++i) {
+    const auto slot = static_cast<std::size_t>(slot_of_number_[static_cast<std::size_t>(fluid_number_[i])]);
+    const auto v = static_cast<std::size_t>(fluid_vertices_[i]);
+    for (int a = 0; a < dim_; ++a) by_vertex[v * dim_ + a] = all[slot * dim_ + a];
+  }
+}
+
 void InterfaceMap::forces_to_traction(const Eigen::VectorXd& forces, la::Vector& traction) const {
   const std::vector<double> all = allgather(forces, force_counts_);
   // t_v = F_v / m_v for every interface vertex, known on every rank.

@@ -66,6 +66,9 @@ class InterfaceMap {
   void fill_solid(const FunctionSpace& space, const Eigen::VectorXd& entries, la::Vector& u) const;
   /// The values of `x` at fluid_vertices() (vertex-major, dim per vertex). Collective.
   void scatter_to_fluid(const InterfaceVector& x, Eigen::Ref<Eigen::VectorXd> out) const;
+  /// The same values by fluid vertex: entry v * dim() + a of `by_vertex` (Mesh::x layout, sized
+  /// to the fluid mesh) for each v of fluid_vertices(); the others are left as they are. Collective.
+  void scatter_to_fluid_vertices(const InterfaceVector& x, std::vector<double>& by_vertex) const;
   /// Nodal forces at fluid_owned_vertices() (vertex-major, dim per vertex) into a traction
   /// field of the solid's space (owned map, zero off the interface). Collective.
   void forces_to_traction(const Eigen::VectorXd& forces, la::Vector& traction) const;

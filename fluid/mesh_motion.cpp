@@ -65,6 +65,10 @@ void LinearSmoother::move_to(double t, double k, std::vector<double>& mesh_veloc
     for (std::size_t m = 0; m < moving_.size(); ++m)
       for (std::size_t i = moving_offsets_[m]; i < moving_offsets_[m + 1]; ++i) {
         const int dof = moving_dofs_[i], v = space_.node_vertex(dof / d);
+        if (moving_[m].vertex_displacement) {
+          gv[dof] = (*moving_[m].vertex_displacement)[static_cast<std::size_t>(v) * d + dof % d];
+          continue;
+        }
         std::array<double, 3> X{0, 0, 0};
         for (int a = 0; a < d; ++a) X[a] = reference_[static_cast<std::size_t>(v) * d + a];
         gv[dof] = moving_[m].displacement(X, t)[dof % d];

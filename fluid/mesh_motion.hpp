@@ -26,10 +26,13 @@
 
 namespace fsilab::fluid {
 
-/// d = displacement(X, t) on the facets of `markers` (X the reference position).
+/// d = displacement(X, t) on the facets of `markers` (X the reference position); or, where
+/// `vertex_displacement` is set, d at each local vertex v read from it at v * dim (Mesh::x
+/// layout): data that a coupling fills vertex by vertex, `displacement` then unused.
 struct BoundaryMotion {
   std::vector<int> markers;
   std::function<std::array<double, 3>(const std::array<double, 3>& X, double t)> displacement;
+  const std::vector<double>* vertex_displacement = nullptr;
 };
 
 /// The smoother's matrix, per component sum over cells of (1/|K|) (grad phi_i, grad phi_j)_K,

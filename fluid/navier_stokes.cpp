@@ -70,6 +70,12 @@ void NavierStokes::add_velocity_condition(VelocityCondition condition, const std
   conditions_.add(assembler_, dim(), std::move(condition), only);
 }
 
+void NavierStokes::add_mesh_velocity_condition(const std::vector<int>& markers) {
+  const int nc = dim() + 1;
+  for (int dof : assembler_.boundary_dofs(markers))
+    if (dof % nc < dim()) mesh_velocity_dofs_.push_back(dof);
+}
+
 void NavierStokes::add_traction_condition(TractionCondition condition) { tractions_.push_back(std::move(condition)); }
 
 void NavierStokes::pin_pressure(const std::array<double, 3>& point, double value) {
@@ -90,6 +96,10 @@ void NavierStokes::pin_pressure(const std::array<double, 3>& point, double value
 
 DirichletBC NavierStokes::dirichlet(double t, double k, bool steady) const {
   std::map<int, double> values = conditions_.values(space_, t, k, steady);
+  // M is the mesh's rate over the step, so it is already the step's mean that Ū takes.
+  const int nc = dim() + 1;
+  for (int dof : mesh_velocity_dofs_)
+    values[dof] = mesh_velocity_[static_cast<std::size_t>(space_.node_vertex(dof / nc)) * dim() + dof % nc];
   if (pinned_dof_ >= 0) values[pinned_dof_] = pinned_value_;
   DirichletBC bc;
   for (const auto& [dof, g] : values) {

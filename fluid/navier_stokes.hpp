@@ -86,6 +86,10 @@ class NavierStokes {
 
   /// Imposes the listed velocity components of the condition (all when empty).
   void add_velocity_condition(VelocityCondition condition, const std::vector<int>& components = {});
+  /// u = M on the facets of `markers`, each dof taking the mesh velocity at its own vertex: a
+  /// wall that moves with the mesh (the interface of a coupled run, whose motion the mesh
+  /// follows). It wins over every velocity condition at shared nodes.
+  void add_mesh_velocity_condition(const std::vector<int>& markers);
   void add_traction_condition(TractionCondition condition);
   /// Fixes P at the mesh vertex nearest to `point` (for enclosed flows, where P is otherwise
   /// determined only up to a constant).
@@ -127,6 +131,7 @@ class NavierStokes {
   std::vector<double> mesh_velocity_;
   FactorizationReuse reuse_;  ///< of the factorization in solver_
   VelocityConditions conditions_;
+  std::vector<int> mesh_velocity_dofs_;  ///< where u = M (add_mesh_velocity_condition)
   std::vector<TractionCondition> tractions_;
   int pinned_dof_ = -1;  ///< owned local dof of the pinned pressure, or -1
   double pinned_value_ = 0.0;

@@ -1,0 +1,96 @@
+#include "coupling/fluid_participant.hpp"
+
+#include "core/run_record.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+
+namespace fsilab::coupling {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Whether the mesh motion inverted a fluid cell on any rank (collective, so that every rank
+/// throws together); `first` gets the lowest original number of an inverted cell.
+bool any_inverted(const Mesh& mesh, long long& first) {
+  long long mine = LLONG_MAX;
+  for (int c = 0; c < mesh.num_cells(); ++c)
+    if (mesh.cell_volume(c) <= 0.0) mine = std::min<long long>(mine, mesh.cell_original_id[c]);
+  MPI_Allreduce(&mine, &first, 1, MPI_LONG_LONG, MPI_MIN, mesh.comm);
+  return first != LLONG_MAX;
+}
+
+/// The smoother's data: the interface moves by the participant's vertex displacements.
+fluid::BoundaryMotion moving_interface(int tag, const std::vector<double>& by_vertex) {
+  fluid::BoundaryMotion motion;
+  motion.markers = {tag};
+  motion.vertex_displacement = &by_vertex;
+  return motion;
+}
+
+}  // namespace
+
+FluidParticipant::FluidParticipant(fluid::NavierStokes& fluid, Mesh& mesh, const InterfaceMap& interface,
+                                   int interface_tag, const std::vector<int>& fixed_tags,
+                                   const Teuchos::ParameterList& solver)
+    : fluid_(&fluid),
+      mesh_(&mesh),
+      interface_(&interface),
+      interface_displacement_(mesh.x.size(), 0.0),
+      smoother_(mesh, {moving_interface(interface_tag, interface_displacement_)}, fixed_tags, solver),
+      u_old_(fluid.solution().getMap()) {
+  fluid.add_mesh_velocity_condition({interface_tag});
+}
+
+void FluidParticipant::begin_step(long n, double t, double dt) {
+  step_ = n;
+  t_ = t;
+  dt_ = dt;
+  x_old_ = mesh_->x;
+  u_old_.assign(fluid_->solution());
+  report_ = {};
+}
+
+void FluidParticipant::redo_step() {
+  mesh_->x = x_old_;
+  fluid_->solution().assign(u_old_);
+}
+
+void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
+  const auto t0 = Clock::now();
+  interface_->scatter_to_fluid_vertices(x, interface_displacement_);
+  smoother_.move_to(t_, dt_, fluid_->mesh_velocity());
+  if (long long cell = 0; any_inverted(*mesh_, cell))
+    throw Diverged(fmt::format("step {}: fluid cell {} (original number) inverted by the mesh motion", step_, cell));
+  report_.add_seconds("mesh_motion", seconds_since(t0));
+}
+
+void FluidParticipant::solve() {
+  const auto t0 = Clock::now();
+  const fluid::StepResult r = fluid_->step(t_, dt_);
+  report_.add_seconds("fluid", seconds_since(t0));
+  report_.iterations += r.iterations;
+  report_.factorizations += r.factorizations;
+  report_.linear_iterations += r.linear_iterations;
+  report_.add_seconds("fluid_assembly", r.assembly_seconds);
+  report_.add_seconds("fluid_solve", r.solve_seconds);
+}
+
+void FluidParticipant::interface_load(InterfaceLoad& load) const {
+  const int d = mesh_->dim;
+  const std::vector<int>& owned = interface_->fluid_owned_vertices();
+  load.resize(static_cast<Eigen::Index>(owned.size()) * d);
+  auto r = fluid_->residual().getData(0);
+  for (std::size_t i = 0; i < owned.size(); ++i) {
+    const int node = fluid_->space().vertex_node(owned[i]);
+    for (int a = 0; a < d; ++a) load[static_cast<Eigen::Index>(i) * d + a] = -r[node * (d + 1) + a];
+  }
+}
+
+}  // namespace fsilab::coupling

@@ -1,0 +1,57 @@
+#pragma once
+/// The flow as the Dirichlet participant (participant.hpp): the ALE Navier–Stokes solver on the
+/// fluid region, with its mesh moved by the linear smoother from the interface displacement.
+///
+/// set_interface_motion(x): the displacement of each interface vertex, by fluid vertex
+/// (InterfaceMap::scatter_to_fluid_vertices), is the smoother's data on the interface; the
+/// other marked boundaries (`fixed`) stay; the mesh velocity M follows, and u = M holds on the
+/// interface (NavierStokes::add_mesh_velocity_condition): the wall moves with the mesh, whose
+/// rate over the step the Crank–Nicolson mean of the interface data equals exactly. A cell that
+/// the motion inverts ends the step as diverged, on every rank together.
+/// solve(): one Navier–Stokes step. interface_load(): minus the residual on the velocity rows of
+/// the owned interface vertices, the rows whose sum is the fluid's force on the body.
+/// The step's state is the mesh position and (U, P); the mesh velocity, the residual and the
+/// interface velocity are recomputed by every iteration before they are read.
+/// Report phases: "mesh_motion", "fluid", and the fluid's own "fluid_assembly", "fluid_solve".
+
+#include "coupling/interface_map.hpp"
+#include "coupling/participant.hpp"
+#include "fluid/mesh_motion.hpp"
+#include "fluid/navier_stokes.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <vector>
+
+namespace fsilab::coupling {
+
+class FluidParticipant final : public Participant {
+ public:
+  /// Adds the interface condition to `fluid` and builds the smoother on the mesh as it stands
+  /// (the reference configuration). `interface_tag`: the interface's facet tag in the fluid mesh.
+  FluidParticipant(fluid::NavierStokes& fluid, Mesh& mesh, const InterfaceMap& interface, int interface_tag,
+                   const std::vector<int>& fixed_tags, const Teuchos::ParameterList& solver);
+  FluidParticipant(const FluidParticipant&) = delete;  // the smoother reads this object's data
+  FluidParticipant& operator=(const FluidParticipant&) = delete;
+
+  void begin_step(long n, double t, double dt) override;
+  void redo_step() override;
+  void set_interface_motion(const InterfaceVector& x) override;
+  void solve() override;
+  void interface_load(InterfaceLoad& load) const override;
+  const ParticipantReport& report() const override { return report_; }
+
+ private:
+  fluid::NavierStokes* fluid_;
+  Mesh* mesh_;
+  const InterfaceMap* interface_;
+  std::vector<double> interface_displacement_;  ///< by vertex, Mesh::x layout; set at interface vertices
+  fluid::LinearSmoother smoother_;
+  std::vector<double> x_old_;  ///< the mesh at t^{n-1}
+  la::Vector u_old_;           ///< (U, P) at t^{n-1}
+  long step_ = 0;
+  double t_ = 0.0, dt_ = 0.0;
+  ParticipantReport report_;
+};
+
+}  // namespace fsilab::coupling

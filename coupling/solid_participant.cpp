@@ -1,0 +1,39 @@
+#include "coupling/solid_participant.hpp"
+
+#include <chrono>
+
+namespace fsilab::coupling {
+
+SolidParticipant::SolidParticipant(solid::CouplingInterface& solid, const InterfaceMap& interface)
+    : solid_(&solid), interface_(&interface), traction_(solid.solid().space().owned_map()) {}
+
+void SolidParticipant::begin_step(long, double, double dt) {
+  dt_ = dt;
+  stepped_ = false;
+  report_ = {};
+}
+
+void SolidParticipant::redo_step() {
+  if (stepped_) solid_->restore();
+  stepped_ = false;
+}
+
+void SolidParticipant::set_interface_load(const InterfaceLoad& load) {
+  interface_->forces_to_traction(load, traction_);
+  solid_->set_interface_traction(traction_);
+}
+
+void SolidParticipant::solve() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const solid::NewtonReport r = solid_->step(dt_);
+  report_.add_seconds("solid", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  stepped_ = true;
+  report_.iterations += r.iterations;
+  report_.linear_iterations += r.linear_iterations;
+}
+
+void SolidParticipant::interface_motion(InterfaceVector& x) const {
+  interface_->gather_solid(solid_->solid().space(), solid_->displacement(), x.local());
+}
+
+}  // namespace fsilab::coupling
