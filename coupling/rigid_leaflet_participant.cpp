@@ -1,0 +1,80 @@
+#include "coupling/rigid_leaflet_participant.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace fsilab::coupling {
+
+namespace {
+
+RigidLeafletGeometry checked(RigidLeafletGeometry g) {
+  if (g.opening_sense != 1 && g.opening_sense != -1)
+    throw std::invalid_argument("rigid leaflet: opening_sense must be +1 (counterclockwise) or -1 (clockwise)");
+  if (g.motion_points.size() % 2 != 0 || g.load_points.size() % 2 != 0)
+    throw std::invalid_argument("rigid leaflet: point lists hold x, y per vertex (2D)");
+  return g;
+}
+
+}  // namespace
+
+RigidLeafletParticipant::RigidLeafletParticipant(MPI_Comm comm, const solid::HingeSettings& settings,
+                                                 RigidLeafletGeometry geometry, double angle0,
+                                                 double angular_velocity0, double t0)
+    : comm_(comm),
+      geometry_(checked(std::move(geometry))),
+      leaflet_(settings, [](double, double, double) { return 0.0; }, angle0, angular_velocity0, t0),
+      saved_(leaflet_.state()),
+      t_(t0) {}
+
+void RigidLeafletParticipant::begin_step(long, double t, double) {
+  saved_ = leaflet_.state();
+  t_ = t;
+  report_ = {};
+}
+
+void RigidLeafletParticipant::redo_step() { leaflet_.restore(saved_); }
+
+void RigidLeafletParticipant::set_interface_load(const InterfaceLoad& load) {
+  if (load.size() != static_cast<Eigen::Index>(geometry_.load_points.size()))
+    throw std::invalid_argument("rigid leaflet: the load has another length than its points");
+  double sums[2] = {0.0, 0.0};
+  const auto [hx, hy] = geometry_.hinge;
+  for (Eigen::Index j = 0; j + 1 < load.size(); j += 2) {
+    const double rx = geometry_.load_points[j] - hx, ry = geometry_.load_points[j + 1] - hy;
+    sums[0] += rx * load[j + 1] - ry * load[j];
+    sums[1] += rx * load[j] + ry * load[j + 1];
+  }
+  double global[2] = {0.0, 0.0};
+  MPI_Allreduce(sums, global, 2, MPI_DOUBLE, MPI_SUM, comm_);
+  torque_ = global[0];
+  radial_ = global[1];
+  leaflet_.set_moment([this](double, double angle, double) { return moment_at(angle); });
+}
+
+double RigidLeafletParticipant::moment_at(double angle) const {
+  const double phi = turn(angle);
+  return geometry_.opening_sense * (std::cos(phi) * torque_ - std::sin(phi) * radial_);
+}
+
+void RigidLeafletParticipant::solve() {
+  const auto t0 = std::chrono::steady_clock::now();
+  leaflet_.advance_to(t_);
+  report_.add_seconds("leaflet", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
+void RigidLeafletParticipant::interface_motion(InterfaceVector& x) const {
+  const double phi = turn(leaflet_.angle()), c = std::cos(phi), s = std::sin(phi);
+  const auto [hx, hy] = geometry_.hinge;
+  const std::vector<double>& X = geometry_.motion_points;
+  Eigen::VectorXd& d = x.local();
+  if (d.size() != static_cast<Eigen::Index>(X.size()))
+    throw std::invalid_argument("rigid leaflet: the motion vector has another length than its points");
+  for (std::size_t i = 0; i + 1 < X.size(); i += 2) {
+    const double rx = X[i] - hx, ry = X[i + 1] - hy;
+    d[static_cast<Eigen::Index>(i)] = c * rx - s * ry - rx;
+    d[static_cast<Eigen::Index>(i) + 1] = s * rx + c * ry - ry;
+  }
+}
+
+}  // namespace fsilab::coupling
