@@ -96,6 +96,36 @@ void check_one_owner_each(const std::vector<int>& numbers, int n, const char* si
 
 }  // namespace
 
+/// The interface vertices by parent vertex number, ascending: a vertex's interface number is
+/// its place here.
+struct InterfaceMap::Numbering {
+  std::vector<int> parents;
+  int size() const { return static_cast<int>(parents.size()); }
+  int number_of(int parent) const {  ///< -1 off the interface
+    const auto it = std::lower_bound(parents.begin(), parents.end(), parent);
+    return it != parents.end() && *it == parent ? static_cast<int>(it - parents.begin()) : -1;
+  }
+};
+
+/// The solid's interface facets from every rank (each is a face of one rank's cell): the
+/// lumping needs the facets on both sides of a vertex, which may lie on two ranks.
+struct InterfaceMap::SolidFacets {
+  std::vector<long long> ends;  ///< the two vertices' original ids per facet (the edge-node key)
+  std::vector<double> lengths;
+  SolidFacets(const Mesh& solid, int tag, MPI_Comm comm) {
+    std::vector<long long> local_ends;
+    std::vector<double> local_lengths;
+    for (int f = 0; f < solid.num_facets(); ++f) {
+      if (solid.facet_marker[f] != tag) continue;
+      for (int a = 0; a < 2; ++a)
+        local_ends.push_back(solid.vertex_original_id[solid.facets[2 * static_cast<std::size_t>(f) + a]]);
+      local_lengths.push_back(solid.facet_measure(f));
+    }
+    ends = gather_to_all(local_ends, comm);
+    lengths = gather_to_all(local_lengths, comm);
+  }
+};
+
 InterfaceMap::InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int tag_fluid, const Mesh& solid,
                            std::vector<int> solid_parent, int tag_solid, const FunctionSpace& solid_space)
     : comm_(fluid.comm), dim_(fluid.dim), solid_space_(&solid_space) {
@@ -104,42 +134,32 @@ InterfaceMap::InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int
   solid_parent = broadcast_from_root(std::move(solid_parent), comm_);
 
   // The interface vertices, numbered by parent; both sides must see the same ones.
-  const std::vector<int> parents = tagged_parents(solid, solid_parent, tag_solid);
+  const Numbering numbering{tagged_parents(solid, solid_parent, tag_solid)};
   const std::vector<int> fluid_parents = tagged_parents(fluid, fluid_parent, tag_fluid);
-  if (parents != fluid_parents)
+  if (numbering.parents != fluid_parents)
     throw std::runtime_error(fmt::format("interface: {} fluid and {} solid vertices, not the same ones",
-                                         fluid_parents.size(), parents.size()));
-  if (parents.empty()) throw std::runtime_error("interface: no facet carries the interface tag");
-  const int n = static_cast<int>(parents.size());
-  const auto number_of = [&parents](int parent) {
-    const auto it = std::lower_bound(parents.begin(), parents.end(), parent);
-    return it != parents.end() && *it == parent ? static_cast<int>(it - parents.begin()) : -1;
-  };
+                                         fluid_parents.size(), numbering.parents.size()));
+  if (numbering.parents.empty()) throw std::runtime_error("interface: no facet carries the interface tag");
 
-  // The solid's interface facets from every rank (each is a face of one rank's cell): the
-  // lumping needs the facets on both sides of a vertex, which may lie on two ranks.
-  std::vector<long long> local_ends;  // the two vertices' original ids (the edge-node key)
-  std::vector<double> local_lengths;
-  for (int f = 0; f < solid.num_facets(); ++f) {
-    if (solid.facet_marker[f] != tag_solid) continue;
-    for (int a = 0; a < 2; ++a)
-      local_ends.push_back(solid.vertex_original_id[solid.facets[2 * static_cast<std::size_t>(f) + a]]);
-    local_lengths.push_back(solid.facet_measure(f));
-  }
-  const std::vector<long long> ends = gather_to_all(local_ends, comm_);
-  const std::vector<double> lengths = gather_to_all(local_lengths, comm_);
-  const auto number_of_original = [&](long long original) {
-    return number_of(solid_parent.at(static_cast<std::size_t>(original)));
-  };
-  lumped_length_.assign(static_cast<std::size_t>(n), 0.0);
-  for (std::size_t f = 0; f < lengths.size(); ++f)
-    for (int a = 0; a < 2; ++a)
-      lumped_length_[static_cast<std::size_t>(number_of_original(ends[2 * f + a]))] += 0.5 * lengths[f];
+  const SolidFacets facets(solid, tag_solid, comm_);
+  lumped_length_.assign(static_cast<std::size_t>(numbering.size()), 0.0);
+  for (std::size_t f = 0; f < facets.lengths.size(); ++f)
+    for (int a = 0; a < 2; ++a) {
+      const int k = numbering.number_of(solid_parent.at(static_cast<std::size_t>(facets.ends[2 * f + a])));
+      lumped_length_[static_cast<std::size_t>(k)] += 0.5 * facets.lengths[f];
+    }
+  number_solid_entries(solid, solid_parent, numbering);
+  match_fluid_vertices(fluid, fluid_parent, numbering);
+  if (solid_space.degree() == 2) find_edge_nodes(solid_space, solid.num_global_vertices, facets, solid_parent, numbering);
+}
 
+void InterfaceMap::number_solid_entries(const Mesh& solid, const std::vector<int>& solid_parent,
+                                        const Numbering& numbering) {
   // This rank's entries: its owned solid vertices on the interface, ascending number.
+  const int n = numbering.size();
   std::vector<std::pair<int, int>> owned;  // (number, solid vertex)
   for (int v = 0; v < solid.num_owned_vertices; ++v)
-    if (const int k = number_of(parent_of(solid, solid_parent, v)); k >= 0) owned.push_back({k, v});
+    if (const int k = numbering.number_of(parent_of(solid, solid_parent, v)); k >= 0) owned.push_back({k, v});
   std::sort(owned.begin(), owned.end());
   std::vector<double> local_positions;
   for (const auto& [k, v] : owned) {
@@ -158,12 +178,15 @@ InterfaceMap::InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int
     slot_of_number_[k] = static_cast<int>(p);
     for (int a = 0; a < dim_; ++a) position_[k][a] = positions[p * dim_ + a];
   }
+}
 
-  // The fluid side: every local vertex on the interface gets displacements; owned ones give forces.
+void InterfaceMap::match_fluid_vertices(const Mesh& fluid, const std::vector<int>& fluid_parent,
+                                        const Numbering& numbering) {
+  // Every local vertex on the interface gets displacements; owned ones give forces.
   bool misplaced = false;
   std::vector<int> owned_numbers;
   for (int v = 0; v < fluid.num_vertices(); ++v) {
-    const int k = number_of(parent_of(fluid, fluid_parent, v));
+    const int k = numbering.number_of(parent_of(fluid, fluid_parent, v));
     if (k < 0) continue;
     for (int a = 0; a < dim_; ++a)
       misplaced = misplaced || std::abs(fluid.vertex(v)[a] - position_[static_cast<std::size_t>(k)][a]) > 1e-12;
@@ -174,26 +197,31 @@ InterfaceMap::InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int
   agree_or_throw(misplaced, "interface: matched fluid and solid vertices lie at different positions", comm_);
   force_number_ = gather_to_all(owned_numbers, comm_, &force_counts_);
   for (int& c : force_counts_) c *= dim_;
-  check_one_owner_each(force_number_, n, "fluid");
+  check_one_owner_each(force_number_, numbering.size(), "fluid");
+}
 
+void InterfaceMap::find_edge_nodes(const FunctionSpace& space, long long num_global_vertices, const SolidFacets& facets,
+                                   const std::vector<int>& solid_parent, const Numbering& numbering) {
   // P2: the edge node of each interface facet, by the space's rank-independent edge key.
-  if (solid_space.degree() == 2) {
-    const long long nv = solid.num_global_vertices;
-    std::map<long long, std::pair<int, int>> facet_by_key;
-    for (std::size_t f = 0; f < lengths.size(); ++f) {
-      const long long a = ends[2 * f], b = ends[2 * f + 1];
-      facet_by_key[nv + std::min(a, b) * nv + std::max(a, b)] = {number_of_original(a), number_of_original(b)};
-    }
-    for (int node = 0; node < solid_space.num_owned_nodes(); ++node) {
-      if (solid_space.node_vertex(node) >= 0) continue;
-      const auto it = facet_by_key.find(solid_space.node_original_id(node));
-      if (it != facet_by_key.end()) edge_nodes_.push_back({node, it->second.first, it->second.second});
-    }
-    long long found = static_cast<long long>(edge_nodes_.size()), total = 0;
-    MPI_Allreduce(&found, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
-    if (total != static_cast<long long>(lengths.size()))
-      throw std::runtime_error(fmt::format("interface: {} P2 edge nodes for {} interface facets", total, lengths.size()));
+  const long long nv = num_global_vertices;
+  const auto number_of_original = [&](long long original) {
+    return numbering.number_of(solid_parent.at(static_cast<std::size_t>(original)));
+  };
+  std::map<long long, std::pair<int, int>> facet_by_key;
+  for (std::size_t f = 0; f < facets.lengths.size(); ++f) {
+    const long long a = facets.ends[2 * f], b = facets.ends[2 * f + 1];
+    facet_by_key[nv + std::min(a, b) * nv + std::max(a, b)] = {number_of_original(a), number_of_original(b)};
   }
+  for (int node = 0; node < space.num_owned_nodes(); ++node) {
+    if (space.node_vertex(node) >= 0) continue;
+    const auto it = facet_by_key.find(space.node_original_id(node));
+    if (it != facet_by_key.end()) edge_nodes_.push_back({node, it->second.first, it->second.second});
+  }
+  long long found = static_cast<long long>(edge_nodes_.size()), total = 0;
+  MPI_Allreduce(&found, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  if (total != static_cast<long long>(facets.lengths.size()))
+    throw std::runtime_error(
+        fmt::format("interface: {} P2 edge nodes for {} interface facets", total, facets.lengths.size()));
 }
 
 std::vector<double> InterfaceMap::allgather(const Eigen::VectorXd& local, const std::vector<int>& counts) const {

@@ -82,6 +82,14 @@ class InterfaceMap {
   Largest largest(const InterfaceVector& x) const;
 
  private:
+  struct Numbering;
+  struct SolidFacets;
+  // The construction's parts, in order.
+  void number_solid_entries(const Mesh& solid, const std::vector<int>& solid_parent, const Numbering& numbering);
+  void match_fluid_vertices(const Mesh& fluid, const std::vector<int>& fluid_parent, const Numbering& numbering);
+  void find_edge_nodes(const FunctionSpace& space, long long num_global_vertices, const SolidFacets& facets,
+                       const std::vector<int>& solid_parent, const Numbering& numbering);
+
   /// Every rank's `local` values, in rank order, on every rank.
   std::vector<double> allgather(const Eigen::VectorXd& local, const std::vector<int>& counts) const;
 

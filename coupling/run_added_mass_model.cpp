@@ -27,6 +27,25 @@ void check_wall(const AddedMassModel& wall, double height, long step) {
                                step, wall.time(), largest, height));
 }
 
+/// Step n of the partitioned wall: the scheme iterates the Dirichlet–Neumann pass to the step's
+/// interface state, which the wall then takes; the row gets the coupling's entries.
+void coupled_step(AddedMassModel& wall, fixed_point::Acceleration& scheme, InterfacePredictor& predictor,
+                  const fixed_point::ConvergenceCriteria& criteria, long n, double dt, StepReport& row) {
+  const fixed_point::FixedPointMap H = [&wall](const InterfaceVector& x, InterfaceVector& x_tilde) {
+    x_tilde.local() = wall.pass(x.local());
+  };
+  InterfaceVector x = predictor.predict();
+  const fixed_point::IterationReport report = scheme.solve_step(H, x, criteria);
+  if (!report.converged() && report.status != fixed_point::IterationStatus::single_pass)
+    throw Diverged(fmt::format("step {} (t = {:.6g} s): coupling {}: {}", n, wall.time() + dt,
+                               to_string(report.status), report.reason));
+  predictor.push(x);
+  wall.advance(x.local());
+  row.iterations.coupling = report.iterations;
+  row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});
+  if (!report.updates.empty()) row.values.push_back({"omega", report.updates.back().omega});
+}
+
 }  // namespace
 
 void run_added_mass_model(const CaseFile& case_file, RunRecord& record) {
@@ -67,21 +86,9 @@ void run_added_mass_model(const CaseFile& case_file, RunRecord& record) {
       wall.advance(wall.monolithic_step());
       row.iterations.nonlinear = 1;  // one linear solve, exact
     } else {
-      const fixed_point::FixedPointMap H = [&wall](const InterfaceVector& x, InterfaceVector& x_tilde) {
-        x_tilde.local() = wall.pass(x.local());
-      };
-      InterfaceVector x = predictor.predict();
-      const fixed_point::IterationReport report = scheme->solve_step(H, x, criteria);
-      if (!report.converged() && report.status != fixed_point::IterationStatus::single_pass)
-        throw Diverged(fmt::format("step {} (t = {:.6g} s): coupling {}: {}", n, wall.time() + dt,
-                                   to_string(report.status), report.reason));
-      predictor.push(x);
-      wall.advance(x.local());
-      row.iterations.coupling = report.iterations;
-      total_coupling += report.iterations;
-      max_coupling = std::max<long>(max_coupling, report.iterations);
-      row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});
-      if (!report.updates.empty()) row.values.push_back({"omega", report.updates.back().omega});
+      coupled_step(wall, *scheme, predictor, criteria, n, dt, row);
+      total_coupling += row.iterations.coupling;
+      max_coupling = std::max<long>(max_coupling, row.iterations.coupling);
     }
     reference.advance(reference.monolithic_step());
     row.time = wall.time();
