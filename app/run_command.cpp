@@ -6,6 +6,7 @@
 #include "app/problems.hpp"
 
 #include "core/case_file.hpp"
+#include "core/interrupt.hpp"
 #include "core/run_record.hpp"
 
 #include <fmt/format.h>
@@ -67,12 +68,40 @@ bool all_ranks_failed(MPI_Comm failure_comm, double seconds) {
   return done != 0;
 }
 
+std::string shell_word(const std::string& word) {
+  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=:,+") ==
+                           std::string::npos)
+    return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The command that goes on from the checkpoint of an interrupted run: this one's, with the
+// restart key set last so that it wins over any earlier --set of it.
+std::string resume_command(const RunOptions& o, int ranks, const Interrupted& e) {
+  std::string command = ranks > 1 ? fmt::format("mpirun -np {} ", ranks) : "";
+  command += shell_word(o.program) + " run " + shell_word(o.case_name);
+  const auto add = [&](const char* option, const std::string& value) {
+    if (!value.empty()) command += fmt::format(" {} {}", option, shell_word(value));
+  };
+  add("--strategy", o.strategy);
+  add("--level", o.level);
+  add("--dt", o.dt);
+  add("--end", o.end);
+  add("-o", o.output);
+  for (const std::string& s : o.sets) add("--set", s);
+  add("--set", e.restart_key() + "=" + e.checkpoint());
+  return command;
+}
+
 int exit_code(RunStatus status) {
   switch (status) {
     case RunStatus::completed:
       return exit_completed;
     case RunStatus::diverged:
       return exit_diverged;
+    case RunStatus::interrupted:  // run_case answers 128 + the signal
     case RunStatus::failed:
       break;
   }
@@ -151,6 +180,13 @@ int run_case(const RunOptions& o) {
                 << std::flush;
     solver->second(case_file, *record);
     record->finish(RunStatus::completed);  // unless the problem ended the record itself
+  } catch (const Interrupted& e) {
+    MPI_Comm_free(&failure_comm);
+    const std::string command = resume_command(o, size, e);
+    record->set_resume(e.checkpoint(), command);
+    record->finish(RunStatus::interrupted, e.what());
+    if (rank == 0) std::cerr << "fsilab: interrupted: " << e.what() << "\nfsilab: resume with: " << command << std::endl;
+    return 128 + e.signal();
   } catch (const Diverged& e) {
     MPI_Comm_free(&failure_comm);
     record->finish(RunStatus::diverged, e.what());

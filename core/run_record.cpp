@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <fstream>
 
@@ -72,6 +74,8 @@ std::string to_string(RunStatus status) {
       return "completed";
     case RunStatus::diverged:
       return "diverged";
+    case RunStatus::interrupted:
+      return "interrupted";
     case RunStatus::failed:
       break;
   }
@@ -97,7 +101,9 @@ RunRecord::RunRecord(MPI_Comm comm, fs::path directory)
   if (ec)
     throw std::runtime_error(fmt::format("cannot create the output directory {}: {}",
                                          directory_.string(), ec.message()));
-  fs::remove(directory_ / "history.csv", ec);  // an earlier run's history is not this run's
+  // An earlier run's history is not this run's — unless this run resumes it (resume()), so it
+  // is kept aside until the first row is written.
+  fs::rename(directory_ / "history.csv", directory_ / "history.csv.earlier", ec);
   write_summary(make_summary(RunStatus::failed,
                              "the run did not finish: the process ended before writing its "
                              "summary (killed, or crashed)",
@@ -158,6 +164,18 @@ void RunRecord::end_step(const StepReport& report) {
   if (rank_ == 0) write_history_row(report);
 }
 
+void RunRecord::keep_earlier_rows(long step) {
+  std::ifstream in(directory_ / "history.csv.earlier");
+  std::string line;
+  if (!in || !std::getline(in, line)) return;
+  earlier_rows_.first = line;
+  while (std::getline(in, line)) {
+    const long row_step = std::strtol(line.c_str(), nullptr, 10);
+    if (row_step > step) break;  // rows of steps the checkpoint does not cover are redone
+    earlier_rows_.second.push_back(line);
+  }
+}
+
 void RunRecord::write_history_row(const StepReport& report) {
   if (history_ == nullptr) {
     for (const auto& value : report.values) {
@@ -175,6 +193,10 @@ void RunRecord::write_history_row(const StepReport& report) {
         "step,time,nonlinear_iterations,linear_iterations,coupling_iterations,wall_seconds";
     for (const std::string& c : columns_) header += "," + c;
     std::fprintf(history_, "%s\n", header.c_str());
+    if (earlier_rows_.first == header)
+      for (const std::string& line : earlier_rows_.second) std::fprintf(history_, "%s\n", line.c_str());
+    std::error_code ec;
+    fs::remove(directory_ / "history.csv.earlier", ec);
   }
   for (const auto& value : report.values)
     if (std::find(columns_.begin(), columns_.end(), value.first) == columns_.end())
@@ -276,6 +298,7 @@ json RunRecord::carried() const {
 
 void RunRecord::resume(long step, const json& earlier) {
   resumed_after_ = step;
+  if (rank_ == 0) keep_earlier_rows(step);
   whole_run_ = !earlier.is_null();
   if (!whole_run_) return;
   steps_ += earlier.at("steps").get<long>();
@@ -325,6 +348,7 @@ json RunRecord::make_summary(RunStatus status, const std::string& reason, const 
       {"quantities", quantities_},
       {"resumed", resumed_after_ < 0 ? json(nullptr)
                                      : json{{"after_step", resumed_after_}, {"whole_run", whole_run_}}},
+      {"resume", resume_},
   };
 }
 

@@ -5,6 +5,8 @@
 /// summary.json is written at the start with status "failed" and reason "did not finish", and
 /// replaced (write to a temporary file, then rename) when the run ends, so a killed or crashed
 /// run never leaves a half-written file, nor the summary of an earlier run in the same place.
+/// A run resumed in the directory of the run it continues keeps that run's history rows up to
+/// the checkpoint's step, so that history.csv covers the whole run.
 /// Only rank 0 writes; the cost figures are reduced over the ranks in finish().
 
 #include <mpi.h>
@@ -22,7 +24,7 @@
 
 namespace fsilab {
 
-enum class RunStatus { completed, diverged, failed };
+enum class RunStatus { completed, diverged, failed, interrupted };
 std::string to_string(RunStatus status);
 
 /// Thrown by a solver when its iteration diverges (residual growth, NaN, iteration cap): a
@@ -104,6 +106,12 @@ class RunRecord {
   /// iterations and cost are this process's only ("resumed": {"whole_run": false}).
   void resume(long step, const nlohmann::json& earlier);
 
+  /// How an interrupted run goes on: the checkpoint and the command that resumes it
+  /// (summary.json "resume"; null for a run that was not interrupted).
+  void set_resume(const std::string& checkpoint, const std::string& command) {
+    resume_ = {{"checkpoint", checkpoint}, {"command", command}};
+  }
+
   /// Ends the run: reduces the cost figures over the ranks and writes summary.json.
   /// Collective: call it on every rank.
   void finish(RunStatus status, const std::string& reason = "");
@@ -141,6 +149,9 @@ class RunRecord {
   nlohmann::json make_summary(RunStatus status, const std::string& reason, const Cost& cost) const;
   void write_summary(const nlohmann::json& summary) const;
   void write_history_row(const StepReport& report);
+  /// The rows of an earlier history.csv in this directory up to `step`, which a resumed run's
+  /// history begins with (rank 0).
+  void keep_earlier_rows(long step);
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
@@ -161,9 +172,11 @@ class RunRecord {
   Cost earlier_{0.0, 0.0, 0.0, {}};  ///< what the processes before a restart spent
   long resumed_after_ = -1;          ///< the checkpoint's step, -1: not resumed
   bool whole_run_ = true;            ///< the counters and cost cover the steps before it too
+  nlohmann::json resume_;            ///< set_resume's, null unless interrupted
 
   std::FILE* history_ = nullptr;
   std::vector<std::string> columns_;  ///< the extra columns, fixed by the first row
+  std::pair<std::string, std::vector<std::string>> earlier_rows_;  ///< header and rows resumed
 };
 
 }  // namespace fsilab

@@ -3,12 +3,11 @@
 #include "core/linear_solver.hpp"
 #include "core/mesh_source.hpp"
 #include "core/partition.hpp"
-#include "core/progress.hpp"
-#include "core/quantity.hpp"
-#include "core/xdmf_writer.hpp"
+#include "core/time_loop.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/mesh_quality.hpp"
 #include "solid/solid_case.hpp"
+#include "unified/field_output.hpp"
 #include "unified/unified_continuum.hpp"
 
 #include <fmt/format.h>
@@ -46,40 +45,118 @@ UnifiedSettings unified_settings(const json& u) {
   return s;
 }
 
-/// Velocity, pressure, displacement and phase for ParaView, on the moving mesh.
-class FieldOutput {
+/// The unified continuum under the core time loop: one step is UnifiedContinuum::step, the
+/// row its iterations, cut-backs and mesh quality, the quantities the probe's displacement
+/// and the body's drag and lift.
+class UnifiedStepper final : public TimeStepper {
  public:
-  FieldOutput(const UnifiedContinuum& uc, const std::vector<double>& reference, const std::string& directory)
-      : uc_(&uc), reference_(reference), V_(uc.mesh(), 1, uc.dim()), Q_(uc.mesh(), 1, 1), u_(V_.owned_map()),
-        p_(Q_.owned_map()), d_(V_.owned_map()), writer_(uc.mesh(), directory) {
-    for (int c = 0; c < uc.mesh().num_cells(); ++c) phase_.push_back(uc.theta(c));
+  UnifiedStepper(UnifiedContinuum& uc, RunRecord& record, const UnifiedSettings& settings,
+                 const std::vector<double>& probe, std::vector<int> body, std::unique_ptr<FieldOutput> output,
+                 int output_interval)
+      : uc_(uc), record_(record), settings_(settings), has_probe_(!probe.empty()), body_(std::move(body)),
+        output_(std::move(output)), output_interval_(output_interval) {
+    for (std::size_t a = 0; a < probe.size() && a < 3; ++a) probe_[a] = probe[a];
+    if (output_) output_->write(0.0);
   }
-  void write(double t) {
-    const int d = uc_->dim(), nc = d + 1;
-    auto x = uc_->solution().getData(0);
-    auto u = u_.getDataNonConst(0);
-    auto p = p_.getDataNonConst(0);
-    auto disp = d_.getDataNonConst(0);
-    const Mesh& mesh = uc_->mesh();
-    for (int n = 0; n < V_.num_owned_nodes(); ++n) {
-      const std::size_t v = static_cast<std::size_t>(V_.node_vertex(n));
-      const int m = uc_->space().vertex_node(static_cast<int>(v));
-      for (int k = 0; k < d; ++k) {
-        u[n * d + k] = x[m * nc + k];
-        disp[n * d + k] = mesh.x[v * d + k] - reference_[v * d + k];
-      }
-      p[n] = x[m * nc + d];
+
+  void advance(long n, double t, double dt, StepReport& row, StepQuantities& quantities) override {
+    const UnifiedStepResult r = uc_.step(t, dt);
+    record_.add_phase_seconds("assembly", r.assembly_seconds);
+    record_.add_phase_seconds("solve", r.solve_seconds);
+    record_.add_phase_seconds("mesh_motion", r.mesh_seconds);
+    total_nonlinear_ += r.iterations;
+    max_nonlinear_ = std::max<long>(max_nonlinear_, r.iterations);
+    total_cut_backs_ += r.cut_backs;
+    total_factorizations_ += r.factorizations;
+    if (record_.rank() == 0)
+      for (const std::string& cause : r.cut_back_causes)
+        std::cout << fmt::format("  step {} (t = {}) cut back: {}\n", n, t, cause);
+    const double fluid_quality = uc_.fluid_min_quality();
+    row.iterations.nonlinear = r.iterations;
+    row.iterations.linear = r.linear_iterations;
+    if (has_probe_) {
+      const auto u = uc_.displacement_at(probe_);
+      quantities.push_back({"ux_A", u[0]});
+      quantities.push_back({"uy_A", u[1]});
     }
-    writer_.write(t, {XdmfWriter::Field::nodal("velocity", V_, u_), XdmfWriter::Field::nodal("pressure", Q_, p_),
-                      XdmfWriter::Field::nodal("displacement", V_, d_), XdmfWriter::Field::cell("phase", phase_)});
+    const auto f = uc_.force_on(body_);
+    quantities.push_back({"drag", f[0]});
+    quantities.push_back({"lift", f[1]});
+    row.values.push_back({"residual", r.residual_norm});
+    row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
+    row.values.push_back({"min_quality", fluid_quality});
+    row.values.push_back({"quality_smoothings", static_cast<double>(uc_.quality_smoothings())});
+  }
+
+  void after_step(long n, double t) override {
+    if (output_ && n % output_interval_ == 0) {
+      auto timer = record_.phase("output");
+      output_->write(t);
+    }
+  }
+  void on_diverged(double t) override {
+    if (output_) output_->write(t);  // the last accepted state, for the post-mortem
+  }
+
+  json totals() const override {
+    return {{"total_nonlinear", total_nonlinear_}, {"max_nonlinear", max_nonlinear_},
+            {"total_cut_backs", total_cut_backs_}, {"total_factorizations", total_factorizations_}};
+  }
+  void restore_totals(const json& m) override {
+    total_nonlinear_ = m.at("total_nonlinear");
+    max_nonlinear_ = m.at("max_nonlinear");
+    total_cut_backs_ = m.at("total_cut_backs");
+    total_factorizations_ = m.at("total_factorizations");
+  }
+
+  void write_checkpoint(const std::string& path, long step, double time, const json& run) override {
+    CheckpointState state;
+    state.time = time;
+    state.step = step;
+    state.metadata = {{"run", run}};
+    uc_.write_checkpoint(path, state);
+  }
+  ResumedState read_checkpoint(const std::string& path, double dt, bool new_dt_allowed) override {
+    ResumedState r;
+    r.state = uc_.read_checkpoint(path);
+    r.run = r.state.metadata.at("run");
+    const double written_dt = r.run.at("dt").get<double>();
+    r.new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
+    if (r.new_dt && !new_dt_allowed)
+      throw std::runtime_error(fmt::format("unified.restart: {} was written with dt = {}, the case has dt = {} "
+                                           "(set unified.restart_new_dt: true to go on with the new step)",
+                                           path, written_dt, dt));
+    if (r.new_dt) r.note = fmt::format(", dt {} -> {}", written_dt, dt);
+    return r;
+  }
+
+  void finish(RunRecord& record, long steps) override {
+    const double mean = steps > 0 ? static_cast<double>(total_nonlinear_) / static_cast<double>(steps) : 0.0;
+    record.set_quantity("nonlinear_iterations", {{"total", total_nonlinear_}, {"mean", mean}, {"max", max_nonlinear_}});
+    record.set_quantity("cut_backs", {{"total", total_cut_backs_}});
+    if (settings_.refactor_contraction > 0.0)  // Newton's equals the nonlinear iterations
+      record.set_quantity("factorizations", {{"total", total_factorizations_}});
+    record.set_quantity("quality_smoothings", {{"total", uc_.quality_smoothings()}});
+    record.set_quantity("stress_state_drift", {{"value", uc_.stress_state_drift()}});
+    if (settings_.rate_form) record.set_quantity("rate_stress_drift", {{"value", uc_.rate_stress_drift()}});
+    if (settings_.solid_incompressible) {
+      const auto volume = uc_.solid_volume_change();
+      record.set_quantity("solid_volume_change", {{"total", volume.total}, {"max_cell", volume.max_cell}});
+    }
+    if (record.rank() == 0)
+      std::cout << fmt::format("  nonlinear iterations: mean {:.2f}, max {}\n", mean, max_nonlinear_);
   }
 
  private:
-  const UnifiedContinuum* uc_;
-  std::vector<double> reference_, phase_;
-  FunctionSpace V_, Q_;
-  la::Vector u_, p_, d_;
-  XdmfWriter writer_;
+  UnifiedContinuum& uc_;
+  RunRecord& record_;
+  const UnifiedSettings& settings_;
+  bool has_probe_;
+  std::array<double, 3> probe_{0, 0, 0};
+  std::vector<int> body_;
+  std::unique_ptr<FieldOutput> output_;
+  int output_interval_;
+  long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
 };
 
 }  // namespace
@@ -128,142 +205,12 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     std::cout << fmt::format("  unified continuum: {} cells ({} solid), {} dofs, {}\n", mesh.num_global_cells,
                              solid_cells, uc.space().num_global_dofs(), uc.solver_description());
 
-  const bool write_fields = settings.at("output").at("fields").get<bool>();
-  const int interval = settings.at("output").at("interval");
   std::unique_ptr<FieldOutput> output;
-  if (write_fields) output = std::make_unique<FieldOutput>(uc, reference_x, record.directory().string());
-  if (output) output->write(0.0);
-
-  const json& us = settings.at("unified");
-  const double dt = sc.dt;
-  // Step n ends at t0 + (n - n0) dt: (n0, t0) is (0, 0), or the checkpoint's when the run goes on
-  // from one with another time step (a time-step refinement from a settled periodic state).
-  long n0 = 0;
-  double t0 = 0.0;
-  long total_nonlinear = 0, max_nonlinear = 0, total_cut_backs = 0, total_factorizations = 0;
-  std::vector<double> times;
-  std::map<std::string, std::vector<double>> series;
-  if (us.contains("restart")) {
-    // The run goes on from the checkpoint's step, with the counters and the series it had.
-    const std::string path = us.at("restart");
-    const CheckpointState state = uc.read_checkpoint(path);
-    const json& m = state.metadata;
-    const double written_dt = m.at("dt").get<double>();
-    const bool new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
-    if (new_dt && !us.at("restart_new_dt").get<bool>())
-      throw std::runtime_error(fmt::format("unified.restart: {} was written with dt = {}, the case has dt = {} "
-                                           "(set unified.restart_new_dt: true to go on with the new step)",
-                                           path, written_dt, dt));
-    n0 = state.step;
-    t0 = state.time;
-    total_nonlinear = m.at("total_nonlinear");
-    max_nonlinear = m.at("max_nonlinear");
-    total_cut_backs = m.at("total_cut_backs");
-    total_factorizations = m.value("total_factorizations", 0L);
-    times = m.at("times").get<std::vector<double>>();
-    series = m.at("series").get<std::map<std::string, std::vector<double>>>();
-    record.resume(state.step, m.value("record", json()));
-    if (mesh.rank() == 0)
-      std::cout << fmt::format("  resumed from {} at step {} (t = {}){}\n", path, state.step, state.time,
-                               new_dt ? fmt::format(", dt {} -> {}", written_dt, dt) : "");
-  }
-  const int checkpoint_interval = us.at("checkpoint_interval");
-  auto checkpoint = [&](long n, double t) {
-    auto timer = record.phase("checkpoint");
-    CheckpointState state;
-    state.time = t;
-    state.step = n;
-    state.metadata = {{"dt", dt}, {"total_nonlinear", total_nonlinear}, {"max_nonlinear", max_nonlinear},
-                      {"total_cut_backs", total_cut_backs}, {"total_factorizations", total_factorizations},
-                      {"times", times}, {"series", series},
-                      {"record", record.carried()}};  // so that a resumed run's summary covers the whole run
-    uc.write_checkpoint((record.directory() / "checkpoint.h5").string(), state);
-  };
-  const auto time_of = [&](long n) { return t0 + static_cast<double>(n - n0) * dt; };
-  long steps = n0 + std::lround((sc.end_time - t0) / dt);
-  if (sc.max_steps > 0) steps = std::min(steps, sc.max_steps);
-  Progress progress(mesh.comm, sc.end_time, steps);
-  progress.resumed_from(n0, time_of(n0));
-  std::array<double, 3> probe{0, 0, 0};
-  for (std::size_t a = 0; a < sc.probe.size() && a < 3; ++a) probe[a] = sc.probe[a];
-  std::vector<std::pair<std::string, double>> last;
-
-  for (long n = n0 + 1; n <= steps; ++n) {
-    const double t = time_of(n);
-    UnifiedStepResult r;
-    try {
-      r = uc.step(t, dt);
-    } catch (const Diverged& e) {
-      if (output) output->write(t - dt);  // the last accepted state, for the post-mortem
-      throw Diverged(fmt::format("step {} (t = {}): {}", n, t, e.what()));
-    }
-    record.add_phase_seconds("assembly", r.assembly_seconds);
-    record.add_phase_seconds("solve", r.solve_seconds);
-    record.add_phase_seconds("mesh_motion", r.mesh_seconds);
-    total_nonlinear += r.iterations;
-    max_nonlinear = std::max<long>(max_nonlinear, r.iterations);
-    total_cut_backs += r.cut_backs;
-    total_factorizations += r.factorizations;
-    if (mesh.rank() == 0)
-      for (const std::string& cause : r.cut_back_causes)
-        std::cout << fmt::format("  step {} (t = {}) cut back: {}\n", n, t, cause);
-    const double fluid_quality = uc.fluid_min_quality();
-
-    StepReport row;
-    row.step = n;
-    row.time = t;
-    row.iterations.nonlinear = r.iterations;
-    row.iterations.linear = r.linear_iterations;
-    last.clear();
-    if (!sc.probe.empty()) {
-      const auto u = uc.displacement_at(probe);
-      last.push_back({"ux_A", u[0]});
-      last.push_back({"uy_A", u[1]});
-    }
-    const auto f = uc.force_on(body);
-    last.push_back({"drag", f[0]});
-    last.push_back({"lift", f[1]});
-    row.values = last;
-    times.push_back(t);
-    for (const auto& [name, v] : last) series[name].push_back(v);
-    row.values.push_back({"residual", r.residual_norm});
-    row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
-    row.values.push_back({"min_quality", fluid_quality});
-    row.values.push_back({"quality_smoothings", static_cast<double>(uc.quality_smoothings())});
-    record.end_step(row);
-    progress.update(row);
-    if (output && n % interval == 0) {
-      auto timer = record.phase("output");
-      output->write(t);
-    }
-    if (checkpoint_interval > 0 && n % checkpoint_interval == 0) checkpoint(n, t);
-  }
-  if (checkpoint_interval == 0 || steps % checkpoint_interval != 0) checkpoint(steps, time_of(steps));
-
-  // Steady (FSI1) or periodic (FSI2, FSI3), as the reference says.
-  const json reference = cs.value("reference", json::object());
-  for (const auto& [name, y] : series) {
-    json q = series_quantity(times, y, reference.value(name, json()));
-    if (q.contains("reference") && cs.contains("reference_source")) q["reference"]["source"] = cs.at("reference_source");
-    record.set_quantity(name, q);
-  }
-  const double mean = steps > 0 ? static_cast<double>(total_nonlinear) / static_cast<double>(steps) : 0.0;
-  record.set_quantity("nonlinear_iterations", {{"total", total_nonlinear}, {"mean", mean}, {"max", max_nonlinear}});
-  record.set_quantity("cut_backs", {{"total", total_cut_backs}});
-  if (continuum_settings.refactor_contraction > 0.0)  // Newton's equals the nonlinear iterations
-    record.set_quantity("factorizations", {{"total", total_factorizations}});
-  record.set_quantity("quality_smoothings", {{"total", uc.quality_smoothings()}});
-  record.set_quantity("stress_state_drift", {{"value", uc.stress_state_drift()}});
-  if (continuum_settings.rate_form) record.set_quantity("rate_stress_drift", {{"value", uc.rate_stress_drift()}});
-  if (continuum_settings.solid_incompressible) {  // the default run's summary stays as it was
-    const auto volume = uc.solid_volume_change();
-    record.set_quantity("solid_volume_change", {{"total", volume.total}, {"max_cell", volume.max_cell}});
-  }
-  if (mesh.rank() == 0) {
-    std::string line;
-    for (const auto& [name, y] : series) line += fmt::format("  {} {:.6e}", name, y.back());
-    std::cout << line << fmt::format("\n  nonlinear iterations: mean {:.2f}, max {}\n", mean, max_nonlinear);
-  }
+  if (settings.at("output").at("fields").get<bool>())
+    output = std::make_unique<FieldOutput>(uc, reference_x, record.directory().string());
+  UnifiedStepper stepper(uc, record, continuum_settings, sc.probe, body, std::move(output),
+                         settings.at("output").at("interval"));
+  run_time_loop(stepper, time_loop_settings(settings, "unified"), record);
 }
 
 }  // namespace fsilab::unified

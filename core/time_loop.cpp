@@ -1,0 +1,175 @@
+#include "core/time_loop.hpp"
+
+#include "core/interrupt.hpp"
+#include "core/progress.hpp"
+#include "core/quantity.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace fsilab {
+
+using nlohmann::json;
+
+json TimeStepper::quantity(const std::string&, const std::vector<double>& t, const std::vector<double>& y,
+                           const json& reference) const {
+  return series_quantity(t, y, reference);
+}
+
+TimeLoopSettings time_loop_settings(const json& case_settings, const std::string& section) {
+  const json& time = case_settings.at("time");
+  const json& s = case_settings.at(section);
+  TimeLoopSettings loop;
+  loop.dt = time.at("dt");
+  loop.end_time = time.at("end");
+  loop.max_steps = time.value("steps", 0L);
+  loop.checkpoint_interval = s.at("checkpoint_interval");
+  if (s.contains("restart")) loop.restart = s.at("restart");
+  loop.restart_new_dt = s.at("restart_new_dt");
+  loop.section = section;
+  const json& coupling = case_settings.at("coupling");
+  loop.reference = coupling.value("reference", json::object());
+  loop.reference_source = coupling.value("reference_source", "");
+  return loop;
+}
+
+namespace {
+
+/// The series the loop keeps of each quantity, in the order they were first recorded.
+struct Series {
+  std::vector<double> times;
+  std::vector<std::pair<std::string, std::vector<double>>> values;
+
+  void add(double t, const StepQuantities& quantities) {
+    times.push_back(t);
+    std::size_t k = 0;
+    for (const auto& [name, v] : quantities) {
+      if (k == values.size()) values.push_back({name, {}});
+      values[k++].second.push_back(v);
+    }
+  }
+};
+
+/// The loop's position: step n ends at t0 + (n - n0) dt, where (n0, t0) is (0, 0), or the
+/// checkpoint's when the run goes on from one with another time step.
+struct Clock {
+  long n0 = 0, first = 1, last = 0;
+  double t0 = 0.0, dt = 0.0;
+  double time_of(long n) const { return t0 + static_cast<double>(n - n0) * dt; }
+};
+
+class Loop {
+ public:
+  Loop(TimeStepper& stepper, const TimeLoopSettings& settings, RunRecord& record)
+      : stepper_(stepper), settings_(settings), record_(record) {
+    clock_.dt = settings.dt;
+  }
+
+  void run() {
+    if (!settings_.restart.empty()) resume();
+    clock_.last = clock_.n0 + std::lround((settings_.end_time - clock_.t0) / settings_.dt);
+    if (settings_.max_steps > 0) clock_.last = std::min(clock_.last, settings_.max_steps);
+    if (clock_.first > clock_.last + 1)
+      throw std::runtime_error(fmt::format(
+          "{}.restart: {} is at step {} (t = {}), past this case's end at step {} (t = {}): raise time.end",
+          settings_.section, settings_.restart, clock_.first - 1, clock_.time_of(clock_.first - 1), clock_.last,
+          clock_.time_of(clock_.last)));
+    Progress progress(record_.comm(), settings_.end_time, clock_.last);
+    progress.resumed_from(clock_.first - 1, clock_.time_of(clock_.first - 1));
+    const InterruptHandlers handlers;
+    const int interval = settings_.checkpoint_interval;
+    for (long n = clock_.first; n <= clock_.last; ++n) {
+      const StepReport row = step(n);
+      progress.update(row);
+      const bool due = interval > 0 && n % interval == 0;
+      if (due) write_checkpoint(n);
+      if (const int signal = agreed_interrupt(record_.comm())) {
+        if (!due) write_checkpoint(n);
+        throw Interrupted(signal, n, clock_.time_of(n), checkpoint_path(), settings_.section + ".restart");
+      }
+    }
+    if (interval == 0 || clock_.last % interval != 0) write_checkpoint(clock_.last);
+    summarize();
+  }
+
+ private:
+  void resume() {
+    const ResumedState r = stepper_.read_checkpoint(settings_.restart, settings_.dt, settings_.restart_new_dt);
+    if (r.new_dt) {
+      clock_.n0 = r.state.step;
+      clock_.t0 = r.state.time;
+    }
+    clock_.first = r.state.step + 1;
+    stepper_.restore_totals(r.run.at("totals"));
+    series_.times = r.run.at("times").get<std::vector<double>>();
+    series_.values = r.run.at("series").get<decltype(series_.values)>();
+    record_.resume(r.state.step, r.run.value("record", json()));
+    if (record_.rank() == 0)
+      std::cout << fmt::format("  resumed from {} at step {} (t = {}){}\n", settings_.restart, r.state.step,
+                               r.state.time, r.note);
+  }
+
+  StepReport step(long n) {
+    const double t = clock_.time_of(n);
+    StepReport row;
+    row.step = n;
+    row.time = t;
+    StepQuantities quantities;
+    try {
+      stepper_.advance(n, t, settings_.dt, row, quantities);
+    } catch (const Diverged& e) {
+      stepper_.on_diverged(t - settings_.dt);
+      throw Diverged(fmt::format("step {} (t = {}): {}", n, t, e.what()));
+    }
+    series_.add(t, quantities);
+    row.values.insert(row.values.begin(), quantities.begin(), quantities.end());
+    record_.end_step(row);
+    stepper_.after_step(n, t);
+    return row;
+  }
+
+  std::string checkpoint_path() const { return (record_.directory() / "checkpoint.h5").string(); }
+
+  void write_checkpoint(long n) {
+    auto timer = record_.phase("checkpoint");
+    const json run = {{"dt", settings_.dt},
+                      {"totals", stepper_.totals()},
+                      {"times", series_.times},
+                      {"series", series_.values},
+                      {"record", record_.carried()}};  // so that a resumed run's summary covers the whole run
+    stepper_.write_checkpoint(checkpoint_path(), n, clock_.time_of(n), run);
+  }
+
+  void summarize() {
+    for (const auto& [name, y] : series_.values) {
+      json q = stepper_.quantity(name, series_.times, y, settings_.reference.value(name, json()));
+      if (q.contains("reference") && !settings_.reference_source.empty())
+        q["reference"]["source"] = settings_.reference_source;
+      record_.set_quantity(name, q);
+    }
+    const long steps = clock_.last;
+    stepper_.finish(record_, steps);
+    if (record_.rank() == 0) {
+      std::string line;
+      for (const auto& [name, y] : series_.values) line += fmt::format("  {} {:.6e}", name, y.back());
+      std::cout << line << "\n";
+    }
+  }
+
+  TimeStepper& stepper_;
+  const TimeLoopSettings& settings_;
+  RunRecord& record_;
+  Clock clock_;
+  Series series_;
+};
+
+}  // namespace
+
+void run_time_loop(TimeStepper& stepper, const TimeLoopSettings& settings, RunRecord& record) {
+  Loop(stepper, settings, record).run();
+}
+
+}  // namespace fsilab
