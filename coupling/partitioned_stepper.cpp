@@ -42,7 +42,7 @@ void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, S
     std::cout << fmt::format("  step {} t {:.4f}: {} {} its, residuals{}\n", n, t, report.scheme, report.iterations, res);
   }
   if (!report.converged() && report.status != fixed_point::IterationStatus::single_pass)
-    throw Diverged(fmt::format("step {} (t = {}): coupling {}: {}", n, t, to_string(report.status), report.reason));
+    throw Diverged(fmt::format("coupling {}: {}", to_string(report.status), report.reason));  // the loop names the step
   p.predictor->push(x);
 
   totals_.coupling += report.iterations;
@@ -54,7 +54,6 @@ void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, S
   row.iterations.nonlinear = flow.iterations + structure.iterations;
   row.iterations.linear = flow.linear_iterations + structure.linear_iterations;
   measure(x, quantities);
-  totals_.last = quantities;
   row.values.push_back({"fluid_newton", static_cast<double>(flow.iterations)});
   row.values.push_back({"solid_newton", static_cast<double>(structure.iterations)});
   row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});
@@ -86,7 +85,7 @@ void PartitionedStepper::measure(const InterfaceVector& x, StepQuantities& quant
 json PartitionedStepper::totals() const {
   return {{"total_coupling", totals_.coupling}, {"max_coupling", totals_.max_coupling},
           {"total_fluid", totals_.fluid},       {"total_solid", totals_.solid},
-          {"total_fluid_factorizations", totals_.fluid_factorizations}, {"last", totals_.last}};
+          {"total_fluid_factorizations", totals_.fluid_factorizations}};
 }
 
 void PartitionedStepper::restore_totals(const json& j) {
@@ -95,7 +94,6 @@ void PartitionedStepper::restore_totals(const json& j) {
   totals_.fluid = j.at("total_fluid");
   totals_.solid = j.at("total_solid");
   totals_.fluid_factorizations = j.value("total_fluid_factorizations", 0L);
-  totals_.last = j.value("last", StepQuantities{});
 }
 
 void PartitionedStepper::write_checkpoint(const std::string& path, long step, double time, const json& run) {
@@ -135,11 +133,8 @@ void PartitionedStepper::finish(RunRecord& record, long steps) {
   if (p.fluid_parameters.nonlinear.refactor_contraction > 0.0)  // else it equals the fluid's Newton iterations
     record.set_quantity("fluid_factorizations", {{"total", totals_.fluid_factorizations}});
   record.set_quantity("coupling_scheme", {{"name", p.scheme->name()}, {"settings", p.scheme->settings()}});
-  if (p.fluid_mesh.rank() == 0) {
-    std::string line;
-    for (const auto& [name, value] : totals_.last) line += fmt::format("  {} {:.6e}", name, value);
-    std::cout << line << fmt::format("\n  coupling iterations: mean {:.2f}, max {}\n", mean, totals_.max_coupling);
-  }
+  if (p.fluid_mesh.rank() == 0)
+    std::cout << fmt::format("  coupling iterations: mean {:.2f}, max {}\n", mean, totals_.max_coupling);
 }
 
 }  // namespace fsilab::coupling

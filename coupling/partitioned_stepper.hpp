@@ -25,7 +25,6 @@ namespace fsilab::coupling {
 struct RunTotals {
   long coupling = 0, max_coupling = 0, fluid = 0, solid = 0;
   long fluid_factorizations = 0;  ///< counted for the summary when the fluid reuses them
-  StepQuantities last;            ///< the last step's quantities, for the closing line
 };
 
 class PartitionedStepper final : public TimeStepper {
