@@ -1,20 +1,19 @@
 #pragma once
-/// The split iteration's update (split_iteration.hpp), accelerated by a coupling scheme.
+/// The split iteration's update (split_iteration.hpp), accelerated by a fixed-point scheme.
 ///
 /// Why it needs one. The pressure-first sweep propagates an error as
 ///   e_p <- J_pp^{-1} J_pu J_uu^{-1} J_up e_p,
 /// so it converges only where the PSPG block J_pp outweighs the true Schur complement. In a
 /// rigid channel it does; next to a compliant solid it does not, since J_pp is a Neumann
 /// problem at the interface while the Schur complement feels the wall give way — the
-/// added-mass effect of Dirichlet–Neumann coupling, inside one solver. Measured on FSI1
-/// level 0 in the first iteration (power iteration on the sweep's error map): the dominant
-/// eigenvalue is real and negative, -4.98 at density ratio 1 (dt 0.25), -8.6 at dt 0.01,
-/// -2.18 at ratio 10, -1.30 at ratio 100, -16 with the incompressible solid. The swept
-/// system's eigenvalues 1 - lambda then lie in [1, 1 + L], so a relaxed update
-/// w += omega dw converges for omega < 2/(1 + L), and a Krylov-like accelerator better still.
+/// added-mass effect of Dirichlet–Neumann coupling, inside one solver. The sweep's error map
+/// has a real, negative dominant eigenvalue -L of modulus above one next to the flag
+/// (benchmarks/RESULTS.md, "Coupled (U, P) solve against the split iteration"), so the swept
+/// system's eigenvalues 1 - lambda lie in [1, 1 + L]: a relaxed update w += omega dw
+/// converges for omega < 2/(1 + L), and a Krylov-like accelerator better still.
 ///
 /// So the sweep is treated as the fixed-point map H(w) = w + dw of the step and handed to the
-/// partitioned solver's schemes (fixed_point/acceleration.hpp) — constant relaxation, Aitken's
+/// schemes the partitioned solver uses too (fixed_point/acceleration.hpp) — constant relaxation, Aitken's
 /// Δ², IQN-ILS — on the whole (U, P) vector instead of the interface. Their vectors are the
 /// iterate scaled by the step's start (velocity by its rms U, pressure by max(rms p, rho U²)),
 /// so that the least squares and Aitken's inner product do not depend on the units.
