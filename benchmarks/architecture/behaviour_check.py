@@ -105,6 +105,7 @@ def main():
     parser.add_argument("out", type=Path)
     parser.add_argument("--only", nargs="*", default=None, help="run names (default: all)")
     parser.add_argument("--reuse-before", action="store_true", help="keep existing runs of the first binary")
+    parser.add_argument("--before-only", action="store_true", help="only run the first binary (to reuse later)")
     a = parser.parse_args()
     names = a.only or list(RUNS)
     failed = False
@@ -112,6 +113,8 @@ def main():
         before_dir = a.out / "before" / name
         if not (a.reuse_before and (before_dir / "summary.json").exists()):
             run(a.before, "before", name, RUNS[name], a.out)
+        if a.before_only:
+            continue
         after_dir, _ = run(a.after, "after", name, RUNS[name], a.out)
         differences = compare(before_dir, after_dir)
         failed = failed or bool(differences)
