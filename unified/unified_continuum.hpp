@@ -23,6 +23,12 @@
 /// `max_cut_backs` halvings; then the run stops with the cause (Diverged). Never accepted
 /// silently.
 ///
+/// The parts, each in its own file: the phase per cell and its cell kernel (phase.hpp,
+/// phase_kernel.hpp: fluid_kernel.hpp, elastic_solid_kernel.hpp), the solid cells' stress
+/// state (solid_state.hpp), the cut-backs (step_controller.hpp), the mesh motion
+/// (continuum_mesh_motion.hpp) and the material probe (material_probe.hpp). This class holds
+/// them together: the step's nonlinear iteration, its Dirichlet conditions, the acceptance.
+///
 /// Forces on a body: minus the fluid cells' residual summed over the velocity rows of the
 /// body's vertices — the same residual form as the fluid solver's and the partitioned
 /// coupling's interface forces, so that every strategy measures drag and lift alike.
@@ -37,8 +43,13 @@
 #include "fluid/quality_smoother.hpp"
 #include "solid/material.hpp"
 #include "unified/continuum_mesh_motion.hpp"
+#include "unified/elastic_solid_kernel.hpp"
+#include "unified/material_probe.hpp"
+#include "unified/phase.hpp"
+#include "unified/solid_state.hpp"
 #include "unified/split_iteration.hpp"
 #include "unified/split_relaxation.hpp"
+#include "unified/step_controller.hpp"
 
 #include <Eigen/Dense>
 #include <Teuchos_ParameterList.hpp>
@@ -46,11 +57,9 @@
 #include <array>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace fsilab::unified {
-
 struct UnifiedSettings {
   double tolerance = 1e-6;  ///< relative increments of velocity and pressure
   int max_iterations = 25;
@@ -107,11 +116,12 @@ class UnifiedContinuum {
   UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, const fluid::FluidParameters& fluid,
                    SolidMaterial solid, UnifiedSettings settings, const std::vector<int>& fixed,
                    const Teuchos::ParameterList& solver);
+  ~UnifiedContinuum();
 
   const FunctionSpace& space() const { return space_; }  ///< P1, (u, p) per vertex
   const Mesh& mesh() const { return *mesh_; }
   int dim() const { return mesh_->dim; }
-  double theta(int cell) const { return solid_cell_[cell] ? 0.0 : 1.0; }
+  double theta(int cell) const { return unified::theta(phase_[cell]); }
 
   la::Vector& solution() { return *solution_; }
   const la::Vector& solution() const { return *solution_; }
@@ -130,19 +140,17 @@ class UnifiedContinuum {
   /// Displacement of the material point X (reference configuration), interpolated (collective).
   std::array<double, 3> displacement_at(const std::array<double, 3>& X) const;
   /// Largest |F^n - F(geometry)| over the solid cells: the state and the mesh agree (collective).
-  double stress_state_drift() const;
+  double stress_state_drift() const { return solid_state_.geometry_drift(); }
   /// With rate_form: the largest |tau - mu (F F^T - I)| / mu over the solid cells, how far the
   /// integrated rate form (7) has drifted from the neo-Hookean stress it integrates (collective).
-  double rate_stress_drift() const;
+  double rate_stress_drift() const { return solid_state_.rate_drift(); }
   /// The carried stress tau per local cell (zero unless rate_form), top-left D x D used.
-  const std::vector<Eigen::Matrix3d>& solid_stresses() const { return tau_; }
-  const std::vector<Eigen::Matrix3d>& deformation_gradients() const { return F_; }
+  const std::vector<Eigen::Matrix3d>& solid_stresses() const { return solid_state_.stresses(); }
+  const std::vector<Eigen::Matrix3d>& deformation_gradients() const { return solid_state_.deformation_gradients(); }
   /// How far the solid is from keeping its volume: the relative change of its total volume,
   /// and the largest |det F - 1| of a cell (collective).
-  struct VolumeChange {
-    double total = 0.0, max_cell = 0.0;
-  };
-  VolumeChange solid_volume_change() const;
+  using VolumeChange = SolidVolumeChange;
+  VolumeChange solid_volume_change() const { return solid_state_.volume_change(); }
   std::string solver_description() const { return solver_.description(); }
 
   /// Everything a step needs (DESIGN §7): U and P, the mesh coordinates, F per cell, the
@@ -153,55 +161,6 @@ class UnifiedContinuum {
   /// phase is not this case's.
   CheckpointState read_checkpoint(const std::string& path);
 
- private:
-  /// What a failed attempt is rewound to.
-  struct Snapshot {
-    la::Vector u;
-    std::vector<double> x;
-    std::vector<Eigen::Matrix3d> F, tau;
-  };
-  Snapshot snapshot() const;
-  void restore(const Snapshot& s);
-  /// attempt(), and on failure two half steps from `start`, recursively.
-  UnifiedStepResult advance(double t_end, double dt, int depth, const Snapshot& start);
-  UnifiedStepResult attempt(double t, double k);
-  /// J dw = rhs = -r at the iterate (J omitted: the residual alone); false if a cell inverted.
-  template <int D>
-  bool assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
-                const la::Vector& w_ghosted, const la::Vector& old_ghosted, double k) const;
-  void move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k);
-  DirichletBC dirichlet(double t, double k) const;
-
-  Mesh* mesh_;
-  std::vector<char> solid_cell_, solid_vertex_;
-  fluid::FluidParameters fluid_;
-  SolidMaterial solid_;
-  solid::Material deviatoric_law_;  ///< the solid cells' stress with solid_incompressible
-  double shear_modulus_;            ///< of the solid's law, for its pressure stabilization
-  UnifiedSettings settings_;
-  FunctionSpace space_;
-  Assembler assembler_;
-  LinearSolver solver_;
-  FactorizationReuse reuse_;  ///< of the coupled Jacobian's factorization in solver_
-  ContinuumMeshMotion motion_;
-  Teuchos::RCP<la::Vector> solution_, fluid_residual_;
-  std::vector<double> mesh_velocity_;
-  std::vector<Eigen::Matrix3d> F_;       ///< per local cell (identity in fluid cells), top-left D x D used
-  std::vector<Eigen::Matrix3d> tau_;     ///< the rate form's stress per local cell (zero unless rate_form)
-  std::vector<Eigen::Matrix3d> G0_inv_;  ///< reference J^{-1} per cell, for the geometric F check
-  std::vector<double> h0_;               ///< reference cell diameters
-  fluid::VelocityConditions conditions_;
-  std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
-  std::vector<int> outflow_pressure_dofs_;
-  std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
-  std::unique_ptr<SplitIteration> split_;  ///< when settings_.split
-  std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split
-  double initial_fluid_quality_ = 1.0;
-  long quality_smoothings_ = 0;
-  /// The lowest quality among this rank's fluid cells and that cell (quality 1, cell -1: none).
-  std::pair<double, int> local_worst_fluid_cell() const;
-
- public:
   /// Times the nonlinear smoother ran (over all iterations of all steps so far).
   long quality_smoothings() const { return quality_smoothings_; }
   /// Minimum quality of the fluid cells (collective).
@@ -209,6 +168,53 @@ class UnifiedContinuum {
   /// Where the worst fluid cell is and how many of its vertices move with the solid, for the
   /// message of a run that stops on an inverted mesh (collective).
   std::string worst_fluid_cell() const;
+
+ private:
+  /// The step's Dirichlet conditions on the iterate, and the increments' (zero, same dofs).
+  struct StepConditions {
+    DirichletBC values, homogeneous;
+    std::vector<char> is_dirichlet;  ///< per owned dof
+  };
+  StepConditions conditions(double t, double k) const;
+  /// One try at the step t - k -> t; throws Diverged, leaving the state to be rewound.
+  UnifiedStepResult attempt(double t, double k);
+  /// J dw = rhs = -r at the iterate (J omitted: the residual alone); false if a cell inverted.
+  template <int D>
+  bool assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
+                const la::Vector& w_ghosted, const la::Vector& old_ghosted, double k) const;
+  /// The increment dw of one iteration: coupled (a new or the kept factorization) or split.
+  SolveStats solve_increment(const Teuchos::RCP<la::FECrsMatrix>& J, la::Vector& rhs, const StepConditions& bc,
+                             la::Vector& dw, UnifiedStepResult& result);
+  void move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k);
+  /// The converged iterate becomes the state at t^n: U^n = 2 Ū - U^{n-1}, P^n, F^n and tau^n.
+  void accept(const la::Vector& w, double k);
+  /// The state a failed attempt is rewound to, saved now.
+  StepController::Rewind save();
+
+  Mesh* mesh_;
+  std::vector<Phase> phase_;
+  std::vector<char> solid_vertex_;
+  fluid::FluidParameters fluid_;
+  ElasticSolidParameters solid_;
+  UnifiedSettings settings_;
+  FunctionSpace space_;
+  Assembler assembler_;
+  LinearSolver solver_;
+  FactorizationReuse reuse_;  ///< of the coupled Jacobian's factorization in solver_
+  ContinuumMeshMotion motion_;
+  SolidState solid_state_;
+  StepController controller_;
+  Teuchos::RCP<la::Vector> solution_, fluid_residual_;
+  std::vector<double> mesh_velocity_;
+  fluid::VelocityConditions conditions_;
+  std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
+  std::vector<int> outflow_pressure_dofs_;
+  std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
+  std::unique_ptr<SplitIteration> split_;  ///< when settings_.split
+  std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split
+  mutable std::unique_ptr<MaterialProbe> probe_;  ///< of the last point asked for
+  double initial_fluid_quality_ = 1.0;
+  long quality_smoothings_ = 0;
 };
 
 }  // namespace fsilab::unified
