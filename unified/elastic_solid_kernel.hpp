@@ -5,7 +5,7 @@
 /// and its constraint (solid_pressure.hpp).
 
 #include "core/lagrange.hpp"
-#include "solid/material.hpp"
+#include "unified/elastic_solid_parameters.hpp"
 #include "unified/phase_kernel.hpp"
 #include "unified/rate_form_cell.hpp"
 #include "unified/solid_cell.hpp"
@@ -14,20 +14,7 @@
 
 #include <Eigen/Dense>
 
-#include <vector>
-
 namespace fsilab::unified {
-
-/// What the elastic solid's cells need beyond their state.
-struct ElasticSolidParameters {
-  solid::Material law;  ///< the stress at F (with `incompressible`, the law's deviatoric part)
-  double rho = 1000.0;
-  double shear_modulus = 0.0;  ///< of the law: the rate form's mu, the pressure stabilization's
-  double kappa1 = 0.0;         ///< the fluid's pressure stabilization constant, which the solid's shares
-  bool incompressible = false;
-  bool rate_form = false;
-  std::vector<double> gravity;  ///< per unit mass; empty: none
-};
 
 template <int D>
 class ElasticSolidKernel final : public PhaseKernel<D> {

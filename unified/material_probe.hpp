@@ -32,6 +32,7 @@ class MaterialProbe {
   Mesh reference_;
   FunctionSpace space_;  ///< P1 vectors on reference_
   PointProbe probe_;
+  mutable la::Vector field_;  ///< x - X per vertex, ghosted
 };
 
 }  // namespace fsilab::unified

@@ -2,6 +2,7 @@
 
 #include "core/run_record.hpp"
 #include "fluid/nonlinear_measures.hpp"
+#include "unified/elastic_solid_kernel.hpp"
 #include "unified/fluid_cell_quality.hpp"
 #include "unified/fluid_kernel.hpp"
 
@@ -142,10 +143,11 @@ void UnifiedContinuum::move_mesh(const la::Vector& w_ghosted, const std::vector<
         mesh_->x[i] = x_old[i] + k * w[space_.vertex_node(v) * nc + a];
       }
   // With the quality smoother the linear map starts from the step's initial mesh, so that the
-  // smoother's corrections of earlier steps stay (from the reference mesh every step would
-  // begin again from the linear map's mesh, which on FSI2 level 2 inverts a cell below the
-  // flag's tip at the top of the swing however often the smoother runs). Without it, from the
-  // reference mesh: the same mesh to round-off, and the recorded runs stay bitwise.
+  // smoother's corrections of earlier steps stay: from the reference mesh every step would
+  // begin again from the linear map's mesh, and where that mesh degrades (a large swing of the
+  // solid) the smoother's few pseudo-steps would have to repair it anew each time. Without the
+  // smoother the map starts from the reference mesh, so that a step's mesh depends on the
+  // interface alone and not on the round-off of the steps before (the two starts agree to it).
   if (quality_smoother_) motion_.smooth_from(x_old);
   else motion_.smooth();
   if (quality_smoother_ && fluid_min_quality() < settings_.quality_threshold * initial_fluid_quality_) {

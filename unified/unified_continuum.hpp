@@ -29,8 +29,8 @@
 /// (continuum_mesh_motion.hpp) and the material probe (material_probe.hpp). This class holds
 /// them together: the step's nonlinear iteration, its Dirichlet conditions, the acceptance.
 ///
-/// Forces on a body: minus the fluid cells' residual summed over the velocity rows of the
-/// body's vertices — the same residual form as the fluid solver's and the partitioned
+/// Forces on a body: minus the residual of the cells whose kernel carries the fluid's load
+/// (the fluid cells), summed over the velocity rows of the body's vertices — the same residual form as the fluid solver's and the partitioned
 /// coupling's interface forces, so that every strategy measures drag and lift alike.
 
 #include "core/assembler.hpp"
@@ -43,7 +43,7 @@
 #include "fluid/quality_smoother.hpp"
 #include "solid/material.hpp"
 #include "unified/continuum_mesh_motion.hpp"
-#include "unified/elastic_solid_kernel.hpp"
+#include "unified/elastic_solid_parameters.hpp"
 #include "unified/material_probe.hpp"
 #include "unified/phase.hpp"
 #include "unified/solid_state.hpp"

@@ -1,0 +1,22 @@
+#pragma once
+/// The elastic solid phase's material and options (elastic_solid_kernel.hpp), apart from the
+/// kernel so that the continuum's header needs no kernel code.
+
+#include "solid/material.hpp"
+
+#include <vector>
+
+namespace fsilab::unified {
+
+/// What the elastic solid's cells need beyond their state.
+struct ElasticSolidParameters {
+  solid::Material law;  ///< the stress at F (with `incompressible`, the law's deviatoric part)
+  double rho = 1000.0;
+  double shear_modulus = 0.0;  ///< of the law: the rate form's mu, the pressure stabilization's
+  double kappa1 = 0.0;         ///< the fluid's pressure stabilization constant, which the solid's shares
+  bool incompressible = false;
+  bool rate_form = false;
+  std::vector<double> gravity;  ///< per unit mass; empty: none
+};
+
+}  // namespace fsilab::unified
