@@ -5,16 +5,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <climits>
 
 namespace fsilab::coupling {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// Whether the mesh motion inverted a fluid cell on any rank (collective, so that every rank
 /// throws together); `first` gets the lowest original number of an inverted cell.
@@ -63,18 +58,18 @@ void FluidParticipant::redo_step() {
 }
 
 void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
-  const auto t0 = Clock::now();
+  const auto timer = report_.time("mesh_motion");
   interface_->scatter_to_fluid_vertices(x, interface_displacement_);
   smoother_.move_to(t_, dt_, fluid_->mesh_velocity());
   if (long long cell = 0; any_inverted(*mesh_, cell))
     throw Diverged(fmt::format("step {}: fluid cell {} (original number) inverted by the mesh motion", step_, cell));
-  report_.add_seconds("mesh_motion", seconds_since(t0));
 }
 
 void FluidParticipant::solve() {
-  const auto t0 = Clock::now();
-  const fluid::StepResult r = fluid_->step(t_, dt_);
-  report_.add_seconds("fluid", seconds_since(t0));
+  const fluid::StepResult r = [&] {
+    const auto timer = report_.time("fluid");
+    return fluid_->step(t_, dt_);
+  }();
   report_.iterations += r.iterations;
   report_.factorizations += r.factorizations;
   report_.linear_iterations += r.linear_iterations;

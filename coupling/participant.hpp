@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,24 @@ struct ParticipantReport {
 
   void add_seconds(const std::string& phase, double s);
   double seconds_in(const std::string& phase) const;  ///< 0 for a phase not spent
+
+  /// Adds the wall seconds of its own lifetime to a phase: { auto t = report.time("fluid"); ... }
+  class Timer {
+   public:
+    Timer(ParticipantReport& report, std::string phase)
+        : report_(&report), phase_(std::move(phase)), start_(std::chrono::steady_clock::now()) {}
+    Timer(const Timer&) = delete;
+    Timer& operator=(const Timer&) = delete;
+    ~Timer() {
+      report_->add_seconds(phase_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    }
+
+   private:
+    ParticipantReport* report_;
+    std::string phase_;
+    std::chrono::steady_clock::time_point start_;
+  };
+  [[nodiscard]] Timer time(std::string phase) { return Timer(*this, std::move(phase)); }
 };
 
 class Participant {

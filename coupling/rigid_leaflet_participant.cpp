@@ -1,6 +1,5 @@
 #include "coupling/rigid_leaflet_participant.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -58,9 +57,8 @@ double RigidLeafletParticipant::moment_at(double angle) const {
 }
 
 void RigidLeafletParticipant::solve() {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto timer = report_.time("leaflet");
   leaflet_.advance_to(t_);
-  report_.add_seconds("leaflet", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 void RigidLeafletParticipant::interface_motion(InterfaceVector& x) const {

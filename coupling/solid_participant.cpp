@@ -1,7 +1,5 @@
 #include "coupling/solid_participant.hpp"
 
-#include <chrono>
-
 namespace fsilab::coupling {
 
 SolidParticipant::SolidParticipant(solid::CouplingInterface& solid, const InterfaceMap& interface)
@@ -24,9 +22,10 @@ void SolidParticipant::set_interface_load(const InterfaceLoad& load) {
 }
 
 void SolidParticipant::solve() {
-  const auto t0 = std::chrono::steady_clock::now();
-  const solid::NewtonReport r = solid_->step(dt_);
-  report_.add_seconds("solid", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const solid::NewtonReport r = [&] {
+    const auto timer = report_.time("solid");
+    return solid_->step(dt_);
+  }();
   stepped_ = true;
   report_.iterations += r.iterations;
   report_.linear_iterations += r.linear_iterations;

@@ -131,6 +131,9 @@ TEST(ParticipantReport, SecondsAddUpPerPhaseInTheOrderFirstSpent) {
   EXPECT_EQ(r.seconds_in("mesh_motion"), 0.75);
   EXPECT_EQ(r.seconds_in("fluid"), 1.0);
   EXPECT_EQ(r.seconds_in("solid"), 0.0);
+  { const auto timer = r.time("solid"); }
+  ASSERT_EQ(r.seconds.size(), 3u);  // a timed scope is a phase spent, however short
+  EXPECT_GE(r.seconds_in("solid"), 0.0);
 }
 
 }  // namespace
