@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,15 @@ struct Options {
   bool print_table = true;  ///< table.md on stdout at the end (a caller may print its own)
   bool charts_log = false;  ///< the chart scripts' output to DIR/charts.log, not stdout
 };
+
+/// Bad arguments: reported, and the command exits 1 before any run starts.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Fills the fields of `options` that the command line left empty from its sweep file
+/// (compare_sweep_file.cpp); --set adds to the file's. Throws UsageError naming file and line.
+void read_sweep_file(Options& options);
 
 struct Sweep {
   int code = 0;               ///< the command's exit code: 1 when the charts were not drawn

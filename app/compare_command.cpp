@@ -8,27 +8,22 @@
 // `fsilab run` processes, N at a time, each with its output in its own run.log; one that fails
 // is recorded in the table, not fatal. Last come the table (compare_table.cpp) and the charts
 // (benchmarks/charts/compare_charts.py).
-#include <fcntl.h>
+// The sweep file is read in compare_sweep_file.cpp, the children started by child_process.cpp.
 #include <fmt/format.h>
 #include <mpi.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <set>
 #include <thread>
 
+#include "app/child_process.hpp"
 #include "app/commands.hpp"
 #include "app/compare.hpp"
 #include "core/case_file.hpp"
-
-extern char** environ;
 
 namespace fsilab::app {
 
@@ -44,90 +39,7 @@ CompareOptions& options() {
   return o;
 }
 
-// Bad arguments: reported, and the command exits 1 before any run starts.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// --- the sweep file -------------------------------------------------------------------------
-
-std::string scalar(const YAML::Node& node, const std::string& where) {
-  if (!node.IsScalar()) throw UsageError(where + ": expected a single value");
-  return node.Scalar();
-}
-
-std::vector<std::string> scalars(const YAML::Node& node, const std::string& where) {
-  std::vector<std::string> values;
-  if (node.IsScalar()) return {node.Scalar()};
-  if (!node.IsSequence()) throw UsageError(where + ": expected a value or a list of values");
-  for (const YAML::Node& item : node) {
-    if (!item.IsScalar())
-      throw UsageError(where + ": expected a list of values, found a nested one");
-    values.push_back(item.Scalar());
-  }
-  return values;
-}
-
-// A sweep file holds the fields of the command line (case, strategies, levels, dt, set, output,
-// jobs); the command line replaces them, but --set adds to the file's. Paths in the file are
-// relative to the file, as in a case file.
-void read_sweep_file(CompareOptions& o) {
-  const fs::path file = o.sweep_file;
-  const fs::path here = file.parent_path();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw UsageError(fmt::format("{}: cannot read the sweep file: {}", file.string(), e.what()));
-  }
-  if (!root.IsMap()) throw UsageError(file.string() + ": expected a sweep: keys and values");
-  std::vector<std::string> file_sets;
-  for (const auto& entry : root) {
-    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-    const std::string where =
-        fmt::format("{}:{}: {}", file.string(), entry.first.Mark().line + 1, key);
-    const YAML::Node& value = entry.second;
-    const auto set_if_absent = [&](std::vector<std::string>& field) {
-      if (field.empty()) field = scalars(value, where);
-    };
-    if (key == "case") {
-      // A file beside the sweep file, else a built-in case name.
-      const std::string name = scalar(value, where);
-      if (o.case_name.empty())
-        o.case_name = fs::exists(here / name) ? (here / name).string() : name;
-    } else if (key == "strategies") {
-      set_if_absent(o.strategies);
-    } else if (key == "levels") {
-      set_if_absent(o.levels);
-    } else if (key == "dt") {
-      set_if_absent(o.dts);
-    } else if (key == "set") {
-      if (value.IsMap()) {
-        for (const auto& kv : value) {
-          const std::string name = scalar(kv.first, where);
-          file_sets.push_back(name + "=" + scalar(kv.second, where + "." + name));
-        }
-      } else {
-        file_sets = scalars(value, where);
-      }
-    } else if (key == "output") {
-      if (o.output.empty()) o.output = (here / scalar(value, where)).string();
-    } else if (key == "jobs") {
-      if (o.jobs == 0) {
-        try {
-          o.jobs = value.as<int>();
-        } catch (const YAML::Exception&) {
-          throw UsageError(where + ": expected a whole number of runs at a time");
-        }
-        if (o.jobs < 1) throw UsageError(where + ": expected at least 1 run at a time");
-      }
-    } else {
-      throw UsageError(fmt::format(
-          "{}: unknown key (expected case, strategies, levels, dt, set, output or jobs)", where));
-    }
-  }
-  o.sets.insert(o.sets.begin(), file_sets.begin(), file_sets.end());
-}
+using compare::UsageError;
 
 // --- the grid ---------------------------------------------------------------------------------
 
@@ -216,60 +128,6 @@ bool finished_here(const Run& run) {
   }
 }
 
-// This process is an MPI singleton, and Open MPI put its runtime's address and this process's
-// name (PMIX_NAMESPACE, PMIX_RANK, ...) in the environment; a child that inherited them would
-// present itself to this job's runtime as this very process. Without them each run is a
-// singleton of its own, as when started from a shell. What the user set for Open MPI
-// (OMPI_MCA_btl..., say) is kept.
-std::vector<std::string> child_environment() {
-  const auto starts = [](const std::string& s, const char* prefix) {
-    return s.rfind(prefix, 0) == 0;
-  };
-  std::vector<std::string> env;
-  for (char** e = environ; *e != nullptr; ++e) {
-    const std::string var = *e;
-    if (starts(var, "PMIX_") || starts(var, "ORTE_") || starts(var, "OPAL_") ||
-        (starts(var, "OMPI_") && (!starts(var, "OMPI_MCA_") || starts(var, "OMPI_MCA_ess=") ||
-                                  starts(var, "OMPI_MCA_pmix=") || starts(var, "OMPI_MCA_orte_"))))
-      continue;
-    env.push_back(var);
-  }
-  return env;
-}
-
-// Starts `argv` with stdout and stderr appended to `log` (nothing redirected when log is
-// empty). Returns the child's pid, or -1 with the reason in `error`.
-pid_t spawn(const std::vector<std::string>& argv, const fs::path& log, std::string& error) {
-  static const std::vector<std::string> env_text = child_environment();
-  std::vector<char*> args, env;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  for (const std::string& e : env_text) env.push_back(const_cast<char*>(e.c_str()));
-  env.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!log.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  }
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), env.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    error = fmt::format("cannot start {}: {}", argv[0], std::strerror(rc));
-    return -1;
-  }
-  return pid;
-}
-
-// Waits for one pid (not any child: Open MPI's own helper process is a child of this one too).
-int wait_for(pid_t pid) {
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 void write_request(const Run& run, const std::string& case_name, const fs::path& case_file) {
   const json request = {{"case", case_name},
                         {"case_file", case_file.string()},
@@ -292,16 +150,6 @@ std::string outcome(const Run& run, int exit_code) {
   } catch (const json::exception&) {
     return fmt::format("failed: no summary.json (exit code {}, see run.log)", exit_code);
   }
-}
-
-// An argument as a shell reads it back: quoted where it holds anything but safe characters.
-std::string shell_word(const std::string& a) {
-  if (!a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                        "0123456789_-+=.,/:@%") == std::string::npos)
-    return a;
-  std::string quoted = "'";
-  for (const char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
 }
 
 // Runs the given points of the grid, `jobs` at a time, and reports each as it ends.
@@ -399,7 +247,7 @@ bool draw_charts(const fs::path& dir, const compare::Options& o) {
 }  // namespace
 
 compare::Sweep compare::run_sweep(Options o) {
-  if (!o.sweep_file.empty()) read_sweep_file(o);
+  if (!o.sweep_file.empty()) compare::read_sweep_file(o);
   if (o.case_name.empty())
     throw UsageError("expected a case (argument or the sweep file's 'case')");
   if (o.jobs == 0) o.jobs = 1;

@@ -71,7 +71,8 @@ public:
 
 private:
   /// The assembly-mode (owned + shared) local matrix as raw CSR arrays: writing into them
-  /// directly is several times faster than Tpetra's per-row sumIntoLocalValues.
+  /// directly skips the per-row lookups and view set-up of Tpetra's sumIntoLocalValues in the
+  /// inner loop of every assembly.
   struct LocalCsr {
     const std::size_t* row_begin;
     const int* columns;

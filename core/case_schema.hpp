@@ -106,14 +106,16 @@ class Schema {
   std::vector<ExclusiveChoice> choices_;
 };
 
-/// The schema of fsilab case files (core/case_schema.cpp lists every key).
-/// The keys of each physics module, added to the case schema (one file per module).
+/// The keys of each physics module, added to the case schema (one file per module,
+/// core/case_schema_<module>.cpp).
 void add_fluid_keys(Schema& schema);
 void add_solid_keys(Schema& schema);
 void add_coupling_keys(Schema& schema);
 void add_unified_keys(Schema& schema);
 void add_model_keys(Schema& schema);
 
+/// The schema of fsilab case files: the case's own sections (core/case_schema_keys.cpp)
+/// and every module's keys.
 const Schema& case_schema();
 
 /// Where each key of a case came from, for error messages: "case.yaml:12" or

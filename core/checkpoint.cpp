@@ -1,5 +1,6 @@
 #include "core/checkpoint.hpp"
 
+#include "core/collective.hpp"
 #include "core/hdf5_file.hpp"
 
 #include <hdf5.h>
@@ -14,7 +15,6 @@
 
 namespace fsilab {
 
-using hdf5::agree;
 using hdf5::block_offset;
 using hdf5::file_type;
 using hdf5::Handle;
@@ -186,7 +186,7 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
                       const std::vector<CheckpointVector>& vectors,
                       const std::vector<CheckpointCellArray>& cell_arrays) {
   const MPI_Comm comm = mesh.comm;
-  agree(comm, check_request(path, mesh, vectors, cell_arrays, true));
+  throw_on_every_rank(comm, check_request(path, mesh, vectors, cell_arrays, true));
 
   // Rank 0's state is the one saved; every rank must write the same attributes.
   double time = state.time;
@@ -249,7 +249,7 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
   std::string error;
   if (mesh.rank() == 0 && std::rename(partial.c_str(), path.c_str()) != 0)
     error = "write_checkpoint: cannot rename " + partial + " to " + path;
-  agree(comm, error);
+  throw_on_every_rank(comm, error);
 }
 
 // --- reading -----------------------------------------------------------------------------------
@@ -290,19 +290,127 @@ CheckpointState read_state(hid_t file, const std::string& path) {
 }  // namespace
 
 CheckpointState read_checkpoint_state(const std::string& path, MPI_Comm comm) {
-  agree(comm, missing_file(path, comm));
+  throw_on_every_rank(comm, missing_file(path, comm));
   Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "make a file access list");
   H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
   Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access), H5Fclose, path, "open the file (is it HDF5?)");
   return read_state(file, path);
 }
 
+namespace {
+
+/// The mesh coordinates, by vertex original id (ghosts too: they are someone's owned
+/// vertex); returns the file's cell original ids, by row. Collective.
+std::vector<GlobalIndex> read_coordinates(hid_t file, const std::string& path, Mesh& mesh) {
+  GlobalIndex rows = 0;
+  int columns = 0;
+  const auto vertex_ids = read_all<GlobalIndex>(file, path, "/mesh/vertex_original_id", rows, columns);
+  if (rows != mesh.num_global_vertices)
+    throw std::runtime_error(path + ": written for a mesh of " + std::to_string(rows) + " vertices, this one has " +
+                             std::to_string(mesh.num_global_vertices));
+  const auto x = read_all<double>(file, path, "/mesh/x", rows, columns);
+  if (rows != mesh.num_global_vertices || columns != mesh.dim)
+    throw std::runtime_error(path + ": /mesh/x is " + std::to_string(rows) + " x " + std::to_string(columns) +
+                             ", expected " + std::to_string(mesh.num_global_vertices) + " x " + std::to_string(mesh.dim));
+  auto cell_ids = read_all<GlobalIndex>(file, path, "/mesh/cell_original_id", rows, columns);
+  if (rows != mesh.num_global_cells)
+    throw std::runtime_error(path + ": written for a mesh of " + std::to_string(rows) + " cells, this one has " +
+                             std::to_string(mesh.num_global_cells));
+  const auto row = index_of(vertex_ids);
+  const int d = mesh.dim;
+  std::vector<double> moved(mesh.x.size());
+  std::string error;
+  for (int v = 0; v < mesh.num_vertices() && error.empty(); ++v) {
+    const auto it = row.find(mesh.vertex_original_id[v]);
+    if (it == row.end())
+      error = path + ": has no vertex with original id " + std::to_string(mesh.vertex_original_id[v]) +
+              " (written for another mesh?)";
+    else
+      std::memcpy(&moved[static_cast<std::size_t>(v) * d], &x[it->second * d], sizeof(double) * d);
+  }
+  throw_on_every_rank(mesh.comm, error);
+  mesh.x = std::move(moved);
+  return cell_ids;
+}
+
+/// "a, b" of the groups under `parent`, or "none".
+std::string listing(hid_t file, const std::string& parent) {
+  std::string known;
+  for (const auto& n : children(file, parent)) known += (known.empty() ? "" : ", ") + n;
+  return known.empty() ? "none" : known;
+}
+
+/// One vector's values at this rank's nodes, by node original id. Collective.
+void read_vector(hid_t file, const std::string& path, const CheckpointVector& v, MPI_Comm comm) {
+  const FunctionSpace& V = *v.space;
+  const std::string group = "/vectors/" + v.name;
+  if (!exists(file, group))
+    throw std::runtime_error(path + ": has no vector '" + v.name + "' (it has: " + listing(file, "/vectors") + ")");
+  Handle object(H5Oopen(file, group.c_str(), H5P_DEFAULT), H5Oclose, path, "open " + group);
+  const long long degree = read_attribute<long long>(object, path, group, "degree");
+  const long long components = read_attribute<long long>(object, path, group, "components");
+  if (degree != V.degree() || components != V.components())
+    throw std::runtime_error(path + ": vector '" + v.name + "' was written from a P" + std::to_string(degree) +
+                             " space of " + std::to_string(components) + " components, the target is P" +
+                             std::to_string(V.degree()) + " with " + std::to_string(V.components()));
+  GlobalIndex rows = 0;
+  int columns = 0;
+  const auto ids = read_all<GlobalIndex>(file, path, group + "/original_id", rows, columns);
+  const auto values = read_all<double>(file, path, group + "/values", rows, columns);
+  if (rows != V.num_global_nodes() || columns != V.components() || ids.size() != static_cast<std::size_t>(rows))
+    throw std::runtime_error(path + ": vector '" + v.name + "' has " + std::to_string(rows) + " x " +
+                             std::to_string(columns) + " values, the target space " +
+                             std::to_string(V.num_global_nodes()) + " x " + std::to_string(V.components()));
+
+  const auto row = index_of(ids);
+  const int nn = nodes_covered(V, *v.values), nc_v = V.components();
+  auto target = v.values->getDataNonConst(0);
+  std::string error;
+  for (int n = 0; n < nn && error.empty(); ++n) {
+    const auto it = row.find(V.node_original_id(n));
+    if (it == row.end())
+      error = path + ": vector '" + v.name + "' has no node with original id " +
+              std::to_string(V.node_original_id(n)) + " (written for another mesh?)";
+    else
+      std::memcpy(&target[static_cast<std::size_t>(n) * nc_v], &values[it->second * nc_v], sizeof(double) * nc_v);
+  }
+  throw_on_every_rank(comm, error);
+}
+
+/// One cell array's values at this rank's cells, by cell original id (`cell_row`: the file's
+/// row of each). Collective.
+void read_cell_array(hid_t file, const std::string& path, const CheckpointCellArray& a, const Mesh& mesh,
+                     const std::unordered_map<GlobalIndex, std::size_t>& cell_row) {
+  const std::string group = "/cells/" + a.name;
+  if (!exists(file, group))
+    throw std::runtime_error(path + ": has no cell array '" + a.name + "' (it has: " + listing(file, "/cells") + ")");
+  GlobalIndex rows = 0;
+  int columns = 0;
+  const auto values = read_all<double>(file, path, group + "/values", rows, columns);
+  if (columns != a.components)
+    throw std::runtime_error(path + ": cell array '" + a.name + "' has " + std::to_string(columns) +
+                             " components, expected " + std::to_string(a.components));
+  const int nc = mesh.num_cells(), k = a.components;
+  a.values->assign(static_cast<std::size_t>(nc) * k, 0.0);
+  std::string error;
+  for (int c = 0; c < nc && error.empty(); ++c) {
+    const auto it = cell_row.find(mesh.cell_original_id[c]);
+    if (it == cell_row.end())
+      error = path + ": has no cell with original id " + std::to_string(mesh.cell_original_id[c]) +
+              " (written for another mesh?)";
+    else
+      std::memcpy(&(*a.values)[static_cast<std::size_t>(c) * k], &values[it->second * k], sizeof(double) * k);
+  }
+  throw_on_every_rank(mesh.comm, error);
+}
+
+}  // namespace
+
 CheckpointState read_checkpoint(const std::string& path, Mesh& mesh, const std::vector<CheckpointVector>& vectors,
                                 const std::vector<CheckpointCellArray>& cell_arrays) {
   const MPI_Comm comm = mesh.comm;
-  std::string error = missing_file(path, comm);
-  agree(comm, error);
-  agree(comm, check_request(path, mesh, vectors, cell_arrays, false));
+  throw_on_every_rank(comm, missing_file(path, comm));
+  throw_on_every_rank(comm, check_request(path, mesh, vectors, cell_arrays, false));
 
   Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path, "make a file access list");
   H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
@@ -312,98 +420,9 @@ CheckpointState read_checkpoint(const std::string& path, Mesh& mesh, const std::
   if (dim != mesh.dim)
     throw std::runtime_error(path + ": written for a " + std::to_string(dim) + "D mesh, this mesh is " +
                              std::to_string(mesh.dim) + "D");
-  GlobalIndex rows = 0;
-  int columns = 0;
-
-  // Mesh coordinates, by vertex original id (ghosts too: they are someone's owned vertex).
-  const auto vertex_ids = read_all<GlobalIndex>(file, path, "/mesh/vertex_original_id", rows, columns);
-  if (rows != mesh.num_global_vertices)
-    throw std::runtime_error(path + ": written for a mesh of " + std::to_string(rows) + " vertices, this one has " +
-                             std::to_string(mesh.num_global_vertices));
-  const auto x = read_all<double>(file, path, "/mesh/x", rows, columns);
-  if (rows != mesh.num_global_vertices || columns != mesh.dim)
-    throw std::runtime_error(path + ": /mesh/x is " + std::to_string(rows) + " x " + std::to_string(columns) +
-                             ", expected " + std::to_string(mesh.num_global_vertices) + " x " + std::to_string(mesh.dim));
-  const auto cell_ids = read_all<GlobalIndex>(file, path, "/mesh/cell_original_id", rows, columns);
-  if (rows != mesh.num_global_cells)
-    throw std::runtime_error(path + ": written for a mesh of " + std::to_string(rows) + " cells, this one has " +
-                             std::to_string(mesh.num_global_cells));
-  {
-    const auto row = index_of(vertex_ids);
-    const int d = mesh.dim;
-    std::vector<double> moved(mesh.x.size());
-    for (int v = 0; v < mesh.num_vertices() && error.empty(); ++v) {
-      const auto it = row.find(mesh.vertex_original_id[v]);
-      if (it == row.end())
-        error = path + ": has no vertex with original id " + std::to_string(mesh.vertex_original_id[v]) +
-                " (written for another mesh?)";
-      else
-        std::memcpy(&moved[static_cast<std::size_t>(v) * d], &x[it->second * d], sizeof(double) * d);
-    }
-    agree(comm, error);
-    mesh.x = std::move(moved);
-  }
-
-  for (const auto& v : vectors) {
-    const FunctionSpace& V = *v.space;
-    const std::string group = "/vectors/" + v.name;
-    if (!exists(file, group)) {
-      std::string known;
-      for (const auto& n : children(file, "/vectors")) known += (known.empty() ? "" : ", ") + n;
-      throw std::runtime_error(path + ": has no vector '" + v.name + "' (it has: " + (known.empty() ? "none" : known) + ")");
-    }
-    Handle object(H5Oopen(file, group.c_str(), H5P_DEFAULT), H5Oclose, path, "open " + group);
-    const long long degree = read_attribute<long long>(object, path, group, "degree");
-    const long long components = read_attribute<long long>(object, path, group, "components");
-    if (degree != V.degree() || components != V.components())
-      throw std::runtime_error(path + ": vector '" + v.name + "' was written from a P" + std::to_string(degree) +
-                               " space of " + std::to_string(components) + " components, the target is P" +
-                               std::to_string(V.degree()) + " with " + std::to_string(V.components()));
-    const auto ids = read_all<GlobalIndex>(file, path, group + "/original_id", rows, columns);
-    const auto values = read_all<double>(file, path, group + "/values", rows, columns);
-    if (rows != V.num_global_nodes() || columns != V.components() || ids.size() != static_cast<std::size_t>(rows))
-      throw std::runtime_error(path + ": vector '" + v.name + "' has " + std::to_string(rows) + " x " +
-                               std::to_string(columns) + " values, the target space " +
-                               std::to_string(V.num_global_nodes()) + " x " + std::to_string(V.components()));
-
-    const auto row = index_of(ids);
-    const int nn = nodes_covered(V, *v.values), nc_v = V.components();
-    auto target = v.values->getDataNonConst(0);
-    for (int n = 0; n < nn && error.empty(); ++n) {
-      const auto it = row.find(V.node_original_id(n));
-      if (it == row.end())
-        error = path + ": vector '" + v.name + "' has no node with original id " +
-                std::to_string(V.node_original_id(n)) + " (written for another mesh?)";
-      else
-        std::memcpy(&target[static_cast<std::size_t>(n) * nc_v], &values[it->second * nc_v], sizeof(double) * nc_v);
-    }
-    agree(comm, error);
-  }
-
-  const auto cell_row = index_of(cell_ids);
-  for (const auto& a : cell_arrays) {
-    const std::string group = "/cells/" + a.name;
-    if (!exists(file, group)) {
-      std::string known;
-      for (const auto& n : children(file, "/cells")) known += (known.empty() ? "" : ", ") + n;
-      throw std::runtime_error(path + ": has no cell array '" + a.name + "' (it has: " + (known.empty() ? "none" : known) + ")");
-    }
-    const auto values = read_all<double>(file, path, group + "/values", rows, columns);
-    if (columns != a.components)
-      throw std::runtime_error(path + ": cell array '" + a.name + "' has " + std::to_string(columns) +
-                               " components, expected " + std::to_string(a.components));
-    const int nc = mesh.num_cells(), k = a.components;
-    a.values->assign(static_cast<std::size_t>(nc) * k, 0.0);
-    for (int c = 0; c < nc && error.empty(); ++c) {
-      const auto it = cell_row.find(mesh.cell_original_id[c]);
-      if (it == cell_row.end())
-        error = path + ": has no cell with original id " + std::to_string(mesh.cell_original_id[c]) +
-                " (written for another mesh?)";
-      else
-        std::memcpy(&(*a.values)[static_cast<std::size_t>(c) * k], &values[it->second * k], sizeof(double) * k);
-    }
-    agree(comm, error);
-  }
+  const auto cell_row = index_of(read_coordinates(file, path, mesh));
+  for (const auto& v : vectors) read_vector(file, path, v, comm);
+  for (const auto& a : cell_arrays) read_cell_array(file, path, a, mesh, cell_row);
   return state;
 }
 

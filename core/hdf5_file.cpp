@@ -1,7 +1,5 @@
 #include "core/hdf5_file.hpp"
 
-#include <climits>
-
 namespace fsilab::hdf5 {
 
 template <class T>
@@ -46,20 +44,6 @@ GlobalIndex block_offset(MPI_Comm comm, GlobalIndex local_count) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   return rank == 0 ? 0 : offset;  // MPI_Exscan leaves rank 0's result undefined
-}
-
-void agree(MPI_Comm comm, const std::string& error) {
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  int mine = error.empty() ? INT_MAX : rank, first = INT_MAX;
-  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
-  if (first == INT_MAX) return;
-  std::string message = error;
-  int length = static_cast<int>(message.size());
-  MPI_Bcast(&length, 1, MPI_INT, first, comm);
-  message.resize(static_cast<std::size_t>(length));
-  MPI_Bcast(message.data(), length, MPI_CHAR, first, comm);
-  throw std::runtime_error(rank == first ? message : message + " (on rank " + std::to_string(first) + ")");
 }
 
 }  // namespace fsilab::hdf5

@@ -7,10 +7,11 @@
 /// (Mesh's numbering contract), finds where its block starts with block_offset(), and writes
 /// it with write_rows() as one collective hyperslab. HDF5 dataset and file calls are
 /// collective, so a rank must not skip them on its own: checks that can fail on one rank
-/// only go through agree() before the first HDF5 call.
+/// only go through throw_on_every_rank() (core/collective.hpp) before the first HDF5 call.
 ///
 /// Every function throws std::runtime_error starting with the file's path.
 
+#include "core/collective.hpp"
 #include "core/mesh.hpp"  // GlobalIndex
 
 #include <hdf5.h>
@@ -79,8 +80,7 @@ void write_rows(hid_t file, const std::string& path, const std::string& name, Gl
 /// the local counts). Collective.
 GlobalIndex block_offset(MPI_Comm comm, GlobalIndex local_count);
 
-/// Collective: throws on every rank when `error` is set on any (the first failing rank's
-/// message), so that no rank is left waiting in a collective call the others skipped.
-void agree(MPI_Comm comm, const std::string& error);
+/// The name coupling/ calls core's throw_on_every_rank() by.
+inline void agree(MPI_Comm comm, const std::string& error) { throw_on_every_rank(comm, error); }
 
 }  // namespace fsilab::hdf5

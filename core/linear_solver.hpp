@@ -6,8 +6,10 @@
 ///
 /// Parameters (defaults in brackets; string values compare case-insensitively):
 ///   type               "direct" | "krylov"                                     ["krylov"]
-///   direct package     an Amesos2 solver that works here: "KLU2" (Tacho is
-///                      built but crashes past ~1000 rows, so it is refused)    ["KLU2"]
+///   direct package     "UMFPACK" (called directly, core/umfpack_lu.hpp) or an
+///                      Amesos2 solver that Amesos2::query accepts here, such as
+///                      "KLU2" (Tacho is built but crashes past ~1000 rows, so it
+///                      is refused)                                            ["UMFPACK"]
 ///   method             "GMRES" | "BiCGStab" | "CG"                             ["GMRES"]
 ///   tolerance          relative residual ||b - A x|| / ||b||                   [1e-8]
 ///   max iterations                                                             [1000]
@@ -33,8 +35,13 @@
 /// std::runtime_error naming the key and what is allowed.
 ///
 /// Amesos2 13.2 as packaged gives wrong answers on a matrix spread over several ranks, so
-/// a direct solve gathers the matrix onto rank 0 and factors it there, and MueLu on several
-/// ranks gets an overlapping-Schwarz coarse solver unless `muelu` names a "coarse: type".
+/// a direct solve gathers the matrix onto rank 0 and factors it there
+/// (core/gathered_direct_solver.hpp), and MueLu on several ranks gets an overlapping-Schwarz
+/// coarse solver unless `muelu` names a "coarse: type".
+///
+/// The implementation: core/linear_solver_options.* reads and checks the list,
+/// core/linear_solver_packages.* derives each package's parameters, core/solver_parameters.cpp
+/// converts a case's JSON section.
 
 #include <memory>
 #include <string>

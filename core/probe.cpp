@@ -1,5 +1,6 @@
 #include "core/probe.hpp"
 
+#include "core/facet_normal.hpp"
 #include "core/lagrange.hpp"
 
 #include <algorithm>
@@ -160,18 +161,9 @@ double boundary_flux(const FunctionSpace& V, const la::Vector& ghosted, const st
   double local = 0.0, global = 0.0;
   auto values = ghosted.getData(0);
   for_each_facet_point(V, markers, [&](const double* x, double w, int facet, int cell) {
-    // Outward normal: the facet normal oriented away from the cell's opposite vertex.
-    const int* fv = &mesh.facets[static_cast<std::size_t>(facet) * d];
-    const double* a = mesh.vertex(fv[0]);
-    Eigen::Vector3d t1 = Eigen::Vector3d::Zero(), t2(0, 0, 1), n;
-    for (int k = 0; k < d; ++k) t1[k] = mesh.vertex(fv[1])[k] - a[k];
-    if (d == 3)
-      for (int k = 0; k < 3; ++k) t2[k] = mesh.vertex(fv[2])[k] - a[k];
-    n = t1.cross(t2).normalized();
-    const double* opposite = mesh.vertex(mesh.cell_vertices(cell)[mesh.facet_local_index[facet]]);
-    double side = 0.0;
-    for (int k = 0; k < d; ++k) side += (opposite[k] - a[k]) * n[k];
-    if (side > 0) n = -n;
+    const std::array<double, 3> a = outward_area_normal(mesh, facet);
+    const double measure = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double n[3] = {a[0] / measure, a[1] / measure, a[2] / measure};
     double lambda[4];
     barycentric(mesh, cell, x, lambda);
     evaluate_in_cell(V, values.getRawPtr(), cell, lambda, u.data());

@@ -1,5 +1,7 @@
 #include "core/progress.hpp"
 
+#include "core/stopwatch.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -61,8 +63,7 @@ std::string Progress::line(const StepReport& report, double elapsed) const {
 
 void Progress::update(const StepReport& report) {
   if (rank_ != 0) return;
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed = seconds_since(start_);
   const bool last = fraction_done(report, 0, 0.0) >= 1.0;
   if (last_print_ >= 0.0 && !last && elapsed - last_print_ < interval_) return;
   last_print_ = elapsed;

@@ -3,9 +3,10 @@
 /// direct path of the LinearSolver gathers onto rank 0.
 ///
 /// Why not only Amesos2's KLU2: KLU is left-looking without supernodes, which suits circuit
-/// matrices; on the 2D finite element systems here (fluid, unified continuum) its numeric
-/// factorization was 60 % of a whole FSI run, and UMFPACK's dense frontal kernels factor the
-/// same matrices several times faster. The symbolic analysis is kept while the pattern stays.
+/// matrices; the finite element systems here (fluid, unified continuum) have dense fronts,
+/// which UMFPACK's frontal kernels factor with dense BLAS, so the factorization that dominates
+/// an FSI run costs less (benchmarks/RESULTS.md, "Notes moved out of the code"). The symbolic
+/// analysis is kept while the pattern stays.
 ///
 /// The matrix comes as CSR; UMFPACK reads CSC, so it is handed the CSR arrays as the CSC of
 /// A^T and solves the transposed system, which is A x = b.

@@ -1,5 +1,6 @@
 #include "core/xdmf_writer.hpp"
 
+#include "core/collective.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/lagrange.hpp"
 
@@ -19,7 +20,6 @@ namespace fsilab {
 static_assert(std::is_same_v<hid_t, std::int64_t>, "XdmfWriter keeps the HDF5 file id as int64");
 
 // Shared with checkpoint.cpp: the parallel HDF5 plumbing (see hdf5_file.hpp).
-using hdf5::agree;
 using hdf5::block_offset;
 using hdf5::Handle;
 using hdf5::write_rows;
@@ -159,7 +159,7 @@ XdmfWriter::XdmfWriter(const Mesh& mesh, const std::string& directory, const std
     std::filesystem::create_directories(dir, ec);
     if (ec) error = "XdmfWriter: cannot create output directory " + directory + ": " + ec.message();
   }
-  agree(mesh.comm, error);
+  throw_on_every_rank(mesh.comm, error);
 
   Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, h5_path_, "make a file access list");
   H5Pset_fapl_mpio(access, mesh.comm, MPI_INFO_NULL);
@@ -265,7 +265,7 @@ void XdmfWriter::check_fields(const std::vector<Field>& fields) const {
       if (!same) reject(f, "is on a P2 space whose node numbering differs from the first P2 field's");
     }
   }
-  agree(mesh_->comm, error);
+  throw_on_every_rank(mesh_->comm, error);
 }
 
 bool XdmfWriter::geometry_changed() const {
@@ -436,7 +436,7 @@ void XdmfWriter::write_index() const {
     if (error.empty() && std::rename(partial.c_str(), xdmf_path_.c_str()) != 0)
       error = "XdmfWriter: cannot rename " + partial + " to " + xdmf_path_;
   }
-  agree(mesh_->comm, error);
+  throw_on_every_rank(mesh_->comm, error);
 }
 
 }  // namespace fsilab

@@ -14,9 +14,10 @@
 ///
 /// p = 1 minimises the plain sum of Q; a larger p puts the effort on the worst cells (the
 /// gradient of Q_K is weighted by (Q_K/d)^(p-1) = 1/q^(p-1), q = d/Q). Unicorn weights by
-/// 1/q^4, i.e. p = 5. The default p = 3 was the best compromise over the tests' distorted
-/// meshes at 2 to 8 steps: p = 5 recovers isolated pinched cells markedly more slowly, p = 1
-/// neglects the worst cells of a globally sheared 3D mesh.
+/// 1/q^4, i.e. p = 5. The default p = 3 sits between the two failure modes: a large p spends
+/// the few pseudo-time steps on the single worst cell and recovers isolated pinched cells
+/// slowly, p = 1 spreads them evenly and neglects the worst cells of a globally sheared 3D
+/// mesh (benchmarks/RESULTS.md, "Notes moved out of the code").
 ///
 /// Vertices on the marked facets given as fixed, and the listed local vertices (e.g. those of
 /// the solid), stay where they are; every other vertex is free to move, so a boundary vertex

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -146,64 +147,46 @@ void print_quantities(int rank, const std::vector<std::pair<std::string, double>
   std::cout << line << "\n";
 }
 
-}  // namespace
+/// Records one step's row (the quantities and the residual) and its phase times.
+using StepRecorder = std::function<StepReport(long step, double t, const StepResult& r)>;
 
-void run_fluid(const CaseFile& case_file, RunRecord& record) {
-  const json& settings = case_file.settings;
-  Mesh mesh;
-  {
-    auto t = record.phase("mesh");
-    mesh = load_mesh(settings.at("geometry"), record.comm());
+/// A steady problem: one nonlinear solve at the end time (0 without a time window).
+void run_steady(const json& settings, NavierStokes& ns, const StepRecorder& report, FieldOutput* output,
+                RunRecord& record, const json& reference) {
+  const double t = settings.contains("time") ? settings.at("time").at("end").get<double>() : 0.0;
+  StepResult r = ns.solve_steady(t);
+  const StepReport row = report(1, t, r);
+  print_quantities(ns.mesh().rank(), row.values);
+  for (const auto& [name, v] : row.values)
+    if (name != "residual") record.set_quantity(name, compared_value(v, reference.value(name, json())));
+  record.set_quantity("nonlinear_iterations", {{"value", r.iterations}});
+  if (output) {
+    auto timer = record.phase("output");
+    output->write(t);
   }
+}
+
+/// Strouhal number from the lift's frequency: St = f D / Ubar.
+void set_strouhal(const std::vector<double>& times, const std::map<std::string, std::vector<double>>& series,
+                  const json& fluid, const FluidParameters& p, const json& reference, RunRecord& record) {
+  if (!series.count("c_L") || !fluid.contains("body_diameter")) return;
+  const PeriodicStats s = last_period(times, series.at("c_L"));
+  if (!s.found) return;
+  json st = compared_value(s.frequency * fluid.at("body_diameter").get<double>() / p.inflow.mean_velocity,
+                           reference.value("St", json()));
+  record.set_quantity("St", st);
+}
+
+/// A transient problem: the time steps, then each quantity's series summarised.
+void run_transient(const json& settings, const FluidParameters& p, NavierStokes& ns, const StepRecorder& report,
+                   FieldOutput* output, RunRecord& record) {
   const json& fluid = settings.at("fluid");
-  const FluidParameters p = fluid_parameters_from_json(fluid);
   const json reference = fluid.at("reference");
-  NavierStokes ns(mesh, p, solver_parameters_from_json(settings.value("solver", json::object())));
-  add_case_conditions(ns);
-  const Quantities quantities(ns, fluid);
-  record.set_mesh(mesh.num_global_cells, mesh.num_global_vertices,
-                  {{"u", mesh.num_global_vertices * mesh.dim}, {"p", mesh.num_global_vertices}});
-  const bool write_fields = settings.at("output").at("fields").get<bool>();
   const int interval = settings.at("output").at("interval");
-  std::unique_ptr<FieldOutput> output;
-  if (write_fields) output = std::make_unique<FieldOutput>(ns, record.directory().string());
-  if (mesh.rank() == 0)
-    std::cout << fmt::format("  fluid P1-P1 GLS on {} cells, {} dofs, {}\n", mesh.num_global_cells,
-                             ns.space().num_global_dofs(), ns.solver_description());
-
-  auto report = [&](long step, double t, const StepResult& r) {
-    record.add_phase_seconds("assembly", r.assembly_seconds);
-    record.add_phase_seconds("solve", r.solve_seconds);
-    StepReport row;
-    row.step = step;
-    row.time = t;
-    row.iterations.nonlinear = r.iterations;
-    row.iterations.linear = r.linear_iterations;
-    row.values = quantities.measure();
-    row.values.push_back({"residual", r.residual_norm});
-    record.end_step(row);
-    return row;
-  };
-
-  if (p.steady || !settings.contains("time")) {
-    const double t = settings.contains("time") ? settings.at("time").at("end").get<double>() : 0.0;
-    StepResult r = ns.solve_steady(t);
-    const StepReport row = report(1, t, r);
-    print_quantities(mesh.rank(), row.values);
-    for (const auto& [name, v] : row.values)
-      if (name != "residual") record.set_quantity(name, compared_value(v, reference.value(name, json())));
-    record.set_quantity("nonlinear_iterations", {{"value", r.iterations}});
-    if (output) {
-      auto timer = record.phase("output");
-      output->write(t);
-    }
-    return;
-  }
-
   const double dt = settings.at("time").at("dt"), end = settings.at("time").at("end");
   long steps = std::lround(end / dt);
   if (settings.at("time").contains("steps")) steps = std::min<long>(steps, settings.at("time").at("steps").get<long>());
-  Progress progress(mesh.comm, end, steps);
+  Progress progress(ns.mesh().comm, end, steps);
   std::vector<double> times;
   std::map<std::string, std::vector<double>> series;
   if (output) output->write(0.0);
@@ -221,15 +204,49 @@ void run_fluid(const CaseFile& case_file, RunRecord& record) {
   }
   for (const auto& [name, y] : series)
     if (name != "residual") record.set_quantity(name, transient_quantity(name, times, y, reference));
-  // Strouhal number from the lift's frequency: St = f D / Ubar.
-  if (series.count("c_L") && fluid.contains("body_diameter")) {
-    const PeriodicStats s = last_period(times, series.at("c_L"));
-    if (s.found) {
-      json st = compared_value(s.frequency * fluid.at("body_diameter").get<double>() / p.inflow.mean_velocity,
-                         reference.value("St", json()));
-      record.set_quantity("St", st);
-    }
+  set_strouhal(times, series, fluid, p, reference, record);
+}
+
+}  // namespace
+
+void run_fluid(const CaseFile& case_file, RunRecord& record) {
+  const json& settings = case_file.settings;
+  Mesh mesh;
+  {
+    auto t = record.phase("mesh");
+    mesh = load_mesh(settings.at("geometry"), record.comm());
   }
+  const json& fluid = settings.at("fluid");
+  const FluidParameters p = fluid_parameters_from_json(fluid);
+  NavierStokes ns(mesh, p, solver_parameters_from_json(settings.value("solver", json::object())));
+  add_case_conditions(ns);
+  const Quantities quantities(ns, fluid);
+  record.set_mesh(mesh.num_global_cells, mesh.num_global_vertices,
+                  {{"u", mesh.num_global_vertices * mesh.dim}, {"p", mesh.num_global_vertices}});
+  const bool write_fields = settings.at("output").at("fields").get<bool>();
+  std::unique_ptr<FieldOutput> output;
+  if (write_fields) output = std::make_unique<FieldOutput>(ns, record.directory().string());
+  if (mesh.rank() == 0)
+    std::cout << fmt::format("  fluid P1-P1 GLS on {} cells, {} dofs, {}\n", mesh.num_global_cells,
+                             ns.space().num_global_dofs(), ns.solver_description());
+
+  const StepRecorder report = [&](long step, double t, const StepResult& r) {
+    record.add_phase_seconds("assembly", r.assembly_seconds);
+    record.add_phase_seconds("solve", r.solve_seconds);
+    StepReport row;
+    row.step = step;
+    row.time = t;
+    row.iterations.nonlinear = r.iterations;
+    row.iterations.linear = r.linear_iterations;
+    row.values = quantities.measure();
+    row.values.push_back({"residual", r.residual_norm});
+    record.end_step(row);
+    return row;
+  };
+  if (p.steady || !settings.contains("time"))
+    run_steady(settings, ns, report, output.get(), record, fluid.at("reference"));
+  else
+    run_transient(settings, p, ns, report, output.get(), record);
 }
 
 }  // namespace fsilab::fluid

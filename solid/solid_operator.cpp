@@ -153,89 +153,93 @@ Teuchos::RCP<la::FECrsMatrix> SolidOperator::mass() const {
 
 Teuchos::RCP<la::Vector> SolidOperator::external_force() const {
   auto b = assembler_.new_rhs();
-  const int d = mesh_->dim, degree = space_.degree();
-  if (body_force_) {
-    dispatch(d, degree, [&](auto Dc, auto Pc) {
-      constexpr int D = decltype(Dc)::value, Degree = decltype(Pc)::value;
-      constexpr int Nodes = nodes_per_cell<D, Degree>();
-      const ReferenceTabulation tab(D, Degree, 2 * Degree + 2);
-      assembler_.add_cells<Nodes * D>(*b, [&](int c, ElementVector<Nodes * D>& be) {
-        const auto map = cell_map<D>(*mesh_, c);
-        for (int q = 0; q < tab.rule->size(); ++q) {
-          const auto X = map.map(tab.rule->points[q]);
-          double f[3] = {0, 0, 0};
-          body_force_(X.data(), f);
-          const double w = tab.rule->weights[q] * std::abs(map.det);
-          for (int i = 0; i < Nodes; ++i)
-            for (int a = 0; a < D; ++a) be[i * D + a] += w * f[a] * tab.value(q, i);
-        }
-      });
-    });
-  }
-
-  // Facet terms: each facet quadrature point is mapped to the reference coordinates of the
-  // cell it belongs to, and the cell's whole basis is used (the nodes off the facet vanish
-  // there), which avoids a separate facet numbering of the nodes.
-  if (!tractions_.empty() || traction_field_) {
-    auto bv = b->getDataNonConst(0);
-    const int npc = space_.nodes_per_cell();
-    std::vector<double> gauss, gauss_w, phi(npc);
-    std::vector<std::array<double, 3>> points;  // barycentric coordinates on the facet
-    std::vector<double> weights;
-    if (d == 2) {
-      gauss_legendre_01(degree + 2, gauss, gauss_w);
-      for (std::size_t q = 0; q < gauss.size(); ++q) {
-        points.push_back({1.0 - gauss[q], gauss[q], 0.0});
-        weights.push_back(gauss_w[q]);
-      }
-    } else {
-      const auto& rule = simplex_quadrature(2, 2 * degree + 2);
-      for (int q = 0; q < rule.size(); ++q) {
-        points.push_back({1.0 - rule.points[q][0] - rule.points[q][1], rule.points[q][0], rule.points[q][1]});
-        weights.push_back(2.0 * rule.weights[q]);
-      }
-    }
-    auto traction_values = traction_field_ ? traction_field_->getData(0) : Teuchos::ArrayRCP<const double>();
-    const auto has = [](const std::vector<int>& markers, int m) {
-      return std::find(markers.begin(), markers.end(), m) != markers.end();
-    };
-    for (int f = 0; f < mesh_->num_facets(); ++f) {
-      const int marker = mesh_->facet_marker[f];
-      const bool field_here = traction_field_ && has(traction_field_markers_, marker);
-      bool function_here = false;
-      for (const auto& t : tractions_) function_here = function_here || has(t.markers, marker);
-      if (!field_here && !function_here) continue;
-      const int c = mesh_->facet_cell[f];
-      const int* cv = mesh_->cell_vertices(c);
-      const int* fv = &mesh_->facets[static_cast<std::size_t>(f) * d];
-      const double measure = mesh_->facet_measure(f);
-      const int* nodes = space_.cell_nodes(c);
-      const int* dofs = assembler_.cell_dofs(c);
-      for (std::size_t q = 0; q < points.size(); ++q) {
-        double X[3] = {0, 0, 0}, lambda[4] = {0, 0, 0, 0};
-        for (int i = 0; i < d; ++i) {
-          for (int k = 0; k < d; ++k) X[k] += points[q][i] * mesh_->vertex(fv[i])[k];
-          for (int k = 0; k <= d; ++k)
-            if (cv[k] == fv[i]) lambda[k] = points[q][i];
-        }
-        lagrange_basis(d, degree, {lambda[1], lambda[2], d == 3 ? lambda[3] : 0.0}, phi.data(), nullptr);
-        double t[3] = {0, 0, 0};
-        for (const auto& term : tractions_)
-          if (has(term.markers, marker)) {
-            double ti[3] = {0, 0, 0};
-            term.function(X, ti);
-            for (int k = 0; k < d; ++k) t[k] += ti[k];
-          }
-        if (field_here)
-          for (int i = 0; i < npc; ++i)
-            for (int k = 0; k < d; ++k) t[k] += phi[i] * traction_values[nodes[i] * d + k];
-        const double w = weights[q] * measure;
-        for (int i = 0; i < npc; ++i)
-          for (int k = 0; k < d; ++k) bv[dofs[i * d + k]] += w * t[k] * phi[i];
-      }
-    }
-  }
+  if (body_force_) add_body_force(*b);
+  if (!tractions_.empty() || traction_field_) add_tractions(*b);
   return Assembler::finish(*b);
+}
+
+void SolidOperator::add_body_force(la::FEMultiVector& b) const {
+  const int d = mesh_->dim, degree = space_.degree();
+  dispatch(d, degree, [&](auto Dc, auto Pc) {
+    constexpr int D = decltype(Dc)::value, Degree = decltype(Pc)::value;
+    constexpr int Nodes = nodes_per_cell<D, Degree>();
+    const ReferenceTabulation tab(D, Degree, 2 * Degree + 2);
+    assembler_.add_cells<Nodes * D>(b, [&](int c, ElementVector<Nodes * D>& be) {
+      const auto map = cell_map<D>(*mesh_, c);
+      for (int q = 0; q < tab.rule->size(); ++q) {
+        const auto X = map.map(tab.rule->points[q]);
+        double f[3] = {0, 0, 0};
+        body_force_(X.data(), f);
+        const double w = tab.rule->weights[q] * std::abs(map.det);
+        for (int i = 0; i < Nodes; ++i)
+          for (int a = 0; a < D; ++a) be[i * D + a] += w * f[a] * tab.value(q, i);
+      }
+    });
+  });
+}
+
+// Facet terms: each facet quadrature point is mapped to the reference coordinates of the
+// cell it belongs to, and the cell's whole basis is used (the nodes off the facet vanish
+// there), which avoids a separate facet numbering of the nodes.
+void SolidOperator::add_tractions(la::FEMultiVector& b) const {
+  const int d = mesh_->dim, degree = space_.degree();
+  auto bv = b.getDataNonConst(0);
+  const int npc = space_.nodes_per_cell();
+  std::vector<double> gauss, gauss_w, phi(npc);
+  std::vector<std::array<double, 3>> points;  // barycentric coordinates on the facet
+  std::vector<double> weights;
+  if (d == 2) {
+    gauss_legendre_01(degree + 2, gauss, gauss_w);
+    for (std::size_t q = 0; q < gauss.size(); ++q) {
+      points.push_back({1.0 - gauss[q], gauss[q], 0.0});
+      weights.push_back(gauss_w[q]);
+    }
+  } else {
+    const auto& rule = simplex_quadrature(2, 2 * degree + 2);
+    for (int q = 0; q < rule.size(); ++q) {
+      points.push_back({1.0 - rule.points[q][0] - rule.points[q][1], rule.points[q][0], rule.points[q][1]});
+      weights.push_back(2.0 * rule.weights[q]);
+    }
+  }
+  auto traction_values = traction_field_ ? traction_field_->getData(0) : Teuchos::ArrayRCP<const double>();
+  const auto has = [](const std::vector<int>& markers, int m) {
+    return std::find(markers.begin(), markers.end(), m) != markers.end();
+  };
+  for (int f = 0; f < mesh_->num_facets(); ++f) {
+    const int marker = mesh_->facet_marker[f];
+    const bool field_here = traction_field_ && has(traction_field_markers_, marker);
+    bool function_here = false;
+    for (const auto& t : tractions_) function_here = function_here || has(t.markers, marker);
+    if (!field_here && !function_here) continue;
+    const int c = mesh_->facet_cell[f];
+    const int* cv = mesh_->cell_vertices(c);
+    const int* fv = &mesh_->facets[static_cast<std::size_t>(f) * d];
+    const double measure = mesh_->facet_measure(f);
+    const int* nodes = space_.cell_nodes(c);
+    const int* dofs = assembler_.cell_dofs(c);
+    for (std::size_t q = 0; q < points.size(); ++q) {
+      double X[3] = {0, 0, 0}, lambda[4] = {0, 0, 0, 0};
+      for (int i = 0; i < d; ++i) {
+        for (int k = 0; k < d; ++k) X[k] += points[q][i] * mesh_->vertex(fv[i])[k];
+        for (int k = 0; k <= d; ++k)
+          if (cv[k] == fv[i]) lambda[k] = points[q][i];
+      }
+      lagrange_basis(d, degree, {lambda[1], lambda[2], d == 3 ? lambda[3] : 0.0}, phi.data(), nullptr);
+      double t[3] = {0, 0, 0};
+      for (const auto& term : tractions_)
+        if (has(term.markers, marker)) {
+          double ti[3] = {0, 0, 0};
+          term.function(X, ti);
+          for (int k = 0; k < d; ++k) t[k] += ti[k];
+        }
+      if (field_here)
+        for (int i = 0; i < npc; ++i)
+          for (int k = 0; k < d; ++k) t[k] += phi[i] * traction_values[nodes[i] * d + k];
+      const double w = weights[q] * measure;
+      for (int i = 0; i < npc; ++i)
+        for (int k = 0; k < d; ++k) bv[dofs[i * d + k]] += w * t[k] * phi[i];
+    }
+  }
 }
 
 double SolidOperator::strain_energy(const la::Vector& u) const {

@@ -74,6 +74,10 @@ class SolidOperator {
     TractionFunction function;
   };
 
+  void add_body_force(la::FEMultiVector& b) const;
+  /// The traction functions and the traction field on their facets.
+  void add_tractions(la::FEMultiVector& b) const;
+
   const Mesh* mesh_;
   FunctionSpace space_;
   Assembler assembler_;

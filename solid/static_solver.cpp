@@ -1,6 +1,7 @@
 #include "solid/static_solver.hpp"
 
 #include "core/run_record.hpp"
+#include "core/stopwatch.hpp"
 
 #include <fmt/format.h>
 
@@ -28,7 +29,7 @@ std::vector<LoadStep> solve_static(const SolidOperator& op, la::Vector& u, const
     };
     problem.jacobian = [&](const la::Vector& x) -> Teuchos::RCP<la::CrsMatrix> { return op.tangent(x); };
     step.newton = newton_solve(problem, u, target, solver, settings.newton);
-    step.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    step.seconds = seconds_since(t0);
     steps.push_back(step);
     if (on_step) on_step(step);
     if (!step.newton.converged)

@@ -2,6 +2,29 @@
 # A file named test_<name>_mpi.cpp is also registered on 2 MPI ranks as "<name>_np2".
 # Tests find their data through FSILAB_SOURCE_DIR and their scratch space through
 # FSILAB_TEST_OUTPUT_DIR (one folder per test, under the build tree).
+#
+# Labels, so that a contributor runs what fits the moment (ctest -L unit before a commit):
+#   unit         fast and single-process: the default for a test not listed below
+#   convergence  rates over several nested meshes (manufactured and exact solutions)
+#   case         runs of real cases (benchmark or verification case files, the built binary)
+#   mpi          every <name>_np2 entry (2 ranks), whatever its single-rank entry is
+# A test's label is chosen by its name here; `ctest -L` matches labels as a regular expression,
+# so no label may contain another.
+set(FSILAB_CASE_TESTS
+  compare coupling_fsi1 coupling_fsi1_ranks coupling_pressure_wave coupling_restart fluid_cfd1
+  run_cases solid_csm unified_fsi1 unified_fsi3_window unified_restart unified_step_control)
+set(FSILAB_CONVERGENCE_TESTS convergence fluid_kovasznay solid_manufactured)
+
+function(fsilab_test_label name out)
+  if(name IN_LIST FSILAB_CASE_TESTS)
+    set(${out} case PARENT_SCOPE)
+  elseif(name IN_LIST FSILAB_CONVERGENCE_TESTS)
+    set(${out} convergence PARENT_SCOPE)
+  else()
+    set(${out} unit PARENT_SCOPE)
+  endif()
+endfunction()
+
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 set(mpirun ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
 foreach(src ${test_sources})
@@ -23,10 +46,21 @@ foreach(src ${test_sources})
   endif()
   if(name MATCHES "_mpi$")
     string(REGEX REPLACE "_mpi$" "" base ${name})
+    fsilab_test_label(${base} label)
     add_test(NAME ${base} COMMAND ${mpirun} -np 1 $<TARGET_FILE:${stem}>)
     add_test(NAME ${base}_np2 COMMAND ${mpirun} -np 2 $<TARGET_FILE:${stem}>)
     set_tests_properties(${base} ${base}_np2 PROPERTIES PROCESSORS 2)
+    set_tests_properties(${base} PROPERTIES LABELS ${label})
+    set_tests_properties(${base}_np2 PROPERTIES LABELS mpi)
   else()
+    fsilab_test_label(${name} label)
     add_test(NAME ${name} COMMAND $<TARGET_FILE:${stem}>)
+    set_tests_properties(${name} PROPERTIES LABELS ${label})
   endif()
 endforeach()
+
+# The size rules of the solver modules (no file over 500 lines, no function over 80).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME code_sizes COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_sizes.py
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(code_sizes PROPERTIES LABELS unit)

@@ -2,6 +2,7 @@
 
 #include "core/assembler.hpp"
 #include "core/lagrange.hpp"
+#include "core/stopwatch.hpp"
 #include "verification/manufactured.hpp"
 
 #include <chrono>
@@ -12,11 +13,7 @@ namespace fsilab::verification {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using Clock = SteadyClock;
 
 template <int D, int Degree>
 void assemble_and_solve(const Mesh& mesh, const EllipticSettings& s, EllipticResult& result) {
