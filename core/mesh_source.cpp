@@ -1,5 +1,6 @@
 #include "core/mesh_source.hpp"
 
+#include "core/collective.hpp"
 #include "core/gmsh_io.hpp"
 #include "core/mesh_region.hpp"
 #include "core/partition.hpp"
@@ -46,13 +47,7 @@ Mesh load_mesh(const nlohmann::json& geometry, MPI_Comm comm) {
   } catch (const std::exception& e) {
     error = e.what();
   }
-  int length = static_cast<int>(error.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
-  if (length > 0) {
-    error.resize(length);
-    MPI_Bcast(error.data(), length, MPI_CHAR, 0, comm);
-    throw std::runtime_error(error);
-  }
+  throw_on_every_rank(comm, error);
   Mesh mesh = distribute(global, comm);
   int inverted = -1;
   for (int c = 0; c < mesh.num_cells() && inverted < 0; ++c)

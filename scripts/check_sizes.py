@@ -9,6 +9,7 @@ is a function body when its header reads like a signature, and a table otherwise
 
 Exit status: 0 when nothing is over, 1 with the list when something is.
 Usage: check_sizes.py [SOURCE_DIR]   (default: the repository holding this script)
+       check_sizes.py --self-test    (the scanner on snippets whose answer is known)
 """
 
 import os
@@ -25,8 +26,6 @@ MAX_FUNCTION_LINES = 80
 EXCEPTIONS = {
     "core/case_schema_fluid.cpp:add_fluid_keys":
         "the schema's key list of the fluid module, one key per statement",
-    "core/case_schema_keys.cpp:add_case_keys":
-        "the schema's key list of the case's own sections, one key per statement",
 }
 
 SCOPE_KEYWORDS = ("namespace", "class", "struct", "union", "extern")
@@ -189,7 +188,9 @@ def scan(code, start, end, results):
                 scan(code, k + 1, close, results)
             elif kind == "function":
                 first = header_start + len(header) - len(header.lstrip())
-                first += len(code[first:k]) - len(code[first:k].lstrip())
+                access = re.match(r"(public|private|protected)\s*:\s*", code[first:k])
+                if access:
+                    first += access.end()
                 results.append((function_name(header), line_of(code, first), line_of(code, close)))
             k = close
             header_start = close + 1
@@ -218,7 +219,8 @@ def skip_initializers(code, header_start, k, end):
 
 
 def check(root):
-    problems = []
+    """(problems, used exception keys) over the modules under `root`."""
+    problems, used = [], set()
     for module in MODULES:
         directory = os.path.join(root, module)
         if not os.path.isdir(directory):
@@ -234,22 +236,69 @@ def check(root):
                 problems.append(f"{rel}: {lines} lines (file limit {MAX_FILE_LINES})")
             for fn, first, last in functions(blank_out(text)):
                 length = last - first + 1
-                if length > MAX_FUNCTION_LINES and f"{rel}:{fn.split('::')[-1]}" not in EXCEPTIONS \
-                        and f"{rel}:{fn}" not in EXCEPTIONS:
-                    problems.append(f"{rel}:{first}: {fn} is {length} lines "
-                                    f"(function limit {MAX_FUNCTION_LINES})")
-    return problems
+                if length <= MAX_FUNCTION_LINES:
+                    continue
+                key = f"{rel}:{fn.split('::')[-1]}"
+                if key in EXCEPTIONS:
+                    used.add(key)
+                    continue
+                problems.append(f"{rel}:{first}: {fn} is {length} lines (function limit {MAX_FUNCTION_LINES})")
+    return problems, used
+
+
+SELF_TEST = """
+namespace a { namespace {
+const std::vector<int> table = {
+  1, 2, 3};
+}  // namespace
+template <class T>
+T twice(T x) {
+  return 2 * x;
+}
+class Box : public Base {
+ public:
+  Box(int n) : n_(n), v_{1, 2}, f_([](int k) { return k; }) {
+    if (n) { n_ = 0; }
+  }
+  int size() const override { return n_; }
+ private:
+  int n_ = 0;
+};
+Box::Box(const Box& o)
+    : n_(o.n_),
+      v_{o.v_} {
+  const char* s = "}{";  // }
+}
+auto f = [](int x) -> int {
+  return x;
+};
+}
+"""
+
+
+def self_test():
+    found = functions(blank_out(SELF_TEST))
+    expected = [("twice", 6, 9), ("Box", 12, 14), ("size", 15, 15), ("Box::Box", 19, 23), ("?", 24, 26)]
+    if found != expected:
+        print(f"scanner self-test failed: found {found}, expected {expected}")
+        return 1
+    print("scanner self-test passed")
+    return 0
 
 
 def main(argv):
+    if len(argv) > 1 and argv[1] == "--self-test":
+        return self_test()
     root = argv[1] if len(argv) > 1 else os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    problems = check(root)
+    problems, used = check(root)
+    for key in sorted(set(EXCEPTIONS) - used):
+        print(f"note: the exception {key} is no longer needed (nothing over the limit by that name)")
     for p in problems:
         print(p)
     if problems:
         print(f"{len(problems)} over the limits")
         return 1
-    print("no file over %d lines, no function over %d lines" % (MAX_FILE_LINES, MAX_FUNCTION_LINES))
+    print(f"no file over {MAX_FILE_LINES} lines, no function over {MAX_FUNCTION_LINES} lines")
     return 0
 
 

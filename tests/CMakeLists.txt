@@ -63,4 +63,6 @@ endforeach()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME code_sizes COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_sizes.py
          ${PROJECT_SOURCE_DIR})
-set_tests_properties(code_sizes PROPERTIES LABELS unit)
+add_test(NAME code_sizes_scanner COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_sizes.py
+         --self-test)
+set_tests_properties(code_sizes code_sizes_scanner PROPERTIES LABELS unit)
