@@ -1,8 +1,8 @@
 #pragma once
 /// One linear-solver facade for every module: a Teuchos parameter list (the case file's
-/// free `solver:` section) picks Amesos2 (direct) or Belos (Krylov) with an Ifpack2 or MueLu
-/// preconditioner. The Trilinos solver packages stay behind a pimpl, so that a module
-/// including this header does not pay for their templates.
+/// free `solver:` section) picks a direct solve (UMFPACK, or an Amesos2 solver) or Belos
+/// (Krylov) with an Ifpack2, MueLu or Teko preconditioner. The solver packages stay behind a
+/// pimpl, so that a module including this header does not pay for their templates.
 ///
 /// Parameters (defaults in brackets; string values compare case-insensitively):
 ///   type               "direct" | "krylov"                                     ["krylov"]

@@ -6,13 +6,15 @@
 # Labels, so that a contributor runs what fits the moment (ctest -L unit before a commit):
 #   unit         fast and single-process: the default for a test not listed below
 #   convergence  rates over several nested meshes (manufactured and exact solutions)
-#   case         runs of real cases (benchmark or verification case files, the built binary)
+#   case         runs of real cases (benchmark or verification case files) and of the built
+#                binary (cli: each start of fsilab costs about a second of MPI start-up)
 #   mpi          every <name>_np2 entry (2 ranks), whatever its single-rank entry is
 # A test's label is chosen by its name here; `ctest -L` matches labels as a regular expression,
 # so no label may contain another.
 set(FSILAB_CASE_TESTS
-  compare coupling_fsi1 coupling_fsi1_ranks coupling_pressure_wave coupling_restart fluid_cfd1
-  run_cases solid_csm unified_fsi1 unified_fsi3_window unified_restart unified_step_control)
+  cli compare coupling_added_mass_model coupling_fsi1 coupling_fsi1_ranks coupling_pressure_wave
+  coupling_restart fluid_cfd1 run_cases solid_csm unified_fsi1 unified_fsi3_window unified_restart
+  unified_step_control)
 set(FSILAB_CONVERGENCE_TESTS convergence fluid_kovasznay solid_manufactured)
 
 function(fsilab_test_label name out)
