@@ -24,6 +24,7 @@
 #include "app/commands.hpp"
 #include "app/compare.hpp"
 #include "core/case_file.hpp"
+#include "core/value_text.hpp"
 
 namespace fsilab::app {
 
@@ -51,12 +52,6 @@ struct Run {
   fs::path dir;
 };
 
-std::string join(const std::vector<std::string>& values) {
-  std::string text;
-  for (const std::string& v : values) text += (text.empty() ? "" : ",") + v;
-  return text;
-}
-
 // Strategy x level x time step. An axis left out stays at the case's own value (no override),
 // so `compare CASE` alone is one run of the case as it stands.
 std::vector<Run> expand_grid(const CompareOptions& o, const fs::path& case_file) {
@@ -75,7 +70,7 @@ std::vector<Run> expand_grid(const CompareOptions& o, const fs::path& case_file)
     throw UsageError(fmt::format(
         "--dt {}: case '{}' has no time section (a steady problem), so there is no time step to "
         "vary; leave --dt out",
-        join(o.dts), o.case_name));
+        value_text::join(o.dts, ","), o.case_name));
 
   const auto axis = [](const std::vector<std::string>& values) {
     return values.empty() ? std::vector<std::string>{""} : values;
@@ -92,7 +87,7 @@ std::vector<Run> expand_grid(const CompareOptions& o, const fs::path& case_file)
                              const std::vector<std::string>& all) {
           if (value.empty()) return;
           run.overrides.push_back(
-              {key, value, fmt::format("{} {} (value {})", option, join(all), value)});
+              {key, value, fmt::format("{} {} (value {})", option, value_text::join(all, ","), value)});
           run.sets.push_back(key);
         };
         add("strategy", strategy, "--strategies", o.strategies);

@@ -1,8 +1,12 @@
+// The case file's `solver:` section as the Teuchos parameter list the linear-solver facade reads.
 #include "core/linear_solver.hpp"
+
 #include "core/linear_solver_options.hpp"
 
 #include <algorithm>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include <Teuchos_Array.hpp>
 #include <Teuchos_ParameterList.hpp>
@@ -72,10 +76,10 @@ Teuchos::ParameterList solver_parameters_from_json(const nlohmann::json& section
   ParameterList list("solver");
   for (const auto& [key, value] : section.items()) {
     // "fill_level" is "fill level": a key with spaces cannot be written in a --set path.
+    const std::vector<std::string>& known = linear_solver::known_keys();
     std::string name = key;
     std::replace(name.begin(), name.end(), '_', ' ');
-    if (name == key || std::find(linear_solver::known_keys().begin(), linear_solver::known_keys().end(), name) ==
-                             linear_solver::known_keys().end()) name = key;
+    if (name == key || std::find(known.begin(), known.end(), name) == known.end()) name = key;
     if (list.isParameter(name) || list.isSublist(name)) fail("'" + key + "' is given twice (as '" + name + "' too)");
     set_from_json(list, name, value, key);
   }
