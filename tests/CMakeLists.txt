@@ -14,7 +14,7 @@
 set(FSILAB_CASE_TESTS
   cli compare coupling_added_mass_model coupling_fsi1 coupling_fsi1_ranks coupling_pressure_wave
   coupling_restart fluid_cfd1 run_cases solid_csm unified_fsi1 unified_fsi3_window unified_restart
-  unified_step_control)
+  unified_step_control interrupt_resume)
 set(FSILAB_CONVERGENCE_TESTS convergence fluid_kovasznay solid_manufactured)
 
 function(fsilab_test_label name out)
@@ -68,3 +68,7 @@ add_test(NAME code_sizes COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scr
 add_test(NAME code_sizes_scanner COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_sizes.py
          --self-test)
 set_tests_properties(code_sizes code_sizes_scanner PROPERTIES LABELS unit)
+# The module dependency rules of README "Layout" (unified/ includes nothing from coupling/, ...).
+add_test(NAME module_dependencies COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_dependencies.py
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(module_dependencies PROPERTIES LABELS unit)
