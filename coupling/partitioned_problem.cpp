@@ -59,7 +59,10 @@ Regions split_regions(const json& settings, MPI_Comm comm) {
 PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) {
   const json& cs = settings.at("coupling");
   strategy = settings.at("strategy");
-  if (strategy == "unified") throw std::runtime_error("problem fsi is the partitioned solver: pick a coupling scheme with --strategy (aitken, iqn-ils, ...), not unified");
+  if (strategy == "unified")
+    throw std::runtime_error(
+        "problem fsi is the partitioned solver: pick a coupling scheme with --strategy (aitken, iqn-ils, ...), not "
+        "unified");
   const std::string interface_name = cs.at("interface");
   std::vector<int> fluid_parent, solid_parent;
   {
@@ -86,7 +89,8 @@ PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) 
   if (!sc.gravity.empty()) solid_operator->set_gravity(sc.gravity);
   solid_solver = std::make_unique<LinearSolver>(solver_list);
   const std::vector<int> clamp = solid_operator->boundary_dofs(tags_of(solid_mesh, sc.clamped));
-  solid = std::make_unique<solid::CouplingInterface>(*solid_operator, std::vector<int>{solid_mesh.names.facet_tag(interface_name)},
+  solid = std::make_unique<solid::CouplingInterface>(*solid_operator,
+                                                     std::vector<int>{solid_mesh.names.facet_tag(interface_name)},
                                                      clamp, *sc.scheme, *solid_solver, sc.newton);
   solid->initialize(0.0);
   if (!sc.probe.empty())
@@ -105,18 +109,20 @@ PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) 
   const long long n_interface = static_cast<long long>(interface->global_size()) * d;
   record.set_mesh(fluid_mesh.num_global_cells + solid_mesh.num_global_cells,
                   fluid_mesh.num_global_vertices + solid_mesh.num_global_vertices - interface->global_size(),
-                  {{"u", fluid_mesh.num_global_vertices * d}, {"p", fluid_mesh.num_global_vertices},
-                   {"displacement", solid_operator->space().num_global_dofs()}, {"interface", n_interface}});
+                  {{"u", fluid_mesh.num_global_vertices * d},
+                   {"p", fluid_mesh.num_global_vertices},
+                   {"displacement", solid_operator->space().num_global_dofs()},
+                   {"interface", n_interface}});
 
   scheme = fixed_point::make_acceleration(strategy, cs.value(strategy, json::object()));
   criteria = fixed_point::criteria_from_json(cs.value("convergence", json::object()));
   predictor = std::make_unique<InterfacePredictor>(cs.at("predictor_order").get<int>());
   verbose = cs.at("verbose").get<bool>();
   if (fluid_mesh.rank() == 0)
-    std::cout << fmt::format("  fsi {}: fluid {} cells ({} dofs), solid {} cells ({} dofs, P{}), {} interface vertices\n",
-                             strategy, fluid_mesh.num_global_cells, fluid->space().num_global_dofs(),
-                             solid_mesh.num_global_cells, solid_operator->space().num_global_dofs(), sc.degree,
-                             interface->global_size());
+    std::cout << fmt::format(
+        "  fsi {}: fluid {} cells ({} dofs), solid {} cells ({} dofs, P{}), {} interface vertices\n", strategy,
+        fluid_mesh.num_global_cells, fluid->space().num_global_dofs(), solid_mesh.num_global_cells,
+        solid_operator->space().num_global_dofs(), sc.degree, interface->global_size());
 }
 
 }  // namespace fsilab::coupling

@@ -39,7 +39,7 @@ struct PartitionedProblem {
   Mesh fluid_mesh, solid_mesh;
   fluid::FluidParameters fluid_parameters;
   std::unique_ptr<fluid::NavierStokes> fluid;
-  std::vector<int> body;                                       ///< fluid.body's tags (drag, lift)
+  std::vector<int> body;                                             ///< fluid.body's tags (drag, lift)
   std::vector<std::pair<std::string, std::vector<int>>> flow_rates;  ///< Q_<group> and its tags
   solid::SolidCase solid_case;
   std::unique_ptr<solid::SolidOperator> solid_operator;

@@ -39,7 +39,8 @@ void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, S
   if (p.verbose && p.fluid_mesh.rank() == 0) {
     std::string res;
     for (double rn : report.residual_norms) res += fmt::format(" {:.2e}", rn);
-    std::cout << fmt::format("  step {} t {:.4f}: {} {} its, residuals{}\n", n, t, report.scheme, report.iterations, res);
+    std::cout << fmt::format("  step {} t {:.4f}: {} {} its, residuals{}\n", n, t, report.scheme, report.iterations,
+                             res);
   }
   if (!report.converged() && report.status != fixed_point::IterationStatus::single_pass)
     throw Diverged(fmt::format("coupling {}: {}", to_string(report.status), report.reason));  // the loop names the step
@@ -83,8 +84,10 @@ void PartitionedStepper::measure(const InterfaceVector& x, StepQuantities& quant
 }
 
 json PartitionedStepper::totals() const {
-  return {{"total_coupling", totals_.coupling}, {"max_coupling", totals_.max_coupling},
-          {"total_fluid", totals_.fluid},       {"total_solid", totals_.solid},
+  return {{"total_coupling", totals_.coupling},
+          {"max_coupling", totals_.max_coupling},
+          {"total_fluid", totals_.fluid},
+          {"total_solid", totals_.solid},
           {"total_fluid_factorizations", totals_.fluid_factorizations}};
 }
 
@@ -127,7 +130,8 @@ json PartitionedStepper::quantity(const std::string&, const std::vector<double>&
 void PartitionedStepper::finish(RunRecord& record, long steps) {
   const PartitionedProblem& p = *problem_;
   const double mean = steps > 0 ? static_cast<double>(totals_.coupling) / static_cast<double>(steps) : 0.0;
-  record.set_quantity("coupling_iterations", {{"total", totals_.coupling}, {"mean", mean}, {"max", totals_.max_coupling}});
+  record.set_quantity("coupling_iterations",
+                      {{"total", totals_.coupling}, {"mean", mean}, {"max", totals_.max_coupling}});
   record.set_quantity("fluid_newton_iterations", {{"total", totals_.fluid}});
   record.set_quantity("solid_newton_iterations", {{"total", totals_.solid}});
   if (p.fluid_parameters.nonlinear.refactor_contraction > 0.0)  // else it equals the fluid's Newton iterations

@@ -18,11 +18,12 @@ RigidLeafletGeometry checked(RigidLeafletGeometry g) {
 }  // namespace
 
 RigidLeafletParticipant::RigidLeafletParticipant(MPI_Comm comm, const solid::HingeSettings& settings,
-                                                 RigidLeafletGeometry geometry, double angle0,
-                                                 double angular_velocity0, double t0)
+                                                 RigidLeafletGeometry geometry, double angle0, double angular_velocity0,
+                                                 double t0)
     : comm_(comm),
       geometry_(checked(std::move(geometry))),
-      leaflet_(settings, [](double, double, double) { return 0.0; }, angle0, angular_velocity0, t0),
+      leaflet_(
+          settings, [](double, double, double) { return 0.0; }, angle0, angular_velocity0, t0),
       saved_(leaflet_.state()),
       t_(t0) {}
 

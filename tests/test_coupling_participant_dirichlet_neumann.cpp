@@ -84,8 +84,8 @@ TEST(DirichletNeumann, OneEvaluationRedoesBothAndPassesTheDataOn) {
   dn.begin_step(1, 0.1, 0.1);
   InterfaceVector x(MPI_COMM_SELF, Eigen::VectorXd::Constant(3, 0.5)), x_tilde(MPI_COMM_SELF, 3);
   dn.map()(x, x_tilde);
-  const std::vector<std::string> order = {"flow.redo",      "structure.redo", "flow.motion",     "flow.solve",
-                                          "flow.load",      "structure.load", "structure.solve", "structure.motion"};
+  const std::vector<std::string> order = {"flow.redo", "structure.redo", "flow.motion",     "flow.solve",
+                                          "flow.load", "structure.load", "structure.solve", "structure.motion"};
   EXPECT_EQ(log.calls, order);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(x_tilde.local()[i], 0.25 * (1.0 - 2.0 * 0.5));
 }

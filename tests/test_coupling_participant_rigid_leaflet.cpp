@@ -63,14 +63,15 @@ TEST(RigidLeafletParticipant, MomentOfTheLoadDrivesTheHingeOde) {
     const RigidLeafletGeometry g = leaflet_geometry(sense);
     const InterfaceLoad f = leaflet_load();
     RigidLeafletParticipant participant(MPI_COMM_WORLD, free_hinge(), g, kAngle0);
-    solid::HingedLeaflet direct(free_hinge(), [&](double, double angle, double) { return direct_moment(g, f, angle); },
-                                kAngle0);
+    solid::HingedLeaflet direct(
+        free_hinge(), [&](double, double angle, double) { return direct_moment(g, f, angle); }, kAngle0);
     const double dt = 0.05;
     for (long n = 1; n <= 4; ++n) {
       const double t = n * dt;
       participant.begin_step(n, t, dt);
       participant.set_interface_load(f);
-      for (double angle : {kAngle0, 0.0, 1.0}) EXPECT_NEAR(participant.moment_at(angle), direct_moment(g, f, angle), 1e-16);
+      for (double angle : {kAngle0, 0.0, 1.0})
+        EXPECT_NEAR(participant.moment_at(angle), direct_moment(g, f, angle), 1e-16);
       participant.solve();
       direct.advance_to(t);
       EXPECT_NEAR(participant.leaflet().angle(), direct.angle(), 1e-10) << "sense " << sense << " step " << n;
