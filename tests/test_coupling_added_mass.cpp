@@ -23,8 +23,8 @@
 
 #include "fixed_point/factory.hpp"
 
-using namespace fsilab::coupling;
 using namespace fsilab::fixed_point;
+namespace fixed_point = fsilab::fixed_point;
 
 namespace {
 
@@ -61,14 +61,14 @@ struct Piston {
   double lagged_predictor() const { return u + dt * v + 0.5 * dt * dt * a; }
 
   FixedPointMap map() const {
-    return [this](const InterfaceVector& x, InterfaceVector& x_tilde) {
+    return [this](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) {
       x_tilde.local()[0] = H(x.local()[0]);
     };
   }
 };
 
-InterfaceVector scalar(double value) {
-  return InterfaceVector(MPI_COMM_SELF, Eigen::VectorXd::Constant(1, value));
+fixed_point::Vector scalar(double value) {
+  return fixed_point::Vector(MPI_COMM_SELF, Eigen::VectorXd::Constant(1, value));
 }
 
 /// Runs `steps` steps with `scheme` from the predictor u_n (explicit: the lagged predictor);
@@ -77,7 +77,7 @@ double run(Piston& piston, Acceleration& scheme, int steps, std::vector<fixed_po
            const ConvergenceCriteria& criteria = {}) {
   double largest = 0.0;
   for (int n = 0; n < steps; ++n) {
-    InterfaceVector x = scalar(scheme.name() == "explicit" ? piston.lagged_predictor() : piston.u);
+    fixed_point::Vector x = scalar(scheme.name() == "explicit" ? piston.lagged_predictor() : piston.u);
     reports.push_back(scheme.solve_step(piston.map(), x, criteria));
     piston.advance(x.local()[0]);
     largest = std::max(largest, std::abs(piston.u));
@@ -96,7 +96,7 @@ TEST(CouplingAddedMass, UndampedIterationDivergesAboveTheCriticalRatioAndConverg
   // Above: a result, not a crash — status, reason and the residual history, each residual
   // the previous one times the amplification factor computed by hand.
   Piston above{1.1};
-  InterfaceVector x = scalar(0.0);
+  fixed_point::Vector x = scalar(0.0);
   const auto diverged = undamped->solve_step(above.map(), x, criteria);
   EXPECT_EQ(diverged.status, fixed_point::IterationStatus::diverged) << diverged.reason;
   EXPECT_FALSE(diverged.reason.empty());
@@ -155,7 +155,7 @@ TEST(CouplingAddedMass, AitkenIqnIlsAndAndersonConvergeAtRatio10) {
   // Undamped, every iteration multiplies the residual by −9.975: diverged at once.
   {
     Piston piston{ratio};
-    InterfaceVector x = scalar(0.0);
+    fixed_point::Vector x = scalar(0.0);
     const auto report =
         make_acceleration("constant", {{"omega", 1.0}})->solve_step(piston.map(), x, {});
     EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged);

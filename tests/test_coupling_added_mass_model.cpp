@@ -15,6 +15,7 @@
 using namespace fsilab;
 using namespace fsilab::coupling;
 using namespace fsilab::fixed_point;
+namespace fixed_point = fsilab::fixed_point;
 
 namespace {
 
@@ -28,7 +29,7 @@ AddedMassModelParameters at_ratio(double ratio, int modes = 32) {
 }
 
 FixedPointMap map_of(const AddedMassModel& model) {
-  return [&model](const InterfaceVector& x, InterfaceVector& x_tilde) { x_tilde.local() = model.pass(x.local()); };
+  return [&model](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) { x_tilde.local() = model.pass(x.local()); };
 }
 
 // Steps the model `steps` times with `scheme` from the last state (predictor of order 0);
@@ -36,7 +37,7 @@ FixedPointMap map_of(const AddedMassModel& model) {
 int run_scheme(AddedMassModel& model, Acceleration& scheme, int steps, const ConvergenceCriteria& criteria) {
   int most = 0;
   for (int n = 0; n < steps; ++n) {
-    InterfaceVector x(MPI_COMM_SELF, model.displacement());
+    fixed_point::Vector x(MPI_COMM_SELF, model.displacement());
     const fixed_point::IterationReport report = scheme.solve_step(map_of(model), x, criteria);
     EXPECT_TRUE(report.converged()) << scheme.name() << " step " << n << ": " << report.reason;
     most = std::max(most, report.iterations);
@@ -78,7 +79,7 @@ TEST(CouplingAddedMassModel, UndampedIterationFailsExactlyBelowThePredictedCriti
   for (double factor : {0.98, 1.02}) {
     AddedMassModel model(at_ratio(factor * critical), dt);
     model.advance(model.monolithic_step());  // a state with a load and a motion
-    InterfaceVector x(MPI_COMM_SELF, model.displacement());
+    fixed_point::Vector x(MPI_COMM_SELF, model.displacement());
     const fixed_point::IterationReport report = undamped->solve_step(map_of(model), x, criteria);
     if (factor < 1.0)
       EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged) << report.reason;
@@ -96,7 +97,7 @@ TEST(CouplingAddedMassModel, BestConstantRelaxationContractsAtThePredictedRate) 
   criteria.absolute_tolerance = 0.0;
   auto relaxed = make_acceleration("constant", {{"omega", p.optimal_omega}});
   model.advance(model.monolithic_step());
-  InterfaceVector x(MPI_COMM_SELF, model.displacement());
+  fixed_point::Vector x(MPI_COMM_SELF, model.displacement());
   const fixed_point::IterationReport report = relaxed->solve_step(map_of(model), x, criteria);
   ASSERT_TRUE(report.converged()) << report.reason;
   // The map is diagonal in the modes, so every iteration shrinks |r| by at most the rate.

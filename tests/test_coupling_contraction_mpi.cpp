@@ -10,8 +10,8 @@
 
 #include "fixed_point/factory.hpp"
 
-using namespace fsilab::coupling;
 using namespace fsilab::fixed_point;
+namespace fixed_point = fsilab::fixed_point;
 
 namespace {
 
@@ -66,7 +66,7 @@ Rows split(MPI_Comm comm, Split how) {
   return rows;
 }
 
-Eigen::VectorXd gather(const InterfaceVector& x, const Rows& rows) {
+Eigen::VectorXd gather(const fixed_point::Vector& x, const Rows& rows) {
   Eigen::VectorXd all(n);
   MPI_Allgatherv(x.local().data(), rows.count, MPI_DOUBLE, all.data(), rows.counts.data(),
                  rows.firsts.data(), MPI_DOUBLE, x.comm());
@@ -75,7 +75,7 @@ Eigen::VectorXd gather(const InterfaceVector& x, const Rows& rows) {
 
 /// H on the split interface: gather x, apply A x + b, keep this rank's rows.
 FixedPointMap distributed_map(const Problem& p, const Rows& rows) {
-  return [&p, rows](const InterfaceVector& x, InterfaceVector& x_tilde) {
+  return [&p, rows](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) {
     x_tilde.local() = (p.A * gather(x, rows) + p.b).segment(rows.first, rows.count);
   };
 }
@@ -88,7 +88,7 @@ struct Solve {
 Solve solve(const std::string& scheme, const nlohmann::json& settings, const Problem& p,
             MPI_Comm comm, const ConvergenceCriteria& criteria, Split how = Split::blocks) {
   const Rows rows = split(comm, how);
-  InterfaceVector x(comm, rows.count);
+  fixed_point::Vector x(comm, rows.count);
   Solve s;
   s.report = make_acceleration(scheme, settings)->solve_step(distributed_map(p, rows), x, criteria);
   s.x = gather(x, rows);

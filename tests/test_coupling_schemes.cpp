@@ -15,19 +15,20 @@
 
 using namespace fsilab::coupling;
 using namespace fsilab::fixed_point;
+namespace fixed_point = fsilab::fixed_point;
 
 namespace {
 
-InterfaceVector vec(std::initializer_list<double> values) {
+fixed_point::Vector vec(std::initializer_list<double> values) {
   Eigen::VectorXd v(values.size());
   int i = 0;
   for (double x : values) v[i++] = x;
-  return InterfaceVector(MPI_COMM_SELF, v);
+  return fixed_point::Vector(MPI_COMM_SELF, v);
 }
 
 /// x ↦ J x + b.
 FixedPointMap affine_map(const Eigen::MatrixXd& J, const Eigen::VectorXd& b) {
-  return [J, b](const InterfaceVector& x, InterfaceVector& x_tilde) {
+  return [J, b](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) {
     x_tilde.local() = J * x.local() + b;
   };
 }
@@ -49,7 +50,7 @@ ConvergenceCriteria tolerance(double relative) {
   return c;
 }
 
-void expect_near(const InterfaceVector& a, std::initializer_list<double> b, double tol = 1e-14) {
+void expect_near(const fixed_point::Vector& a, std::initializer_list<double> b, double tol = 1e-14) {
   ASSERT_EQ(a.local_size(), static_cast<Eigen::Index>(b.size()));
   int i = 0;
   for (double v : b) EXPECT_NEAR(a.local()[i++], v, tol);
@@ -67,7 +68,7 @@ TEST(CouplingAitken, FirstStepsByHand) {
   settings.initial_omega = 0.5;
   AitkenRelaxation aitken(settings);
   const auto H = affine_map(Eigen::Vector2d(-0.5, 0.25).asDiagonal(), Eigen::Vector2d(1, 2));
-  InterfaceVector x = vec({0, 0}), x_tilde = vec({0, 0});
+  fixed_point::Vector x = vec({0, 0}), x_tilde = vec({0, 0});
   aitken.begin_step(x);
   H(x, x_tilde);
   EXPECT_EQ(aitken.accelerate(x, x_tilde).omega, 0.5);
@@ -79,7 +80,7 @@ TEST(CouplingAitken, FirstStepsByHand) {
 
   // The same through solve_step: the log holds the same ω.
   AitkenRelaxation again(settings);
-  InterfaceVector y = vec({0, 0});
+  fixed_point::Vector y = vec({0, 0});
   const auto report = again.solve_step(H, y, {});
   ASSERT_TRUE(report.converged()) << report.reason;
   ASSERT_GE(report.updates.size(), 2u);
@@ -95,7 +96,7 @@ TEST(CouplingAitken, CapFirstOmegaAndCarriedState) {
   settings.initial_omega = 0.5;
   settings.omega_max = 0.8;
   AitkenRelaxation capped(settings);
-  InterfaceVector x = vec({0, 0}), x_tilde = vec({0, 0});
+  fixed_point::Vector x = vec({0, 0}), x_tilde = vec({0, 0});
   capped.begin_step(x);
   H(x, x_tilde);
   capped.accelerate(x, x_tilde);
@@ -110,7 +111,7 @@ TEST(CouplingAitken, CapFirstOmegaAndCarriedState) {
   settings.first_omega = FirstOmega::previous;
   AitkenRelaxation previous(settings);
   EXPECT_TRUE(previous.carried_state().values["omega"].is_null());
-  InterfaceVector y = vec({0, 0});
+  fixed_point::Vector y = vec({0, 0});
   previous.solve_step(H, y, {});
   const double last = previous.omega();
   EXPECT_EQ(previous.carried_state().values["omega"].get<double>(), last);
@@ -129,7 +130,7 @@ TEST(CouplingAitken, OmegaCollapseIsAStall) {
   // iterate is converged to the noise level, Δr is noise and the secant factor shrinks
   // geometrically — Aitken's ω collapses towards 0, which is named as the stall.
   int calls = 0;
-  const FixedPointMap H = [&calls](const InterfaceVector& x, InterfaceVector& x_tilde) {
+  const FixedPointMap H = [&calls](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) {
     x_tilde.local() = 0.5 * x.local().array() + 1.0 + 1e-6 * std::sin(2.0 * calls++ + 1.0);
   };
   AitkenSettings settings;
@@ -138,7 +139,7 @@ TEST(CouplingAitken, OmegaCollapseIsAStall) {
   ConvergenceCriteria criteria;
   criteria.relative_tolerance = 1e-10;  // below the noise: never met
   criteria.stall_window = 0;            // the ω test alone
-  InterfaceVector x = vec({0.0});
+  fixed_point::Vector x = vec({0.0});
   const auto report = aitken.solve_step(H, x, criteria);
   EXPECT_EQ(report.status, fixed_point::IterationStatus::stalled) << report.reason;
   EXPECT_NE(report.reason.find("collapsed towards 0"), std::string::npos) << report.reason;
@@ -161,7 +162,7 @@ TEST(CouplingIqnIls, LinearProblemInAtMostNPlusOneIterations) {
   IqnIlsSettings settings;
   settings.filter_tolerance = 1e-10;
   IqnIls iqn(settings);
-  InterfaceVector x(MPI_COMM_SELF, n);
+  fixed_point::Vector x(MPI_COMM_SELF, n);
   const auto report = iqn.solve_step(affine_map(J, b), x, tolerance(1e-10));
   ASSERT_TRUE(report.converged()) << report.reason;
   EXPECT_LE(report.updates.size(), static_cast<std::size_t>(n + 1));
@@ -177,11 +178,11 @@ TEST(CouplingIqnIls, FilterDropsADuplicatedAndAZeroColumnAndSaysSo) {
   IqnIlsSettings settings;
   settings.initial_relaxation = 0.5;
   IqnIls iqn(settings);
-  InterfaceVector x = vec({0, 0, 0});
+  fixed_point::Vector x = vec({0, 0, 0});
   iqn.begin_step(x);
   auto step = [&](std::initializer_list<double> xk, std::initializer_list<double> rk) {
     x = vec(xk);
-    InterfaceVector x_tilde = x + vec(rk);
+    fixed_point::Vector x_tilde = x + vec(rk);
     return iqn.accelerate(x, x_tilde);
   };
   EXPECT_EQ(step({0, 0, 0}, {1, 0, 0}).columns, 0);
@@ -215,7 +216,7 @@ TEST(CouplingIqnIls, ReuseOfPastStepsLowersIterationCounts) {
     IqnIlsSettings settings;
     settings.reused_steps = reused_steps;
     IqnIls iqn(settings);
-    InterfaceVector x(MPI_COMM_SELF, n);
+    fixed_point::Vector x(MPI_COMM_SELF, n);
     int total = 0;
     for (int s = 0; s < steps; ++s) {
       const Eigen::MatrixXd J = J0 + 0.01 * s * E;
@@ -238,11 +239,11 @@ TEST(CouplingIqnIls, CarriedStateRoundTrip) {
   IqnIlsSettings settings;
   settings.reused_steps = 2;
   IqnIls a(settings), b_restored(settings);
-  InterfaceVector x(MPI_COMM_SELF, 4);
+  fixed_point::Vector x(MPI_COMM_SELF, 4);
   a.solve_step(affine_map(J, b), x, {});
   b_restored.restore(a.carried_state());
   EXPECT_EQ(b_restored.columns(), a.columns());
-  InterfaceVector xa = x, xb = x;
+  fixed_point::Vector xa = x, xb = x;
   const auto ra = a.solve_step(affine_map(J, 1.1 * b), xa, {});
   const auto rb = b_restored.solve_step(affine_map(J, 1.1 * b), xb, {});
   EXPECT_EQ(ra.iterations, rb.iterations);
@@ -251,15 +252,15 @@ TEST(CouplingIqnIls, CarriedStateRoundTrip) {
 }
 
 TEST(CouplingLoop, NonFiniteAndThrowingMapsAreResults) {
-  const FixedPointMap nan_map = [](const InterfaceVector&, InterfaceVector& x_tilde) {
+  const FixedPointMap nan_map = [](const fixed_point::Vector&, fixed_point::Vector& x_tilde) {
     x_tilde.local().setConstant(std::nan(""));
   };
-  const FixedPointMap throwing = [](const InterfaceVector&, InterfaceVector&) {
+  const FixedPointMap throwing = [](const fixed_point::Vector&, fixed_point::Vector&) {
     throw fsilab::Diverged("inverted cell 17");
   };
   for (const auto& name : scheme_names()) {
     auto scheme = make_acceleration(name);
-    InterfaceVector x = vec({1, 2});
+    fixed_point::Vector x = vec({1, 2});
     auto report = scheme->solve_step(nan_map, x, {});
     EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged) << name;
     EXPECT_NE(report.reason.find("not finite"), std::string::npos) << name << ": " << report.reason;
@@ -274,7 +275,7 @@ TEST(CouplingLoop, NonFiniteAndThrowingMapsAreResults) {
 TEST(CouplingLoop, IterationCapAndExplicitSinglePass) {
   const auto H = affine_map(Eigen::Matrix<double, 1, 1>(0.99), Eigen::Matrix<double, 1, 1>(1.0));
   auto constant = make_acceleration("constant", {{"omega", 1.0}});
-  InterfaceVector x = vec({0});
+  fixed_point::Vector x = vec({0});
   ConvergenceCriteria seven;
   seven.max_iterations = 7;
   const auto capped = constant->solve_step(H, x, seven);
@@ -292,7 +293,7 @@ TEST(CouplingLoop, IterationCapAndExplicitSinglePass) {
 
 TEST(CouplingAnderson, KinsolDrivesTheIteration) {
   AndersonKinsol anderson;
-  InterfaceVector x = vec({0, 0}), x_tilde = vec({0, 0});
+  fixed_point::Vector x = vec({0, 0}), x_tilde = vec({0, 0});
   EXPECT_THROW(anderson.accelerate(x, x_tilde), std::logic_error);
   // Anderson with m ≥ n solves a linear problem like IQN-ILS: x_1 = H(x_0) undamped, then
   // the secant updates; n = 2 needs 2 + 2 evaluations.
@@ -309,7 +310,7 @@ TEST(CouplingAnderson, KinsolDrivesTheIteration) {
   AndersonSettings settings;
   settings.damping = 0.5;
   AndersonKinsol damped(settings);
-  InterfaceVector y = vec({1, 1});
+  fixed_point::Vector y = vec({1, 1});
   ConvergenceCriteria two;
   two.max_iterations = 2;
   const auto one = damped.solve_step(H, y, two);
@@ -374,9 +375,9 @@ TEST(CouplingPredictor, ExactOnPolynomialsOfItsOrder) {
   EXPECT_THROW(InterfacePredictor(3), std::invalid_argument);
 }
 
-TEST(fixed_point::IterationReport, JsonRecordOfAStep) {
+TEST(IterationReport, JsonRecordOfAStep) {
   const auto H = affine_map(Eigen::Vector2d(-0.5, 0.25).asDiagonal(), Eigen::Vector2d(1, 2));
-  InterfaceVector x = vec({0, 0});
+  fixed_point::Vector x = vec({0, 0});
   const auto json = make_acceleration("aitken")->solve_step(H, x, {}).to_json();
   EXPECT_EQ(json["scheme"], "aitken");
   EXPECT_EQ(json["status"], "converged");

@@ -4,6 +4,7 @@
 // uninterrupted run's bitwise in every column but the timings. Real signals to real
 // processes, sent at whatever step the run has reached, on 1 and 2 ranks, for the unified
 // solver and the partitioned coupling.
+#pragma once
 #include "support/json_file.hpp"
 
 #include <fmt/format.h>
@@ -21,9 +22,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace fs = std::filesystem;
 
-namespace {
+namespace fsilab::test {
+
+namespace fs = std::filesystem;
 
 struct Setup {
   std::string strategy, dt, end;
@@ -33,24 +35,24 @@ struct Setup {
 
 // A clean environment: this test process is an MPI singleton, whose variables would make a
 // child mpirun take itself for one of its ranks.
-std::string launcher(int ranks) {
+inline std::string launcher(int ranks) {
   const std::string env = "env -i PATH=/usr/bin:/bin HOME=/root ";
   return ranks > 1 ? env + fmt::format("{} --allow-run-as-root --oversubscribe -np {} ", MPIEXEC, ranks) : env;
 }
 
-std::string arguments(const Setup& s, const fs::path& dir) {
+inline std::string arguments(const Setup& s, const fs::path& dir) {
   return fmt::format("run turek-hron/fsi1 --level 0 --strategy {} --dt {} --end {} --set output.fields=false -o {}",
                      s.strategy, s.dt, s.end, dir.string());
 }
 
-fs::path scratch(const std::string& tag) {
+inline fs::path scratch(const std::string& tag) {
   const fs::path dir = fs::path(FSILAB_TEST_OUTPUT_DIR) / tag;
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   return dir;
 }
 
-long rows(const fs::path& history) {
+inline long rows(const fs::path& history) {
   std::ifstream in(history);
   long n = 0;
   for (std::string line; std::getline(in, line);) ++n;
@@ -58,7 +60,7 @@ long rows(const fs::path& history) {
 }
 
 /// history.csv without the timing columns, one string per row.
-std::vector<std::string> untimed(const fs::path& history) {
+inline std::vector<std::string> untimed(const fs::path& history) {
   std::ifstream in(history);
   std::vector<std::string> out;
   std::vector<bool> keep;
@@ -76,7 +78,7 @@ std::vector<std::string> untimed(const fs::path& history) {
 
 /// Starts the run, signals it (every rank, as a terminal or a batch system does) once it has
 /// finished `after` steps, and returns the launcher's exit status.
-int interrupted_run(const Setup& s, const fs::path& dir, long after) {
+inline int interrupted_run(const Setup& s, const fs::path& dir, long after) {
   const std::string command = launcher(s.ranks) + FSILAB_BINARY + " " + arguments(s, dir) + " > " +
                               (dir.string() + ".log") + " 2>&1";
   const pid_t pid = fork();
@@ -98,7 +100,7 @@ int interrupted_run(const Setup& s, const fs::path& dir, long after) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
-void expect_resume_equals_whole_run(const Setup& s, const std::string& tag) {
+inline void expect_resume_equals_whole_run(const Setup& s, const std::string& tag) {
   const fs::path whole = scratch(tag + "-whole"), cut = scratch(tag + "-cut");
   ASSERT_EQ(std::system((launcher(s.ranks) + FSILAB_BINARY + " " + arguments(s, whole) + " > " + whole.string() +
                          ".log 2>&1")
@@ -108,7 +110,7 @@ void expect_resume_equals_whole_run(const Setup& s, const std::string& tag) {
   const int status = interrupted_run(s, cut, 3);
   EXPECT_EQ(status, 128 + s.signal) << "see " << cut << ".log";
 
-  const nlohmann::json summary = fsilab::test::read_json(cut / "summary.json");
+  const nlohmann::json summary = read_json(cut / "summary.json");
   ASSERT_EQ(summary.at("status"), "interrupted") << summary.dump(1);
   const long stopped = rows(cut / "history.csv");
   EXPECT_GE(stopped, 3);
@@ -124,18 +126,10 @@ void expect_resume_equals_whole_run(const Setup& s, const std::string& tag) {
   }
   ASSERT_EQ(std::system((resume + " > " + cut.string() + "-resumed.log 2>&1").c_str()), 0) << resume;
 
-  EXPECT_EQ(fsilab::test::read_json(cut / "summary.json").at("status"), "completed");
+  EXPECT_EQ(read_json(cut / "summary.json").at("status"), "completed");
   const auto expected = untimed(whole / "history.csv"), got = untimed(cut / "history.csv");
   ASSERT_EQ(got.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(got[i], expected[i]) << "row " << i;
 }
 
-}  // namespace
-
-TEST(InterruptResume, UnifiedSigintOneRank) {
-  expect_resume_equals_whole_run({"unified", "0.1", "4", 1, SIGINT}, "unified-np1");
-}
-
-TEST(InterruptResume, UnifiedSigtermTwoRanks) {
-  expect_resume_equals_whole_run({"unified", "0.1", "4", 2, SIGTERM}, "unified-np2");
-}
+}  // namespace fsilab::test
