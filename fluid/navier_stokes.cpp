@@ -3,12 +3,12 @@
 #include "core/lagrange.hpp"
 #include "fluid/gls_cell.hpp"
 #include "fluid/nonlinear_measures.hpp"
+#include "core/nonlinear_solver.hpp"
 #include "core/quadrature.hpp"
 #include "core/run_record.hpp"
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <algorithm>
 #include <limits>
@@ -17,9 +17,6 @@
 namespace fsilab::fluid {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// The outward normal of boundary facet f scaled by its measure, from the current coordinates;
 /// outward is away from the facet's cell's opposite vertex.
@@ -148,8 +145,32 @@ void NavierStokes::add_tractions(double* b, double t, double k, bool steady) con
   }
 }
 
+nonlinear::Linearization NavierStokes::linearize(const la::Vector& w, const la::Vector& old_ghosted,
+                                                la::Vector& w_ghosted, double t, double k, bool steady,
+                                                bool jacobian) {
+  space_.to_ghosted(w, w_ghosted);
+  Teuchos::RCP<la::FECrsMatrix> A = jacobian ? assembler_.new_matrix() : Teuchos::null;
+  auto b_fe = assembler_.new_rhs();
+  if (dim() == 2) assemble<2>(A.get(), *b_fe, w_ghosted, old_ghosted, k, steady);
+  else assemble<3>(A.get(), *b_fe, w_ghosted, old_ghosted, k, steady);
+  if (!tractions_.empty()) add_tractions(b_fe->getDataNonConst(0).getRawPtr(), t, k, steady);
+  auto b = Assembler::finish(*b_fe);
+  // r = A(w) w - b(w): the nonlinear residual at w (exact for Picard and Newton alike).
+  nonlinear::Linearization lin;
+  if (jacobian) {
+    Assembler::finish(*A);
+    A->apply(w, *residual_);
+    residual_->update(-1.0, *b, 1.0);
+    lin.jacobian = A;
+    lin.iterate_rhs = b;  // A(w) w_new = b(w): the step solves for the new iterate
+  } else {
+    residual_->update(-1.0, *b, 0.0);  // b holds b - A(w) w already
+  }
+  lin.residual = residual_;
+  return lin;
+}
+
 StepResult NavierStokes::iterate(double t, double k, bool steady) {
-  StepResult result;
   const int nc = dim() + 1;
   const DirichletBC bc = dirichlet(t, k, steady);
   const NonlinearSettings& nl = parameters_.nonlinear;
@@ -157,83 +178,44 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
   // The previous step U^{n-1} (ghosted) and the iterate w = Ū, started from U^{n-1}.
   la::Vector old_ghosted(space_.overlap_map()), w_ghosted(space_.overlap_map());
   space_.to_ghosted(*solution_, old_ghosted);
-  la::Vector w(*solution_, Teuchos::Copy), w_new(space_.owned_map());
-  {
-    auto wv = w.getDataNonConst(0);
-    for (std::size_t i = 0; i < bc.dofs.size(); ++i) wv[bc.dofs[i]] = bc.values[i];
-  }
-  std::vector<char> is_dirichlet(space_.num_owned_dofs(), 0);
-  for (int dof : bc.dofs) is_dirichlet[dof] = 1;
+  la::Vector w(*solution_, Teuchos::Copy);
   reuse_.begin_step(steady ? 0.0 : k);
 
-  for (int it = 0;; ++it) {
-    const bool converged = it > 0 && result.velocity_increment < nl.tolerance && result.pressure_increment < nl.tolerance;
-    // The matrix is needed only to be factored; a chord iteration, and the check of the
-    // accepted iterate, need the residual alone.
-    const bool factor = !converged && reuse_.refactor();
-    auto t0 = Clock::now();
-    space_.to_ghosted(w, w_ghosted);
-    Teuchos::RCP<la::FECrsMatrix> A = factor ? assembler_.new_matrix() : Teuchos::null;
-    auto b_fe = assembler_.new_rhs();
-    if (dim() == 2) assemble<2>(A.get(), *b_fe, w_ghosted, old_ghosted, k, steady);
-    else assemble<3>(A.get(), *b_fe, w_ghosted, old_ghosted, k, steady);
-    if (!tractions_.empty()) add_tractions(b_fe->getDataNonConst(0).getRawPtr(), t, k, steady);
-    auto b = Assembler::finish(*b_fe);
-    // r = A(w) w - b(w): the nonlinear residual at w (exact for Picard and Newton alike).
-    if (factor) {
-      Assembler::finish(*A);
-      A->apply(w, *residual_);
-      residual_->update(-1.0, *b, 1.0);
-    } else {
-      residual_->update(-1.0, *b, 0.0);  // b holds b - A(w) w already
-    }
-    result.residual_norm = free_norm(*residual_, is_dirichlet, mesh_->comm);
-    result.assembly_seconds += seconds_since(t0);
-
-    if (converged) break;
-    if (!std::isfinite(result.residual_norm) || it >= nl.max_iterations)
-      throw Diverged(fmt::format(
-          "fluid: the nonlinear iteration at t = {} did not converge in {} iterations (relative increments "
-          "velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
-          t, it, result.velocity_increment, result.pressure_increment, nl.tolerance, result.residual_norm));
-
-    t0 = Clock::now();
-    SolveStats stats;
-    if (factor) {
-      Assembler::apply_dirichlet(*A, *b, bc);
-      solver_.set_operator(A);
-      reuse_.factored();
-      ++result.factorizations;
-      w_new.update(1.0, w, 0.0);
-      stats = solver_.solve(*b, w_new);
-    } else {
-      // The chord step on the residual: A_old dw = -r, dw = 0 where w holds the Dirichlet
-      // values; A_old's Dirichlet rows are identities, as apply_dirichlet left them.
-      la::Vector rhs(*residual_, Teuchos::Copy), dw(space_.owned_map());
-      {
-        auto rv = rhs.getDataNonConst(0);
-        const std::size_t n = rhs.getLocalLength();
-        for (std::size_t i = 0; i < n; ++i) rv[i] = is_dirichlet[i] ? 0.0 : -rv[i];
-      }
-      stats = solver_.solve(rhs, dw);
-      w_new.update(1.0, w, 1.0, dw, 0.0);
-    }
-    result.solve_seconds += seconds_since(t0);
-    result.linear_iterations += stats.iterations;
-    ++result.iterations;
-    if (!stats.converged)
-      throw Diverged(fmt::format("fluid: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
-                                 stats.relative_residual, stats.message));
-
-    la::Vector increment(w_new, Teuchos::Copy);
-    increment.update(-1.0, w, 1.0);
-    const RelativeIncrements inc = relative_increments(increment, w_new, dim(), parameters_.rho,
+  nonlinear::Problem problem;
+  problem.assemble = [&](const la::Vector& x, nonlinear::Parts parts) {
+    return linearize(x, old_ghosted, w_ghosted, t, k, steady, parts != nonlinear::Parts::residual);
+  };
+  problem.increments = [&](const la::Vector& x, const la::Vector& x_new, const la::Vector*) {
+    la::Vector increment(x_new, Teuchos::Copy);
+    increment.update(-1.0, x, 1.0);
+    const RelativeIncrements inc = relative_increments(increment, x_new, dim(), parameters_.rho,
                                                        static_cast<double>(space_.num_global_nodes()), mesh_->comm);
-    result.velocity_increment = inc.velocity;
-    result.pressure_increment = inc.pressure;
-    reuse_.observe(it, std::max(inc.velocity, inc.pressure));
-    w.update(1.0, w_new, 0.0);
+    return std::vector<double>{inc.velocity, inc.pressure};
+  };
+  nonlinear::IncrementTest test(nl.tolerance);
+  nonlinear::NonlinearSolver newton(solver_, test, {nl.max_iterations, nonlinear::DirichletPolicy::held}, &reuse_);
+  const nonlinear::Report report = newton.solve(problem, bc, w);
+
+  StepResult result;
+  result.iterations = report.iterations;
+  result.factorizations = report.factorizations;
+  result.linear_iterations = report.linear_iterations;
+  if (!report.increments.empty()) {
+    result.velocity_increment = report.increments[0];
+    result.pressure_increment = report.increments[1];
   }
+  result.residual_norm = report.residual();
+  result.assembly_seconds = report.assembly_seconds;
+  result.solve_seconds = report.solve_seconds;
+  if (report.outcome == nonlinear::Outcome::linear_solve_failed)
+    throw Diverged(fmt::format("fluid: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
+                               report.last_solve.relative_residual, report.last_solve.message));
+  if (!report.converged())
+    throw Diverged(fmt::format(
+        "fluid: the nonlinear iteration at t = {} did not converge in {} iterations (relative increments "
+        "velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
+        t, report.iterations, result.velocity_increment, result.pressure_increment, nl.tolerance,
+        result.residual_norm));
 
   // Accept: U^n = 2 Ū - U^{n-1} for the velocity, P^n as solved.
   if (steady) {

@@ -14,8 +14,10 @@
 /// The nonlinear iteration is Newton on the convection (Galerkin and GLS residual; delta and
 /// the GLS test function frozen) or Picard, each linear system one fully coupled (U, P) solve
 /// through the LinearSolver facade (KLU2 direct, or BiCGStab + block-Jacobi ILU(0) as in the
-/// paper). It stops when the relative increments of U and P both fall below the tolerance;
-/// a step that does not converge throws Diverged — never accepted silently.
+/// paper), on core's NonlinearSolver: each factored step solves A(w) w_new = b(w) for the new
+/// iterate, a chord step (FactorizationReuse) solves for the increment on the new residual.
+/// It stops when the relative increments of U and P both fall below the tolerance; a step
+/// that does not converge throws Diverged — never accepted silently.
 ///
 /// The discrete residual r = A(x) x - b(x) of the last accepted iterate is kept: it is exactly
 /// the nonlinear residual (the linearization is exact at its own point), and its rows on the
@@ -38,6 +40,7 @@
 #include "core/factorization_reuse.hpp"
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
+#include "core/nonlinear_solver.hpp"
 #include "fluid/fluid_parameters.hpp"
 #include "fluid/velocity_conditions.hpp"
 
@@ -109,6 +112,10 @@ class NavierStokes {
 
  private:
   StepResult iterate(double t, double k, bool steady);
+  /// The assembly at the iterate w for the nonlinear solver: the residual into residual_, and
+  /// with `jacobian` the Picard-form system A(w) w_new = b(w) as well.
+  nonlinear::Linearization linearize(const la::Vector& w, const la::Vector& old_ghosted, la::Vector& w_ghosted,
+                                     double t, double k, bool steady, bool jacobian);
   DirichletBC dirichlet(double t, double k, bool steady) const;
   /// The linearization at the iterate: A(w) into A and b(w) into b; with no A, b - A(w) w
   /// (minus the residual) into b.

@@ -1,8 +1,10 @@
 #pragma once
-/// The two measures by which the fluid and the unified solvers judge a nonlinear iteration,
-/// written once so that both stop by the same rule.
+/// The measure by which the fluid and the unified solvers judge a nonlinear iteration (the
+/// relative increments their IncrementTest compares), written once so that both stop by the
+/// same rule.
 
 #include "core/linalg.hpp"
+#include "core/nonlinear_convergence.hpp"
 
 #include <mpi.h>
 
@@ -12,15 +14,8 @@
 
 namespace fsilab::fluid {
 
-/// ||r|| over the owned dofs that are not Dirichlet (collective).
-inline double free_norm(const la::Vector& r, const std::vector<char>& is_dirichlet, MPI_Comm comm) {
-  auto v = r.getData(0);
-  double local = 0.0, global = 0.0;
-  for (std::size_t i = 0; i < is_dirichlet.size(); ++i)
-    if (!is_dirichlet[i]) local += v[i] * v[i];
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, comm);
-  return std::sqrt(global);
-}
+/// ||r|| over the owned dofs that are not Dirichlet (collective), as the nonlinear solver measures it.
+using nonlinear::free_norm;
 
 struct RelativeIncrements {
   double velocity = 0.0, pressure = 0.0;

@@ -1,80 +1,49 @@
 #include "solid/newton.hpp"
 
-#include <Teuchos_CommHelpers.hpp>
-#include <fmt/format.h>
+#include "core/nonlinear_solver.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <fmt/format.h>
 
 namespace fsilab::solid {
 
+namespace {
+
+std::string failure(const nonlinear::Report& r, const NewtonSettings& settings) {
+  switch (r.outcome) {
+    case nonlinear::Outcome::converged: return "";
+    case nonlinear::Outcome::not_finite: return "the residual is not finite (an inverted element?)";
+    case nonlinear::Outcome::iteration_limit:
+      return fmt::format("no convergence in {} iterations", settings.max_iterations);
+    case nonlinear::Outcome::linear_solve_failed:
+      return fmt::format("linear solve failed (relative residual {:.2e}{})", r.last_solve.relative_residual,
+                         r.last_solve.message.empty() ? "" : ", " + r.last_solve.message);
+  }
+  return "";
+}
+
+}  // namespace
+
 NewtonReport newton_solve(const NonlinearProblem& problem, la::Vector& u, const DirichletBC& dirichlet,
                           LinearSolver& solver, const NewtonSettings& settings) {
+  nonlinear::Problem core;
+  core.assemble = [&](const la::Vector& x, nonlinear::Parts parts) {
+    nonlinear::Linearization lin;
+    if (parts != nonlinear::Parts::jacobian) lin.residual = problem.residual(x);
+    if (parts != nonlinear::Parts::residual) lin.jacobian = problem.jacobian(x);
+    return lin;
+  };
+  nonlinear::ResidualTest test(settings.relative_tolerance, settings.absolute_tolerance);
+  nonlinear::NonlinearSolver newton(solver, test,
+                                    {settings.max_iterations, nonlinear::DirichletPolicy::reached_by_first_increment});
+  const nonlinear::Report r = newton.solve(core, dirichlet, u);
+
   NewtonReport report;
-  DirichletBC increment;
-  increment.dofs = dirichlet.dofs;
-  increment.values.resize(dirichlet.dofs.size());
-  la::Vector du(u.getMap());
-  double reference = 0.0;
-  double previous = -1.0;
-  for (;;) {
-    auto rhs = problem.residual(u);
-    rhs->scale(-1.0);
-    // The scale of the problem: the largest full residual, reactions at the Dirichlet dofs
-    // included (they are of the size of the internal forces even where the free residual
-    // starts at zero, as when only boundary data drive the problem).
-    reference = std::max(reference, rhs->norm2());
-    bool boundary_reached = true;
-    {
-      auto r = rhs->getDataNonConst(0);
-      auto uv = u.getData(0);
-      for (std::size_t i = 0; i < dirichlet.dofs.size(); ++i) {
-        r[dirichlet.dofs[i]] = 0.0;
-        increment.values[i] = dirichlet.values[i] - uv[dirichlet.dofs[i]];
-        boundary_reached = boundary_reached && increment.values[i] == 0.0;
-      }
-    }
-    int reached = boundary_reached ? 1 : 0, all_reached = 0;
-    Teuchos::reduceAll(*u.getMap()->getComm(), Teuchos::REDUCE_MIN, reached, Teuchos::outArg(all_reached));
-    const double norm = rhs->norm2();
-    report.residuals.push_back(norm);
-    if (!std::isfinite(norm)) {
-      report.message = "the residual is not finite (an inverted element?)";
-      return report;
-    }
-    // Round-off bounds the residual from below by ~eps times the stress scale (F^T F - I
-    // cancels digits near F = I), which can exceed rtol times the residual when the motion is
-    // small. So a residual already under sqrt(rtol) of the reference that no longer falls
-    // (by 2x per iteration, where Newton would square it) has reached that floor: converged.
-    const bool stagnated = previous >= 0.0 && norm > 0.5 * previous &&
-                           norm <= std::sqrt(settings.relative_tolerance) * reference;
-    previous = norm;
-    if (all_reached && (norm <= settings.relative_tolerance * reference || norm <= settings.absolute_tolerance ||
-                        stagnated)) {
-      report.converged = true;
-      return report;
-    }
-    if (report.iterations >= settings.max_iterations) {
-      report.message = fmt::format("no convergence in {} iterations", settings.max_iterations);
-      return report;
-    }
-    auto J = problem.jacobian(u);
-    Assembler::apply_dirichlet(*J, *rhs, increment);
-    solver.set_operator(J);
-    du.putScalar(0.0);
-    const SolveStats stats = solver.solve(*rhs, du);
-    ++report.iterations;
-    report.linear_iterations += stats.iterations;
-    if (!stats.converged) {
-      report.message = fmt::format("linear solve failed (relative residual {:.2e}{})", stats.relative_residual,
-                                   stats.message.empty() ? "" : ", " + stats.message);
-      return report;
-    }
-    u.update(1.0, du, 1.0);
-    // The boundary values exactly, not up to the solver's round-off, so that "reached" holds.
-    auto uv = u.getDataNonConst(0);
-    for (std::size_t i = 0; i < dirichlet.dofs.size(); ++i) uv[dirichlet.dofs[i]] = dirichlet.values[i];
-  }
+  report.iterations = r.iterations;
+  report.linear_iterations = r.linear_iterations;
+  report.residuals = r.residuals;
+  report.converged = r.converged();
+  report.message = failure(r, settings);
+  return report;
 }
 
 std::string residual_history(const NewtonReport& report) {

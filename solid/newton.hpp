@@ -1,17 +1,15 @@
 #pragma once
 /// Newton's method for R(u) = 0 with the consistent Jacobian, the physics behind two
 /// callbacks (the shape of MFEM's Operator::Mult / GetGradient), so that the static solver,
-/// every time scheme and later the coupling use the same loop.
+/// every time scheme and the coupling use the same loop: core's NonlinearSolver with the
+/// solid's two policies.
 ///
-/// Dirichlet dofs reach their target values through the first increment (the rows and
-/// columns of the Jacobian are replaced by the identity and the increment there is
-/// target - u), so that the first linearised step carries a prescribed boundary motion into
-/// the interior instead of crushing the boundary cells; after it they stay fixed. The
-/// residual norm that decides convergence leaves them out, and is measured against the
-/// largest full residual of the iteration, reactions at the Dirichlet dofs included (the
-/// free residual may start at zero when only the boundary data drive the problem). A
-/// residual under sqrt(rtol) of that reference which stops falling (less than 2x in an
-/// iteration) has hit the round-off floor and also counts as converged.
+/// Dirichlet dofs reach their target values through the first increment
+/// (DirichletPolicy::reached_by_first_increment), so that the first linearised step carries a
+/// prescribed boundary motion into the interior instead of crushing the boundary cells; after
+/// it they stay fixed. Convergence is judged by the residual (nonlinear::ResidualTest): the
+/// free residual against the largest full residual of the iteration, reactions at the
+/// Dirichlet dofs included, with the round-off floor counted as converged.
 
 #include "core/assembler.hpp"
 #include "core/linalg.hpp"
