@@ -19,7 +19,7 @@ bool ResidualTest::accepts(const IterateState& state) {
 }
 
 bool IncrementTest::accepts(const IterateState& state) {
-  if (state.iteration == 0 || state.increments->empty()) return false;
+  if (state.iteration == 0 || !state.increments || state.increments->empty()) return false;
   for (double m : *state.increments)
     if (!(m < tolerance_)) return false;
   return true;

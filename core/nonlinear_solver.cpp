@@ -35,7 +35,7 @@ la::Vector step_rhs(const la::Vector& r, const DirichletBC& increment) {
 /// The state of one solve between its stages.
 struct NonlinearSolver::Iteration {
   int index = 0;               ///< linear steps so far
-  const DirichletBC* targets;  ///< the Dirichlet values x must hold
+  const DirichletBC* targets = nullptr;  ///< the Dirichlet values x must hold
   DirichletBC increment;       ///< what the coming step must add at the Dirichlet dofs
   std::vector<char> is_dirichlet;
   bool factor = false;         ///< this iteration's Jacobian is assembled and factored

@@ -100,7 +100,7 @@ class NonlinearSolver {
   struct Iteration;
   bool judge(const Problem& problem, Iteration& state, const la::Vector& x, Linearization& lin, Report& report);
   SolveStats linear_step(const Problem& problem, Iteration& state, Linearization& lin, const la::Vector& x,
-                         la::Vector& x_new, bool& solved_increment, Report& report);
+                         la::Vector& out, bool& solved_increment, Report& report);
 
   LinearSolver* linear_;
   ConvergenceTest* test_;
