@@ -7,6 +7,9 @@
 /// across iterations, coupling passes and steps — as long as each iteration shrinks the
 /// increment by at least that factor, and redone at the next iteration once one does not, and
 /// always when the step size changes (the Jacobian's mass term is 1/k; 0 for a steady solve).
+///
+/// The owner begins each step; core's NonlinearSolver asks refactor() before each assembly,
+/// reports factored() and observes the largest increment measure of each update.
 
 namespace fsilab {
 
