@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <variant>
@@ -16,9 +15,6 @@
 namespace fsilab::unified {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// The incompressible solid's stress: the isochoric neo-Hookean of the law's shear modulus
 /// (mu J^{-2/3} (F - I1/3 F^{-T}), the volumetric part left to the pressure). For the two
@@ -121,15 +117,11 @@ void UnifiedContinuum::set_outflow(const std::vector<int>& markers) {
   outflow_pressure_dofs_ = assembler_.boundary_dofs(markers, dim());
 }
 
-UnifiedContinuum::StepConditions UnifiedContinuum::conditions(double t, double k) const {
+DirichletBC UnifiedContinuum::dirichlet(double t, double k) const {
   std::map<int, double> values = conditions_.values(space_, t, k, false);
   for (int dof : solid_pressure_dofs_) values[dof] = 0.0;
-  StepConditions bc;
-  for (const auto& [dof, g] : values) bc.values.dofs.push_back(dof), bc.values.values.push_back(g);
-  bc.homogeneous = bc.values;
-  std::fill(bc.homogeneous.values.begin(), bc.homogeneous.values.end(), 0.0);
-  bc.is_dirichlet.assign(space_.num_owned_dofs(), 0);
-  for (int dof : bc.values.dofs) bc.is_dirichlet[dof] = 1;
+  DirichletBC bc;
+  for (const auto& [dof, g] : values) bc.dofs.push_back(dof), bc.values.push_back(g);
   return bc;
 }
 
@@ -183,89 +175,94 @@ bool UnifiedContinuum::assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::
   return !inverted;
 }
 
-SolveStats UnifiedContinuum::solve_increment(const Teuchos::RCP<la::FECrsMatrix>& J, la::Vector& rhs,
-                                             const StepConditions& bc, la::Vector& dw, UnifiedStepResult& result) {
-  dw.putScalar(0.0);
-  if (split_) return split_->solve(*J, rhs, bc.values.dofs, outflow_pressure_dofs_, dw);
-  if (!J.is_null()) {
-    Assembler::apply_dirichlet(*J, rhs, bc.homogeneous);
-    solver_.set_operator(J);
-    reuse_.factored();
-    ++result.factorizations;
-  } else {  // the kept factorization's Dirichlet rows are identities: dw = 0 there
-    auto rv = rhs.getDataNonConst(0);
-    for (int dof : bc.values.dofs) rv[dof] = 0.0;
-  }
-  return solver_.solve(rhs, dw);
+nonlinear::Linearization UnifiedContinuum::linearize(const la::Vector& w_ghosted, const la::Vector& old_ghosted,
+                                                    double t, double k, int iteration, bool jacobian) {
+  Teuchos::RCP<la::FECrsMatrix> J = jacobian ? assembler_.new_matrix() : Teuchos::null;
+  auto rhs_fe = assembler_.new_rhs();
+  auto r_fe = assembler_.new_rhs();
+  const bool valid = dim() == 2 ? assemble<2>(J.get(), *rhs_fe, *r_fe, w_ghosted, old_ghosted, k)
+                                : assemble<3>(J.get(), *rhs_fe, *r_fe, w_ghosted, old_ghosted, k);
+  if (jacobian) Assembler::finish(*J);
+  auto r = Assembler::finish(*rhs_fe);
+  r->scale(-1.0);  // the assembly gives -r
+  fluid_residual_ = Assembler::finish(*r_fe);
+  if (any_rank(!valid, mesh_->comm))
+    throw Diverged(fmt::format("unified: a cell inverted at t = {} (iteration {}, step {:.3e}; {})", t, iteration, k,
+                               worst_fluid_cell()));
+  nonlinear::Linearization lin;
+  lin.residual = r;
+  lin.jacobian = J;
+  return lin;
+}
+
+nonlinear::Problem UnifiedContinuum::step_problem(la::Vector& w_ghosted, const la::Vector& old_ghosted,
+                                                  const std::vector<double>& x_old, const DirichletBC& bc, double t,
+                                                  double k) {
+  nonlinear::Problem problem;
+  problem.prepare = [this, &w_ghosted, &x_old, k](const la::Vector& w) {
+    space_.to_ghosted(w, w_ghosted);
+    move_mesh(w_ghosted, x_old, k);
+  };
+  problem.assemble = [this, &w_ghosted, &old_ghosted, t, k, iteration = 0](const la::Vector&,
+                                                                           nonlinear::Parts parts) mutable {
+    return linearize(w_ghosted, old_ghosted, t, k, iteration++, parts != nonlinear::Parts::residual);
+  };
+  problem.increments = [this](const la::Vector&, const la::Vector& w_new, const la::Vector* dw) {
+    const fluid::RelativeIncrements inc = fluid::relative_increments(
+        *dw, w_new, dim(), fluid_.rho, static_cast<double>(space_.num_global_nodes()), mesh_->comm);
+    return std::vector<double>{inc.velocity, inc.pressure};
+  };
+  if (split_)
+    problem.linear_step = [this, &bc](const la::CrsMatrix& J, const la::Vector& rhs, la::Vector& dw) {
+      return split_->solve(J, rhs, bc.dofs, outflow_pressure_dofs_, dw);
+    };
+  if (split_relaxation_)
+    problem.update = [this](const la::Vector& dw, la::Vector& w) { split_relaxation_->update(w, dw); };
+  return problem;
 }
 
 UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
-  UnifiedStepResult result;
-  const StepConditions bc = conditions(t, k);
+  const DirichletBC bc = dirichlet(t, k);
   const std::vector<double> x_old = mesh_->x;
 
   la::Vector old_ghosted(space_.overlap_map()), w_ghosted(space_.overlap_map());
   space_.to_ghosted(*solution_, old_ghosted);
-  la::Vector w(*solution_, Teuchos::Copy), dw(space_.owned_map());
+  la::Vector w(*solution_, Teuchos::Copy);
   {
+    // The split relaxation begins from the iterate with its Dirichlet values.
     auto wv = w.getDataNonConst(0);
-    for (std::size_t i = 0; i < bc.values.dofs.size(); ++i) wv[bc.values.dofs[i]] = bc.values.values[i];
+    for (std::size_t i = 0; i < bc.dofs.size(); ++i) wv[bc.dofs[i]] = bc.values[i];
   }
   if (split_relaxation_) split_relaxation_->begin_step(w);
   reuse_.begin_step(k);
 
-  for (int it = 0;; ++it) {
-    const bool converged =
-        it > 0 && result.velocity_increment < settings_.tolerance && result.pressure_increment < settings_.tolerance;
-    // The Jacobian is needed to be factored or by the split iteration; a chord iteration and
-    // the check of the accepted iterate need the residual alone.
-    const bool jacobian = !converged && (split_ || reuse_.refactor());
-    auto t0 = Clock::now();
-    space_.to_ghosted(w, w_ghosted);
-    move_mesh(w_ghosted, x_old, k);
-    result.mesh_seconds += seconds_since(t0);
+  nonlinear::IncrementTest test(settings_.tolerance);
+  // The split iteration assembles its Jacobian every iteration and factors its own blocks.
+  nonlinear::NonlinearSolver newton(solver_, test, {settings_.max_iterations, nonlinear::DirichletPolicy::held},
+                                    split_ ? nullptr : &reuse_);
+  const nonlinear::Report report = newton.solve(step_problem(w_ghosted, old_ghosted, x_old, bc, t, k), bc, w);
 
-    t0 = Clock::now();
-    Teuchos::RCP<la::FECrsMatrix> J = jacobian ? assembler_.new_matrix() : Teuchos::null;
-    auto rhs_fe = assembler_.new_rhs();
-    auto r_fe = assembler_.new_rhs();
-    const bool valid = dim() == 2 ? assemble<2>(J.get(), *rhs_fe, *r_fe, w_ghosted, old_ghosted, k)
-                                  : assemble<3>(J.get(), *rhs_fe, *r_fe, w_ghosted, old_ghosted, k);
-    if (jacobian) Assembler::finish(*J);
-    auto rhs = Assembler::finish(*rhs_fe);
-    fluid_residual_ = Assembler::finish(*r_fe);
-    result.residual_norm = fluid::free_norm(*rhs, bc.is_dirichlet, mesh_->comm);
-    result.assembly_seconds += seconds_since(t0);
-    if (any_rank(!valid, mesh_->comm))
-      throw Diverged(fmt::format("unified: a cell inverted at t = {} (iteration {}, step {:.3e}; {})", t, it, k,
-                                 worst_fluid_cell()));
-
-    if (converged) break;
-    if (!std::isfinite(result.residual_norm) || it >= settings_.max_iterations)
-      throw Diverged(fmt::format(
-          "unified: the nonlinear iteration at t = {} (step {:.3e}) did not converge in {} iterations (relative "
-          "increments velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
-          t, k, it, result.velocity_increment, result.pressure_increment, settings_.tolerance, result.residual_norm));
-
-    t0 = Clock::now();
-    const SolveStats stats = solve_increment(J, *rhs, bc, dw, result);
-    result.solve_seconds += seconds_since(t0);
-    result.linear_iterations += stats.iterations;
-    ++result.iterations;
-    if (!stats.converged)
-      throw Diverged(fmt::format("unified: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
-                                 stats.relative_residual, stats.message));
-    if (split_relaxation_)
-      split_relaxation_->update(w, dw);
-    else
-      w.update(1.0, dw, 1.0);
-
-    const fluid::RelativeIncrements inc = fluid::relative_increments(
-        dw, w, dim(), fluid_.rho, static_cast<double>(space_.num_global_nodes()), mesh_->comm);
-    result.velocity_increment = inc.velocity;
-    result.pressure_increment = inc.pressure;
-    reuse_.observe(it, std::max(inc.velocity, inc.pressure));
+  UnifiedStepResult result;
+  result.iterations = report.iterations;
+  result.linear_iterations = report.linear_iterations;
+  result.factorizations = report.factorizations;
+  if (!report.increments.empty()) {
+    result.velocity_increment = report.increments[0];
+    result.pressure_increment = report.increments[1];
   }
+  result.residual_norm = report.residual();
+  result.mesh_seconds = report.prepare_seconds;
+  result.assembly_seconds = report.assembly_seconds;
+  result.solve_seconds = report.solve_seconds;
+  if (report.outcome == nonlinear::Outcome::linear_solve_failed)
+    throw Diverged(fmt::format("unified: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
+                               report.last_solve.relative_residual, report.last_solve.message));
+  if (!report.converged())
+    throw Diverged(fmt::format(
+        "unified: the nonlinear iteration at t = {} (step {:.3e}) did not converge in {} iterations (relative "
+        "increments velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
+        t, k, report.iterations, result.velocity_increment, result.pressure_increment, settings_.tolerance,
+        result.residual_norm));
   accept(w, k);
   return result;
 }

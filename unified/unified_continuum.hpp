@@ -38,6 +38,7 @@
 #include "core/factorization_reuse.hpp"
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
+#include "core/nonlinear_solver.hpp"
 #include "fluid/fluid_parameters.hpp"
 #include "fluid/navier_stokes.hpp"
 #include "fluid/quality_smoother.hpp"
@@ -170,21 +171,23 @@ class UnifiedContinuum {
   std::string worst_fluid_cell() const;
 
  private:
-  /// The step's Dirichlet conditions on the iterate, and the increments' (zero, same dofs).
-  struct StepConditions {
-    DirichletBC values, homogeneous;
-    std::vector<char> is_dirichlet;  ///< per owned dof
-  };
-  StepConditions conditions(double t, double k) const;
+  /// The step's Dirichlet conditions on the iterate.
+  DirichletBC dirichlet(double t, double k) const;
   /// One try at the step t - k -> t; throws Diverged, leaving the state to be rewound.
   UnifiedStepResult attempt(double t, double k);
+  /// The step's nonlinear problem for core's NonlinearSolver: the mesh moved from each iterate
+  /// before its assembly, the relative increments, and with the split iteration its sweep
+  /// (and relaxation) as the linear step. The vectors are the attempt's, alive while it runs.
+  nonlinear::Problem step_problem(la::Vector& w_ghosted, const la::Vector& old_ghosted,
+                                  const std::vector<double>& x_old, const DirichletBC& bc, double t, double k);
   /// J dw = rhs = -r at the iterate (J omitted: the residual alone); false if a cell inverted.
   template <int D>
   bool assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
                 const la::Vector& w_ghosted, const la::Vector& old_ghosted, double k) const;
-  /// The increment dw of one iteration: coupled (a new or the kept factorization) or split.
-  SolveStats solve_increment(const Teuchos::RCP<la::FECrsMatrix>& J, la::Vector& rhs, const StepConditions& bc,
-                             la::Vector& dw, UnifiedStepResult& result);
+  /// The assembly at the iterate for the nonlinear solver (the fluid cells' residual into
+  /// fluid_residual_); throws Diverged if a cell inverted.
+  nonlinear::Linearization linearize(const la::Vector& w_ghosted, const la::Vector& old_ghosted, double t, double k,
+                                     int iteration, bool jacobian);
   void move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k);
   /// The converged iterate becomes the state at t^n: U^n = 2 Ū - U^{n-1}, P^n, F^n and tau^n.
   void accept(const la::Vector& w, double k);
