@@ -1,10 +1,9 @@
 #pragma once
 /// The measure by which the fluid and the unified solvers judge a nonlinear iteration (the
-/// relative increments their IncrementTest compares), written once so that both stop by the
-/// same rule.
+/// relative increments that their nonlinear::IncrementTest compares), written once so that
+/// both stop by the same rule.
 
 #include "core/linalg.hpp"
-#include "core/nonlinear_convergence.hpp"
 
 #include <mpi.h>
 
@@ -13,9 +12,6 @@
 #include <vector>
 
 namespace fsilab::fluid {
-
-/// ||r|| over the owned dofs that are not Dirichlet (collective), as the nonlinear solver measures it.
-using nonlinear::free_norm;
 
 struct RelativeIncrements {
   double velocity = 0.0, pressure = 0.0;
