@@ -17,11 +17,11 @@ namespace fsilab::nonlinear {
 
 /// What a test sees of the current iterate.
 struct IterateState {
-  int iteration = 0;                         ///< linear steps taken so far
+  int iteration = 0;                                ///< linear steps taken so far
   const std::vector<double>* increments = nullptr;  ///< measures of the last update; empty at iteration 0
-  double free_residual = 0.0;                ///< ||r|| on the free dofs (residual tests only)
-  double full_residual = 0.0;                ///< ||r|| with the Dirichlet rows (residual tests only)
-  bool boundary_reached = true;              ///< the iterate holds its Dirichlet targets on every rank
+  double free_residual = 0.0;                       ///< ||r|| on the free dofs (residual tests only)
+  double full_residual = 0.0;                       ///< ||r|| with the Dirichlet rows (residual tests only)
+  bool boundary_reached = true;                     ///< the iterate holds its Dirichlet targets on every rank
 };
 
 class ConvergenceTest {

@@ -1,10 +1,11 @@
 #include "core/nonlinear_solver.hpp"
 
+#include "core/stopwatch.hpp"
+
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultMpiComm.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,8 +13,7 @@ namespace fsilab::nonlinear {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 MPI_Comm raw_comm(const la::Vector& x) {
   const auto comm = Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(x.getMap()->getComm(), true);
@@ -34,11 +34,11 @@ la::Vector step_rhs(const la::Vector& r, const DirichletBC& increment) {
 
 /// The state of one solve between its stages.
 struct NonlinearSolver::Iteration {
-  int index = 0;               ///< linear steps so far
+  int index = 0;                         ///< linear steps so far
   const DirichletBC* targets = nullptr;  ///< the Dirichlet values x must hold
-  DirichletBC increment;       ///< what the coming step must add at the Dirichlet dofs
+  DirichletBC increment;                 ///< what the coming step must add at the Dirichlet dofs
   std::vector<char> is_dirichlet;
-  bool factor = false;         ///< this iteration's Jacobian is assembled and factored
+  bool factor = false;  ///< this iteration's Jacobian is assembled and factored
 };
 
 NonlinearSolver::NonlinearSolver(LinearSolver& linear, ConvergenceTest& test, Settings settings,
@@ -159,8 +159,7 @@ bool NonlinearSolver::judge(const Problem& problem, Iteration& state, const la::
 /// The linear step into `out`: the increment dx (solved_increment), or, for a Picard-form
 /// linearization that factors, the new iterate itself.
 SolveStats NonlinearSolver::linear_step(const Problem& problem, Iteration& state, Linearization& lin,
-                                        const la::Vector& x, la::Vector& out, bool& solved_increment,
-                                        Report& report) {
+                                        const la::Vector& x, la::Vector& out, bool& solved_increment, Report& report) {
   solved_increment = true;
   if (problem.linear_step) {
     la::Vector rhs(lin.residual->getMap());

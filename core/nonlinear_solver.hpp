@@ -74,9 +74,9 @@ enum class Outcome { converged, not_finite, iteration_limit, linear_solve_failed
 
 struct Report {
   Outcome outcome = Outcome::iteration_limit;
-  int iterations = 0;          ///< linear steps
-  int factorizations = 0;      ///< of the Jacobian by the LinearSolver
-  long linear_iterations = 0;  ///< Krylov iterations summed (0 for a direct solver)
+  int iterations = 0;              ///< linear steps
+  int factorizations = 0;          ///< of the Jacobian by the LinearSolver
+  long linear_iterations = 0;      ///< Krylov iterations summed (0 for a direct solver)
   std::vector<double> residuals;   ///< ||r|| on the free dofs at each iterate assembled
   std::vector<double> increments;  ///< the problem's measures of the last update
   SolveStats last_solve;           ///< of the last linear step
@@ -90,8 +90,7 @@ class NonlinearSolver {
  public:
   /// `reuse` (optional, held Dirichlet dofs only): when the factorization in `linear` is
   /// kept; its step must have begun (FactorizationReuse::begin_step). Without one, Newton.
-  NonlinearSolver(LinearSolver& linear, ConvergenceTest& test, Settings settings,
-                  FactorizationReuse* reuse = nullptr);
+  NonlinearSolver(LinearSolver& linear, ConvergenceTest& test, Settings settings, FactorizationReuse* reuse = nullptr);
 
   /// Iterates x (owned map) in place from its value, which ends as the accepted (or last) iterate.
   Report solve(const Problem& problem, const DirichletBC& dirichlet, la::Vector& x);

@@ -10,8 +10,10 @@ namespace {
 
 std::string failure(const nonlinear::Report& r, const NewtonSettings& settings) {
   switch (r.outcome) {
-    case nonlinear::Outcome::converged: return "";
-    case nonlinear::Outcome::not_finite: return "the residual is not finite (an inverted element?)";
+    case nonlinear::Outcome::converged:
+      return "";
+    case nonlinear::Outcome::not_finite:
+      return "the residual is not finite (an inverted element?)";
     case nonlinear::Outcome::iteration_limit:
       return fmt::format("no convergence in {} iterations", settings.max_iterations);
     case nonlinear::Outcome::linear_solve_failed:

@@ -28,8 +28,8 @@ struct NewtonSettings {
 };
 
 struct NewtonReport {
-  int iterations = 0;          ///< linear solves (Jacobian assemblies)
-  long linear_iterations = 0;  ///< Krylov iterations summed (0 for a direct solver)
+  int iterations = 0;             ///< linear solves (Jacobian assemblies)
+  long linear_iterations = 0;     ///< Krylov iterations summed (0 for a direct solver)
   std::vector<double> residuals;  ///< ||R|| before each iteration and at the end
   bool converged = false;
   std::string message;  ///< why it stopped without converging
