@@ -35,15 +35,12 @@
 #include "core/lagrange.hpp"
 #include "core/partition.hpp"
 #include "core/quadrature.hpp"
+#include "core/stopwatch.hpp"
 
 namespace {
 
 using namespace fsilab;
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 /// Times `work` on every rank and returns the slowest rank's seconds (what a parallel
 /// phase costs); the barrier keeps one rank's late start out of the others' clocks.

@@ -80,7 +80,4 @@ void write_rows(hid_t file, const std::string& path, const std::string& name, Gl
 /// the local counts). Collective.
 GlobalIndex block_offset(MPI_Comm comm, GlobalIndex local_count);
 
-/// The name coupling/ calls core's throw_on_every_rank() by.
-inline void agree(MPI_Comm comm, const std::string& error) { throw_on_every_rank(comm, error); }
-
 }  // namespace fsilab::hdf5

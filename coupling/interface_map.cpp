@@ -1,5 +1,7 @@
 #include "coupling/interface_map.hpp"
 
+#include "core/collective.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -58,13 +60,6 @@ std::vector<int> broadcast_from_root(std::vector<int> v, MPI_Comm comm) {
   v.resize(static_cast<std::size_t>(n));
   MPI_Bcast(v.data(), static_cast<int>(n), MPI_INT, 0, comm);
   return v;
-}
-
-/// Throws on every rank when any rank found a problem (so that no rank waits in a collective).
-void agree_or_throw(bool bad_here, const std::string& what, MPI_Comm comm) {
-  int bad = bad_here ? 1 : 0, any = 0;
-  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, comm);
-  if (any) throw std::runtime_error(what);
 }
 
 int parent_of(const Mesh& mesh, const std::vector<int>& parent, int v) {
@@ -194,7 +189,7 @@ void InterfaceMap::match_fluid_vertices(const Mesh& fluid, const std::vector<int
     fluid_number_.push_back(k);
     if (v < fluid.num_owned_vertices) fluid_owned_vertices_.push_back(v), owned_numbers.push_back(k);
   }
-  agree_or_throw(misplaced, "interface: matched fluid and solid vertices lie at different positions", comm_);
+  throw_on_every_rank(comm_, misplaced ? "interface: matched fluid and solid vertices lie at different positions" : "");
   force_number_ = gather_to_all(owned_numbers, comm_, &force_counts_);
   for (int& c : force_counts_) c *= dim_;
   check_one_owner_each(force_number_, numbering.size(), "fluid");

@@ -1,5 +1,7 @@
 #include "coupling/partitioned_problem.hpp"
 
+#include "core/collective.hpp"
+
 #include "core/hdf5_file.hpp"
 #include "core/mesh_region.hpp"
 #include "core/mesh_source.hpp"
@@ -48,7 +50,7 @@ Regions split_regions(const json& settings, MPI_Comm comm) {
     } catch (const std::exception& e) {
       error = e.what();
     }
-  hdf5::agree(comm, error);  // not about HDF5: the shared "throw on every rank" helper
+  throw_on_every_rank(comm, error);
   r.fluid = distribute(fg, comm);
   r.solid = distribute(sg, comm);
   return r;

@@ -1,5 +1,6 @@
 #include "fluid/navier_stokes.hpp"
 
+#include "core/facet_normal.hpp"
 #include "core/lagrange.hpp"
 #include "fluid/gls_cell.hpp"
 #include "fluid/nonlinear_measures.hpp"
@@ -17,33 +18,6 @@
 namespace fsilab::fluid {
 
 namespace {
-
-/// The outward normal of boundary facet f scaled by its measure, from the current coordinates;
-/// outward is away from the facet's cell's opposite vertex.
-std::array<double, 3> area_normal(const Mesh& mesh, int f) {
-  const int d = mesh.dim;
-  const int* v = mesh.cell_vertices(mesh.facet_cell[f]);
-  const int opposite = mesh.facet_local_index[f];
-  const double* p[3];
-  int n = 0;
-  for (int j = 0; j <= d; ++j)
-    if (j != opposite) p[n++] = mesh.vertex(v[j]);
-  std::array<double, 3> a{0, 0, 0};
-  if (d == 2) {
-    a = {p[1][1] - p[0][1], p[0][0] - p[1][0], 0.0};
-  } else {
-    const double e[2][3] = {{p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]},
-                            {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]}};
-    a = {0.5 * (e[0][1] * e[1][2] - e[0][2] * e[1][1]), 0.5 * (e[0][2] * e[1][0] - e[0][0] * e[1][2]),
-         0.5 * (e[0][0] * e[1][1] - e[0][1] * e[1][0])};
-  }
-  const double* q = mesh.vertex(v[opposite]);
-  double inward = 0.0;
-  for (int k = 0; k < d; ++k) inward += a[k] * (q[k] - p[0][k]);
-  if (inward > 0.0)
-    for (double& x : a) x = -x;
-  return a;
-}
 
 bool marked(const std::vector<int>& markers, int tag) {
   return std::find(markers.begin(), markers.end(), tag) != markers.end();
@@ -144,7 +118,7 @@ void NavierStokes::add_tractions(double* b, double t, double k, bool steady) con
     if (p == 0.0) continue;
     for (int f = 0; f < mesh.num_facets(); ++f) {
       if (!marked(tc.markers, mesh.facet_marker[f])) continue;
-      const std::array<double, 3> a = area_normal(mesh, f);
+      const std::array<double, 3> a = outward_area_normal(mesh, f);
       const int c = mesh.facet_cell[f];
       const int* dofs = assembler_.cell_dofs(c);
       // A P1 test function integrates to |facet| / d over the facet.
@@ -255,7 +229,7 @@ double NavierStokes::flow_rate(const std::vector<int>& markers) const {
   double local = 0.0, global = 0.0;
   for (int f = 0; f < mesh.num_facets(); ++f) {
     if (!marked(markers, mesh.facet_marker[f])) continue;
-    const std::array<double, 3> a = area_normal(mesh, f);
+    const std::array<double, 3> a = outward_area_normal(mesh, f);
     const int* dofs = assembler_.cell_dofs(mesh.facet_cell[f]);
     // U is linear on the flat facet: its mean is the mean of the facet's vertex values.
     for (int j = 0; j <= d; ++j)

@@ -13,7 +13,7 @@
 ///
 /// The nonlinear iteration is Newton on the convection (Galerkin and GLS residual; delta and
 /// the GLS test function frozen) or Picard, each linear system one fully coupled (U, P) solve
-/// through the LinearSolver facade (KLU2 direct, or BiCGStab + block-Jacobi ILU(0) as in the
+/// through the LinearSolver facade (UMFPACK direct, or BiCGStab + block-Jacobi ILU(0) as in the
 /// paper), on core's NonlinearSolver: each factored step solves A(w) w_new = b(w) for the new
 /// iterate, a chord step (FactorizationReuse) solves for the increment on the new residual.
 /// It stops when the relative increments of U and P both fall below the tolerance; a step
