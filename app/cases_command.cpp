@@ -49,14 +49,12 @@ int list_builtin_cases() {
     return exit_failed;
   }
   for (const CaseInfo& c : cases)
-    std::cout << c.name << "\n"
-              << wrap(c.description.empty() ? "(no description)" : c.description, 4);
+    std::cout << c.name << "\n" << wrap(c.description.empty() ? "(no description)" : c.description, 4);
   return exit_completed;
 }
 
 CLI::App* add_keys_command(CLI::App& app) {
-  return app.add_subcommand("keys",
-                            "list every key a case file may hold, with its type and default");
+  return app.add_subcommand("keys", "list every key a case file may hold, with its type and default");
 }
 
 int list_case_keys() {

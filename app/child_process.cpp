@@ -22,9 +22,7 @@ namespace {
 // singleton of its own, as when started from a shell. What the user set for Open MPI
 // (OMPI_MCA_btl..., say) is kept.
 std::vector<std::string> child_environment() {
-  const auto starts = [](const std::string& s, const char* prefix) {
-    return s.rfind(prefix, 0) == 0;
-  };
+  const auto starts = [](const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; };
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string var = *e;

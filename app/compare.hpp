@@ -34,8 +34,8 @@ struct UsageError : std::runtime_error {
 void read_sweep_file(Options& options);
 
 struct Sweep {
-  int code = 0;               ///< the command's exit code: 1 when the charts were not drawn
-  std::filesystem::path dir;  ///< the output directory, absolute
+  int code = 0;                             ///< the command's exit code: 1 when the charts were not drawn
+  std::filesystem::path dir;                ///< the output directory, absolute
   std::vector<std::filesystem::path> runs;  ///< this grid's run directories (DIR may hold more)
 };
 
@@ -65,7 +65,6 @@ std::string write_tables(const std::filesystem::path& dir);
 /// A Markdown table narrow enough for a terminal, of the same rows as write_tables: strategy,
 /// level, time step, status, steps, iterations per step and wall seconds, then each of
 /// `quantities` as "value (relative error)". Reasons of runs that did not complete follow it.
-std::string brief_table(const std::filesystem::path& dir,
-                        const std::vector<std::string>& quantities);
+std::string brief_table(const std::filesystem::path& dir, const std::vector<std::string>& quantities);
 
 }  // namespace fsilab::app::compare

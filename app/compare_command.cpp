@@ -67,10 +67,10 @@ std::vector<Run> expand_grid(const CompareOptions& o, const fs::path& case_file)
   // The time step only means something for a case that has a time window.
   const CaseFile base = load_case(case_file, user);
   if (!o.dts.empty() && !base.settings.contains("time"))
-    throw UsageError(fmt::format(
-        "--dt {}: case '{}' has no time section (a steady problem), so there is no time step to "
-        "vary; leave --dt out",
-        value_text::join(o.dts, ","), o.case_name));
+    throw UsageError(
+        fmt::format("--dt {}: case '{}' has no time section (a steady problem), so there is no time step to "
+                    "vary; leave --dt out",
+                    value_text::join(o.dts, ","), o.case_name));
 
   const auto axis = [](const std::vector<std::string>& values) {
     return values.empty() ? std::vector<std::string>{""} : values;
@@ -99,8 +99,7 @@ std::vector<Run> expand_grid(const CompareOptions& o, const fs::path& case_file)
         run.label = run.settings.value("strategy", "?");
         if (run.settings.contains("geometry"))  // the added-mass model has no mesh
           run.label += fmt::format(" level {}", run.settings["geometry"].value("level", 0));
-        if (run.settings.contains("time"))
-          run.label += fmt::format(" dt {}", run.settings["time"]["dt"].dump());
+        if (run.settings.contains("time")) run.label += fmt::format(" dt {}", run.settings["time"]["dt"].dump());
         grid.push_back(std::move(run));
       }
   return grid;
@@ -148,8 +147,8 @@ std::string outcome(const Run& run, int exit_code) {
 }
 
 // Runs the given points of the grid, `jobs` at a time, and reports each as it ends.
-void run_all(const std::vector<const Run*>& todo, int jobs, const CompareOptions& o,
-             const fs::path& case_file, const fs::path& self) {
+void run_all(const std::vector<const Run*>& todo, int jobs, const CompareOptions& o, const fs::path& case_file,
+             const fs::path& self) {
   struct Running {
     const Run* run;
     pid_t pid;
@@ -157,8 +156,8 @@ void run_all(const std::vector<const Run*>& todo, int jobs, const CompareOptions
   std::vector<Running> running;
   std::size_t next = 0, done = 0;
   const auto report = [&](const Run& run, const std::string& what) {
-    std::cout << fmt::format("fsilab compare: [{}/{}] {}: {} ({})\n", ++done, todo.size(),
-                             run.label, what, run.dir.filename().string())
+    std::cout << fmt::format("fsilab compare: [{}/{}] {}: {} ({})\n", ++done, todo.size(), run.label, what,
+                             run.dir.filename().string())
               << std::flush;
   };
   while (next < todo.size() || !running.empty()) {
@@ -182,8 +181,7 @@ void run_all(const std::vector<const Run*>& todo, int jobs, const CompareOptions
         report(run, "failed: " + error);
       } else {
         // A run may take minutes and prints nothing here until it ends: say where it reports.
-        std::cout << fmt::format("fsilab compare: started {} (progress in {})\n", run.label,
-                                 display_path(log))
+        std::cout << fmt::format("fsilab compare: started {} (progress in {})\n", run.label, display_path(log))
                   << std::flush;
         running.push_back({&run, pid});
       }
@@ -197,9 +195,7 @@ void run_all(const std::vector<const Run*>& todo, int jobs, const CompareOptions
         ++it;
         continue;
       }
-      const int code = r < 0               ? -1
-                       : WIFEXITED(status) ? WEXITSTATUS(status)
-                                           : 128 + WTERMSIG(status);
+      const int code = r < 0 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       report(*it->run, outcome(*it->run, code));
       it = running.erase(it);
       reaped = true;
@@ -210,8 +206,7 @@ void run_all(const std::vector<const Run*>& todo, int jobs, const CompareOptions
 
 // CLI11's own range check would print the largest double; this says what -j wants.
 std::string jobs_check(const std::string& n) {
-  const bool digits =
-      !n.empty() && n.size() < 6 && n.find_first_not_of("0123456789") == std::string::npos;
+  const bool digits = !n.empty() && n.size() < 6 && n.find_first_not_of("0123456789") == std::string::npos;
   if (digits && std::stoi(n) >= 1) return "";
   return "expected a whole number of runs at a time, at least 1, found '" + n + "'";
 }
@@ -243,15 +238,13 @@ bool draw_charts(const fs::path& dir, const compare::Options& o) {
 
 compare::Sweep compare::run_sweep(Options o) {
   if (!o.sweep_file.empty()) compare::read_sweep_file(o);
-  if (o.case_name.empty())
-    throw UsageError("expected a case (argument or the sweep file's 'case')");
+  if (o.case_name.empty()) throw UsageError("expected a case (argument or the sweep file's 'case')");
   if (o.jobs == 0) o.jobs = 1;
   const fs::path case_file = fs::absolute(find_case(o.case_name, cases_directory()));
   std::vector<Run> grid = expand_grid(o, case_file);
 
   const fs::path dir =
-      fs::absolute(o.output.empty() ? fs::path("out") / "compare" / fs::path(o.case_name).stem()
-                                    : fs::path(o.output));
+      fs::absolute(o.output.empty() ? fs::path("out") / "compare" / fs::path(o.case_name).stem() : fs::path(o.output));
   Sweep sweep{exit_completed, dir, {}};
   std::vector<const Run*> todo;
   for (Run& run : grid) {
@@ -263,18 +256,16 @@ compare::Sweep compare::run_sweep(Options o) {
     sweep.runs.push_back(run.dir);
   }
   const std::size_t reused = grid.size() - todo.size();
-  const std::string file =
-      case_file.string() == o.case_name ? "" : " (" + display_path(case_file) + ")";
-  std::cout << fmt::format("fsilab compare: {}{}, {} run{} in {}: {} to run, {} already done\n",
-                           o.case_name, file, grid.size(), grid.size() == 1 ? "" : "s",
-                           display_path(dir), todo.size(), reused)
+  const std::string file = case_file.string() == o.case_name ? "" : " (" + display_path(case_file) + ")";
+  std::cout << fmt::format("fsilab compare: {}{}, {} run{} in {}: {} to run, {} already done\n", o.case_name, file,
+                           grid.size(), grid.size() == 1 ? "" : "s", display_path(dir), todo.size(), reused)
             << std::flush;
   run_all(todo, o.jobs, o, case_file, fs::read_symlink("/proc/self/exe"));
 
   const std::string table = compare::write_tables(dir);
   if (!o.no_charts && !draw_charts(dir, o)) sweep.code = exit_failed;
-  std::cout << fmt::format("fsilab compare: reused {} of {} runs, ran {}; table in {}\n", reused,
-                           grid.size(), todo.size(), display_path(dir / "table.md"));
+  std::cout << fmt::format("fsilab compare: reused {} of {} runs, ran {}; table in {}\n", reused, grid.size(),
+                           todo.size(), display_path(dir / "table.md"));
   if (o.print_table) std::cout << "\n" << table;
   std::cout << std::flush;
   return sweep;
@@ -282,8 +273,10 @@ compare::Sweep compare::run_sweep(Options o) {
 
 int compare::tabulate(const fs::path& dir, const Options& o) {
   if (!fs::is_directory(dir / "runs"))
-    throw UsageError(fmt::format("--tabulate {}: no runs/ directory there (expected the output "
-                                 "directory of fsilab compare)", display_path(dir)));
+    throw UsageError(
+        fmt::format("--tabulate {}: no runs/ directory there (expected the output "
+                    "directory of fsilab compare)",
+                    display_path(dir)));
   const std::string table = compare::write_tables(dir);
   const bool drawn = o.no_charts || draw_charts(dir, o);
   std::cout << fmt::format("fsilab compare: tabulated {}; table in {}\n", display_path(dir),
@@ -295,15 +288,13 @@ int compare::tabulate(const fs::path& dir, const Options& o) {
 
 CLI::App* add_compare_command(CLI::App& app) {
   CompareOptions& o = options();
-  CLI::App* cmd = app.add_subcommand(
-      "compare", "run a case over strategies x mesh levels x time steps; table and charts");
+  CLI::App* cmd =
+      app.add_subcommand("compare", "run a case over strategies x mesh levels x time steps; table and charts");
   cmd->add_option("case", o.case_name, "case file, or built-in case name (see 'fsilab cases')");
   cmd->add_option("--strategies", o.strategies, "strategies, comma-separated (default: the case's)")
       ->delimiter(',')
       ->type_name("NAMES");
-  cmd->add_option("--levels", o.levels, "mesh levels (default: the case's)")
-      ->delimiter(',')
-      ->type_name("LEVELS");
+  cmd->add_option("--levels", o.levels, "mesh levels (default: the case's)")->delimiter(',')->type_name("LEVELS");
   cmd->add_option("--dt", o.dts, "time steps, for cases with a time window (default: the case's)")
       ->delimiter(',')
       ->type_name("STEPS");
@@ -314,14 +305,10 @@ CLI::App* add_compare_command(CLI::App& app) {
                   "sweep file: YAML with the fields above (case, strategies, levels, "
                   "dt, set, output, jobs)")
       ->type_name("FILE");
-  cmd->add_option("-o,--output", o.output, "output directory (default: out/compare/<case>)")
-      ->type_name("DIR");
-  cmd->add_option("-j,--jobs", o.jobs, "runs at a time (default 1)")
-      ->type_name("N")
-      ->check(jobs_check);
+  cmd->add_option("-o,--output", o.output, "output directory (default: out/compare/<case>)")->type_name("DIR");
+  cmd->add_option("-j,--jobs", o.jobs, "runs at a time (default 1)")->type_name("N")->check(jobs_check);
   cmd->add_flag("--no-charts", o.no_charts, "write the tables only (no Python needed)");
-  cmd->add_option("--tabulate", o.tabulate,
-                  "run nothing: tabulate and chart the runs already in DIR (recorded runs)")
+  cmd->add_option("--tabulate", o.tabulate, "run nothing: tabulate and chart the runs already in DIR (recorded runs)")
       ->type_name("DIR");
   return cmd;
 }

@@ -22,8 +22,7 @@ std::vector<std::string> scalars(const YAML::Node& node, const std::string& wher
   if (node.IsScalar()) return {node.Scalar()};
   if (!node.IsSequence()) throw UsageError(where + ": expected a value or a list of values");
   for (const YAML::Node& item : node) {
-    if (!item.IsScalar())
-      throw UsageError(where + ": expected a list of values, found a nested one");
+    if (!item.IsScalar()) throw UsageError(where + ": expected a list of values, found a nested one");
     values.push_back(item.Scalar());
   }
   return values;
@@ -47,8 +46,7 @@ void compare::read_sweep_file(Options& o) {
   std::vector<std::string> file_sets;
   for (const auto& entry : root) {
     const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-    const std::string where =
-        fmt::format("{}:{}: {}", file.string(), entry.first.Mark().line + 1, key);
+    const std::string where = fmt::format("{}:{}: {}", file.string(), entry.first.Mark().line + 1, key);
     const YAML::Node& value = entry.second;
     const auto set_if_absent = [&](std::vector<std::string>& field) {
       if (field.empty()) field = scalars(value, where);
@@ -56,8 +54,7 @@ void compare::read_sweep_file(Options& o) {
     if (key == "case") {
       // A file beside the sweep file, else a built-in case name.
       const std::string name = scalar(value, where);
-      if (o.case_name.empty())
-        o.case_name = fs::exists(here / name) ? (here / name).string() : name;
+      if (o.case_name.empty()) o.case_name = fs::exists(here / name) ? (here / name).string() : name;
     } else if (key == "strategies") {
       set_if_absent(o.strategies);
     } else if (key == "levels") {
@@ -85,8 +82,8 @@ void compare::read_sweep_file(Options& o) {
         if (o.jobs < 1) throw UsageError(where + ": expected at least 1 run at a time");
       }
     } else {
-      throw UsageError(fmt::format(
-          "{}: unknown key (expected case, strategies, levels, dt, set, output or jobs)", where));
+      throw UsageError(
+          fmt::format("{}: unknown key (expected case, strategies, levels, dt, set, output or jobs)", where));
     }
   }
   o.sets.insert(o.sets.begin(), file_sets.begin(), file_sets.end());

@@ -107,9 +107,7 @@ std::vector<RunFiles> read_runs(const fs::path& runs_dir) {
 }
 
 // A setting as a table shows it: strings bare, everything else as JSON.
-std::string setting_text(const json& value) {
-  return value.is_string() ? value.get<std::string>() : value.dump();
-}
+std::string setting_text(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
 
 // The --set keys of every run, less the grid's own axes: a run's values for them tell its
 // curve apart from the others' ("fem.degree=2"), also for a run that left one at its default.
@@ -118,8 +116,7 @@ std::set<std::string> variant_keys(const std::vector<RunFiles>& runs) {
   std::set<std::string> keys;
   for (const RunFiles& run : runs)
     for (const json& key : lookup(run.request, {"sets"}))
-      if (key.is_string() && axes.count(key.get<std::string>()) == 0)
-        keys.insert(key.get<std::string>());
+      if (key.is_string() && axes.count(key.get<std::string>()) == 0) keys.insert(key.get<std::string>());
   return keys;
 }
 
@@ -210,8 +207,7 @@ std::vector<std::string> columns_of(const std::vector<Row>& rows) {
       seen.insert(column);
     }
   for (const std::string& column : seen) {
-    if (std::find(fixed_columns.begin(), fixed_columns.end(), column) != fixed_columns.end() ||
-        column == "reason")
+    if (std::find(fixed_columns.begin(), fixed_columns.end(), column) != fixed_columns.end() || column == "reason")
       continue;
     by_quantity[column.substr(0, column.find('.'))].push_back(column);
   }
@@ -225,8 +221,7 @@ std::vector<std::string> columns_of(const std::vector<Row>& rows) {
       const auto at = std::find(statistics.begin(), statistics.end(), statistic);
       return 2 * (at - statistics.begin()) + (rest.size() > statistic.size() ? 1 : 0);
     };
-    std::sort(list.begin(), list.end(),
-              [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+    std::sort(list.begin(), list.end(), [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
     columns.insert(columns.end(), list.begin(), list.end());
   }
   if (seen.count("reason")) columns.push_back("reason");
@@ -248,8 +243,7 @@ std::string markdown_cell(const json& value) {
   if (value.is_number_float()) return fmt::format("{:.4g}", value.get<double>());
   const std::string text = value.is_string() ? value.get<std::string>() : csv_cell(value);
   std::string escaped;
-  for (const char c : text)
-    escaped += c == '|' ? std::string("\\|") : c == '\n' ? " " : std::string(1, c);
+  for (const char c : text) escaped += c == '|' ? std::string("\\|") : c == '\n' ? " " : std::string(1, c);
   return escaped;
 }
 
@@ -275,9 +269,8 @@ std::vector<Row> sorted_rows(const fs::path& dir) {
   for (const RunFiles& run : runs) rows.push_back(make_row(run, keys));
   const auto key = [](const Row& r) {
     const auto num = [](const json& j) { return j.is_number() ? j.get<double>() : -1.0; };
-    return std::make_tuple(csv_cell(r.at("case")), csv_cell(r.at("variant")),
-                           csv_cell(r.at("strategy")), num(r.at("level")), -num(r.at("dt")),
-                           r.at("run").get<std::string>());
+    return std::make_tuple(csv_cell(r.at("case")), csv_cell(r.at("variant")), csv_cell(r.at("strategy")),
+                           num(r.at("level")), -num(r.at("dt")), r.at("run").get<std::string>());
   };
   std::sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) { return key(a) < key(b); });
   return rows;
@@ -295,9 +288,7 @@ std::string reasons_list(const std::vector<Row>& rows) {
     if (cell(row, "status") != "completed" && cell(row, "reason").is_string())
       reasons += fmt::format("* `{}` {}: {}\n", csv_cell(row.at("run")), csv_cell(row.at("status")),
                              markdown_cell(row.at("reason")));
-  return reasons.empty()
-             ? ""
-             : "\nNot completed (runs/<run>/run.log has the run's output):\n\n" + reasons;
+  return reasons.empty() ? "" : "\nNot completed (runs/<run>/run.log has the run's output):\n\n" + reasons;
 }
 
 }  // namespace
@@ -309,8 +300,7 @@ std::string write_tables(const fs::path& dir) {
   for (std::size_t i = 0; i < columns.size(); ++i) csv += (i ? "," : "") + columns[i];
   csv += "\n";
   for (const Row& row : rows) {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      csv += (i ? "," : "") + csv_cell(cell(row, columns[i]));
+    for (std::size_t i = 0; i < columns.size(); ++i) csv += (i ? "," : "") + csv_cell(cell(row, columns[i]));
     csv += "\n";
   }
   write_atomically(dir / "table.csv", csv);
@@ -336,22 +326,17 @@ std::string brief_table(const fs::path& dir, const std::vector<std::string>& qua
   if (rows.empty()) return "(no runs)\n";
   // The monolithic solver first, then the schemes from the weakest coupling to the strongest,
   // as the charts list them (benchmarks/charts/table.py).
-  static const std::vector<std::string> order = {"unified", "explicit", "constant",
-                                                 "aitken",  "iqn-ils",  "anderson"};
+  static const std::vector<std::string> order = {"unified", "explicit", "constant", "aitken", "iqn-ils", "anderson"};
   const auto rank = [](const Row& r) {
     const json s = cell(r, "strategy");
-    return std::find(order.begin(), order.end(), s.is_string() ? s.get<std::string>() : "") -
-           order.begin();
+    return std::find(order.begin(), order.end(), s.is_string() ? s.get<std::string>() : "") - order.begin();
   };
-  std::stable_sort(rows.begin(), rows.end(),
-                   [&](const Row& a, const Row& b) { return rank(a) < rank(b); });
+  std::stable_sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) { return rank(a) < rank(b); });
   const auto filled = [&](const std::string& column) {
-    return std::any_of(rows.begin(), rows.end(),
-                       [&](const Row& r) { return !cell(r, column).is_null(); });
+    return std::any_of(rows.begin(), rows.end(), [&](const Row& r) { return !cell(r, column).is_null(); });
   };
-  const bool variants = std::any_of(rows.begin(), rows.end(), [&](const Row& r) {
-    return cell(r, "variant") != cell(rows.front(), "variant");
-  });
+  const bool variants = std::any_of(rows.begin(), rows.end(),
+                                    [&](const Row& r) { return cell(r, "variant") != cell(rows.front(), "variant"); });
   struct Column {
     std::string title, key;
     bool quantity = false;
@@ -363,8 +348,7 @@ std::string brief_table(const fs::path& dir, const std::vector<std::string>& qua
   columns.push_back({"steps", "steps"});
   // Both counts: a partitioned scheme's cost is its coupling iterations, and its nonlinear
   // ones (the fluid's and solid's Newton iterations, summed) are not the monolithic solver's.
-  if (filled("nonlinear_per_step"))
-    columns.push_back({"nonlinear its/step", "nonlinear_per_step"});
+  if (filled("nonlinear_per_step")) columns.push_back({"nonlinear its/step", "nonlinear_per_step"});
   if (filled("coupling_per_step")) columns.push_back({"coupling its/step", "coupling_per_step"});
   columns.push_back({"wall [s]", "wall_seconds"});
   for (const std::string& q : quantities) columns.push_back({q + " (error)", q + ".value", true});
@@ -379,8 +363,8 @@ std::string brief_table(const fs::path& dir, const std::vector<std::string>& qua
     for (const Column& c : columns) {
       const json value = cell(row, c.key);
       std::string text = value.is_null() ? "–" : markdown_cell(value);
-      if (value.is_number() && (c.key == "wall_seconds" || c.key == "nonlinear_per_step" ||
-                                c.key == "coupling_per_step"))
+      if (value.is_number() &&
+          (c.key == "wall_seconds" || c.key == "nonlinear_per_step" || c.key == "coupling_per_step"))
         text = fmt::format("{:.1f}", value.get<double>());
       if (value == 0 && c.key == "coupling_per_step") text = "–";  // the monolithic solver
       if (value.is_number() && c.quantity) {

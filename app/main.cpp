@@ -14,8 +14,7 @@ namespace {
 std::vector<char*> without_help(int argc, char** argv) {
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i)
-    if (std::strcmp(argv[i], "--help") != 0 && std::strcmp(argv[i], "-h") != 0)
-      args.push_back(argv[i]);
+    if (std::strcmp(argv[i], "--help") != 0 && std::strcmp(argv[i], "-h") != 0) args.push_back(argv[i]);
   args.push_back(nullptr);
   return args;
 }
@@ -62,8 +61,7 @@ int main(int argc, char** argv) {
     report_error(std::string(e.what()) + " (see 'fsilab --help')");
     return exit_failed;
   }
-  if (*run) return run_options.case_name.empty() ? run_quick_comparison(run_options)
-                                                 : run_case(run_options);
+  if (*run) return run_options.case_name.empty() ? run_quick_comparison(run_options) : run_case(run_options);
   if (*cases) return list_builtin_cases();
   if (*keys) return list_case_keys();
   if (*compare) return run_compare();

@@ -108,18 +108,17 @@ int run_quick_comparison(const RunOptions& o) {
   const compare::Options options = quick_options(o);
   std::string strategies;
   if (o.strategy.empty()) {
-    strategies = "the monolithic unified solver and the partitioned Aitken Dirichlet-Neumann "
-                 "coupling";
+    strategies =
+        "the monolithic unified solver and the partitioned Aitken Dirichlet-Neumann "
+        "coupling";
   } else {
-    for (const std::string& s : options.strategies)
-      strategies += (strategies.empty() ? "the strategies " : ", ") + s;
+    for (const std::string& s : options.strategies) strategies += (strategies.empty() ? "the strategies " : ", ") + s;
   }
-  std::cout << wrapped(fmt::format(
-                   "fsilab run: no case given, so the quick comparison. Turek-Hron FSI1 (steady "
-                   "flow past a cylinder with an elastic flag) on mesh level {}, dt {} s to t = "
-                   "{} s, under {}, one run at a time. ('fsilab run CASE' runs a single case; "
-                   "'fsilab cases' lists them.)",
-                   level, options.dts.front(), o.end.empty() ? "12" : o.end, strategies))
+  std::cout << wrapped(fmt::format("fsilab run: no case given, so the quick comparison. Turek-Hron FSI1 (steady "
+                                   "flow past a cylinder with an elastic flag) on mesh level {}, dt {} s to t = "
+                                   "{} s, under {}, one run at a time. ('fsilab run CASE' runs a single case; "
+                                   "'fsilab cases' lists them.)",
+                                   level, options.dts.front(), o.end.empty() ? "12" : o.end, strategies))
             << "\n";
 
   compare::Sweep sweep;

@@ -28,8 +28,7 @@ std::string restat_dir;
 // The case's references: the coupling section's for FSI, the fluid's for a flow.
 json references_of(const json& settings) {
   for (const char* section : {"coupling", "fluid", "solid"})
-    if (settings.contains(section) && settings[section].contains("reference"))
-      return settings[section]["reference"];
+    if (settings.contains(section) && settings[section].contains("reference")) return settings[section]["reference"];
   return json::object();
 }
 

@@ -42,8 +42,7 @@ std::vector<Override> collect_overrides(const RunOptions& o) {
 // default would have been (out/<file name>).
 int record_bad_input(const RunOptions& o, const std::string& message) {
   report_error(message);
-  const fs::path dir =
-      !o.output.empty() ? fs::path(o.output) : fs::path("out") / fs::path(o.case_name).stem();
+  const fs::path dir = !o.output.empty() ? fs::path(o.output) : fs::path("out") / fs::path(o.case_name).stem();
   try {
     RunRecord record(MPI_COMM_WORLD, dir);
     record.set_case(o.case_name, o.strategy, nullptr);
@@ -69,8 +68,9 @@ bool all_ranks_failed(MPI_Comm failure_comm, double seconds) {
 }
 
 std::string shell_word(const std::string& word) {
-  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=:,+") ==
-                           std::string::npos)
+  if (!word.empty() &&
+      word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=:,+") ==
+          std::string::npos)
     return word;
   std::string quoted = "'";
   for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -111,16 +111,15 @@ int exit_code(RunStatus status) {
 }  // namespace
 
 CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
-  CLI::App* run = app.add_subcommand(
-      "run", "run a case (a YAML file or a built-in case name); without one, the quick comparison");
+  CLI::App* run =
+      app.add_subcommand("run", "run a case (a YAML file or a built-in case name); without one, the quick comparison");
   run->add_option("case", o.case_name,
                   "case file, or built-in case name (see 'fsilab cases'). Left out: the quick "
                   "comparison, Turek-Hron FSI1 on the coarse level-0 mesh under the unified "
                   "solver and Aitken coupling (about a minute on two cores; a table and a chart in "
                   "out/quick-compare). The options below then change it: --strategy a,b, "
                   "--level, --dt, --end (default 12), --set, -o");
-  run->add_option("--strategy", o.strategy,
-                  "unified, explicit, constant, aitken, iqn-ils or anderson (sets strategy)")
+  run->add_option("--strategy", o.strategy, "unified, explicit, constant, aitken, iqn-ils or anderson (sets strategy)")
       ->type_name("NAME");
   run->add_option("--level", o.level, "mesh level (sets geometry.level)")->type_name("N");
   run->add_option("--dt", o.dt, "time step (sets time.dt)")->type_name("K");
@@ -128,8 +127,7 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
   run->add_option("--set", o.sets, "set any key of the case, e.g. --set fem.degree=2 (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);  // one value per --set, so a case name after it stays the case
-  run->add_option("-o,--output", o.output, "output directory (sets output.directory)")
-      ->type_name("DIR");
+  run->add_option("-o,--output", o.output, "output directory (sets output.directory)")->type_name("DIR");
   return run;
 }
 
@@ -172,11 +170,10 @@ int run_case(const RunOptions& o) {
     const std::string problem = settings.at("problem");
     const auto& registry = problems();
     const auto solver = registry.find(problem);
-    if (solver == registry.end())
-      throw std::runtime_error("problem '" + problem + "' has no solver in this build");
+    if (solver == registry.end()) throw std::runtime_error("problem '" + problem + "' has no solver in this build");
     if (rank == 0)
-      std::cout << fmt::format("fsilab: {} ({}) on {} rank{}, output in {}\n", name,
-                               case_file.file.string(), size, size == 1 ? "" : "s", output.string())
+      std::cout << fmt::format("fsilab: {} ({}) on {} rank{}, output in {}\n", name, case_file.file.string(), size,
+                               size == 1 ? "" : "s", output.string())
                 << std::flush;
     solver->second(case_file, *record);
     record->finish(RunStatus::completed);  // unless the problem ended the record itself
@@ -185,7 +182,8 @@ int run_case(const RunOptions& o) {
     const std::string command = resume_command(o, size, e);
     record->set_resume(e.checkpoint(), command);
     record->finish(RunStatus::interrupted, e.what());
-    if (rank == 0) std::cerr << "fsilab: interrupted: " << e.what() << "\nfsilab: resume with: " << command << std::endl;
+    if (rank == 0)
+      std::cerr << "fsilab: interrupted: " << e.what() << "\nfsilab: resume with: " << command << std::endl;
     return 128 + e.signal();
   } catch (const Diverged& e) {
     MPI_Comm_free(&failure_comm);
@@ -197,8 +195,7 @@ int run_case(const RunOptions& o) {
     if (rank == 0) std::cerr << "fsilab: error: " << e.what() << std::endl;
     if (size > 1 && !all_ranks_failed(failure_comm, 10.0)) {
       // The other ranks wait in a collective this rank will never join: end them all.
-      if (rank != 0)
-        std::cerr << fmt::format("fsilab: error (rank {}): {}", rank, e.what()) << std::endl;
+      if (rank != 0) std::cerr << fmt::format("fsilab: error (rank {}): {}", rank, e.what()) << std::endl;
       MPI_Abort(comm, exit_failed);
     }
     MPI_Comm_free(&failure_comm);

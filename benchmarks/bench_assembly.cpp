@@ -101,7 +101,8 @@ std::uint64_t morton_key(const double* p, int dim, const double* lo, const doubl
   const int bits = 63 / dim;
   std::uint64_t q[3] = {0, 0, 0}, key = 0;
   for (int k = 0; k < dim; ++k)
-    q[k] = static_cast<std::uint64_t>((p[k] - lo[k]) / (hi[k] - lo[k]) * static_cast<double>((std::uint64_t(1) << bits) - 1));
+    q[k] = static_cast<std::uint64_t>((p[k] - lo[k]) / (hi[k] - lo[k]) *
+                                      static_cast<double>((std::uint64_t(1) << bits) - 1));
   for (int b = bits - 1; b >= 0; --b)
     for (int k = 0; k < dim; ++k) key = (key << 1) | ((q[k] >> b) & 1);
   return key;
@@ -185,8 +186,8 @@ struct CaseResult {
   long long min_rank_cells = 0, max_rank_cells = 0;
   double mesh_s = 0, distribute_s = 0, space_s = 0, assembler_s = 0;
   Summary total, new_matrix, add_cells, finish, scatter_only, kernel_only;
-  Summary cpu;  // CPU seconds of the assembly, slowest rank
-  double cpu_over_wall = 0;  // of the repetition with the best wall time
+  Summary cpu;                                                // CPU seconds of the assembly, slowest rank
+  double cpu_over_wall = 0;                                   // of the repetition with the best wall time
   double min_rank_cells_per_s = 0, max_rank_cells_per_s = 0;  // best repetition, own clock
   double row_sum_error = 0, frobenius = 0;
   double csr_bytes = 0;  // values + column indices + row offsets of the global matrix
@@ -287,9 +288,8 @@ CaseResult run_case(const Settings& s, int repetitions, bool reorder, const Teuc
   for (int rep = 0; rep < repetitions; ++rep) {
     A = Teuchos::null;
     A = assembler->new_matrix();
-    scatter_only.push_back(timed(*comm, [&] {
-      assembler->add_cells<N>(*A, [&](int, ElementMatrix<N>& Ae) { Ae = fixed; });
-    }));
+    scatter_only.push_back(
+        timed(*comm, [&] { assembler->add_cells<N>(*A, [&](int, ElementMatrix<N>& Ae) { Ae = fixed; }); }));
     kernel_only.push_back(timed(*comm, [&] {
       ElementMatrix<N> Ae;
       const int nc = mesh.num_cells();
@@ -392,33 +392,33 @@ int main(int argc, char** argv) {
   results.push_back(run_case<3, 1>(settings[1], repetitions, reorder, comm));
 
   if (!root) return 0;
-  std::printf("\nAssembly throughput: %d rank%s, %d repetitions%s; times are the slowest rank's\n\n",
-              ranks, ranks > 1 ? "s" : "", repetitions, reorder ? ", mesh Z-order renumbered" : "");
-  std::printf("| case | cells | dofs | setup [s] | assembly best / median [ms] | cells/s per rank (best) "
-              "| new_matrix / add_cells / finish [ms] | kernel only / scatter only [ms] | CPU / wall |\n");
+  std::printf("\nAssembly throughput: %d rank%s, %d repetitions%s; times are the slowest rank's\n\n", ranks,
+              ranks > 1 ? "s" : "", repetitions, reorder ? ", mesh Z-order renumbered" : "");
+  std::printf(
+      "| case | cells | dofs | setup [s] | assembly best / median [ms] | cells/s per rank (best) "
+      "| new_matrix / add_cells / finish [ms] | kernel only / scatter only [ms] | CPU / wall |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   nlohmann::json cases = nlohmann::json::array();
   for (const auto& r : results) {
     const double setup = r.mesh_s + r.distribute_s + r.space_s + r.assembler_s;
     std::printf("| %s | %lld | %lld | %.2f | %.0f / %.0f | %.2fM | %.0f / %.0f / %.0f | %.0f / %.0f | %.2f |\n",
-                r.settings.name.c_str(), r.cells, r.dofs, setup, 1e3 * r.total.best,
-                1e3 * r.total.median, static_cast<double>(r.cells) / r.total.best / ranks * 1e-6,
-                1e3 * r.new_matrix.best, 1e3 * r.add_cells.best, 1e3 * r.finish.best,
-                1e3 * r.kernel_only.best, 1e3 * r.scatter_only.best, r.cpu_over_wall);
+                r.settings.name.c_str(), r.cells, r.dofs, setup, 1e3 * r.total.best, 1e3 * r.total.median,
+                static_cast<double>(r.cells) / r.total.best / ranks * 1e-6, 1e3 * r.new_matrix.best,
+                1e3 * r.add_cells.best, 1e3 * r.finish.best, 1e3 * r.kernel_only.best, 1e3 * r.scatter_only.best,
+                r.cpu_over_wall);
     if (r.cpu_over_wall < 0.9) std::printf("  (warning: CPU / wall < 0.9, the core was shared)\n");
     if (!quick && r.cells < 1000000) std::printf("  (warning: fewer than 1M cells)\n");
     cases.push_back(to_json(r, ranks));
   }
   std::printf("\nsetup split [s] (mesh / distribute / FunctionSpace / Assembler graph):\n");
   for (const auto& r : results)
-    std::printf("  %s: %.2f / %.2f / %.2f / %.2f\n", r.settings.name.c_str(), r.mesh_s,
-                r.distribute_s, r.space_s, r.assembler_s);
+    std::printf("  %s: %.2f / %.2f / %.2f / %.2f\n", r.settings.name.c_str(), r.mesh_s, r.distribute_s, r.space_s,
+                r.assembler_s);
   if (ranks > 1) {
     std::printf("per-rank throughput, each rank's cells over its own clock (min / max over ranks):\n");
     for (const auto& r : results)
       std::printf("  %s: %.2fM / %.2fM cells/s (cells per rank %lld..%lld)\n", r.settings.name.c_str(),
-                  1e-6 * r.min_rank_cells_per_s, 1e-6 * r.max_rank_cells_per_s, r.min_rank_cells,
-                  r.max_rank_cells);
+                  1e-6 * r.min_rank_cells_per_s, 1e-6 * r.max_rank_cells_per_s, r.min_rank_cells, r.max_rank_cells);
   }
   std::printf("check max|A 1| / (||A||_F / sqrt(rows)), round-off expected:");
   for (const auto& r : results) std::printf(" %.1e", r.row_sum_error);
@@ -426,8 +426,7 @@ int main(int argc, char** argv) {
 
   const double rate_2d = static_cast<double>(results[0].cells) / results[0].total.best / ranks;
   const bool meets = rate_2d >= 1e6;
-  std::printf("target >= 1M 2D P1 cells/s per core: %.3g cells/s per rank -> %s\n", rate_2d,
-              meets ? "met" : "NOT met");
+  std::printf("target >= 1M 2D P1 cells/s per core: %.3g cells/s per rank -> %s\n", rate_2d, meets ? "met" : "NOT met");
 
   const nlohmann::json out = {
       {"benchmark", "assembly"},
@@ -436,8 +435,8 @@ int main(int argc, char** argv) {
       {"reorder_z_curve", reorder},
       {"repetitions", repetitions},
       {"timing", "slowest rank per phase, after a barrier; assembly = new_matrix + add_cells + finish"},
-      {"triad", {{"elements", triad.elements}, {"best_seconds_rank0", triad.best_seconds},
-                 {"gb_per_s_rank0", triad.gb_per_s}}},
+      {"triad",
+       {{"elements", triad.elements}, {"best_seconds_rank0", triad.best_seconds}, {"gb_per_s_rank0", triad.gb_per_s}}},
       {"cases", cases},
       {"target_cells_per_s_per_core_2d", 1e6},
       {"cells_per_s_per_rank_2d", rate_2d},

@@ -34,8 +34,7 @@ struct Adjacency {
   std::vector<int> count;
   std::vector<int> neighbours;
 
-  explicit Adjacency(std::size_t vertices)
-      : count(vertices, 0), neighbours(vertices * capacity) {}
+  explicit Adjacency(std::size_t vertices) : count(vertices, 0), neighbours(vertices * capacity) {}
   void link(int u, int v) {
     int* row = &neighbours[static_cast<std::size_t>(u) * capacity];
     if (std::find(row, row + count[u], v) == row + count[u]) row[count[u]++] = v;
@@ -67,8 +66,7 @@ std::vector<std::array<int, 3>> structured_triangles(int n) {
 /// triangulation that gmsh's structured meshes and most FE codes use).
 std::vector<std::array<int, 4>> structured_tetrahedra(int n) {
   auto id = [n](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
-  const std::array<std::array<int, 3>, 6> orders = {
-      {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+  const std::array<std::array<int, 3>, 6> orders = {{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
   std::vector<std::array<int, 4>> cells;
   cells.reserve(6 * static_cast<std::size_t>(n) * n * n);
   for (int k = 0; k < n; ++k)
@@ -91,8 +89,7 @@ std::vector<std::array<int, 4>> structured_tetrahedra(int n) {
 /// (row components * v + c), every component coupled to every one of each neighbour as in
 /// a vector operator. Values are a diagonally dominant stand-in: SpMV speed does not
 /// depend on them.
-RCP<la::CrsMatrix> p1_matrix(const Adjacency& adjacency, int components,
-                             const RCP<const la::Comm>& comm) {
+RCP<la::CrsMatrix> p1_matrix(const Adjacency& adjacency, int components, const RCP<const la::Comm>& comm) {
   const auto vertices = static_cast<la::GlobalOrdinal>(adjacency.count.size());
   auto map = Teuchos::rcp(new la::Map(components * vertices, 0, comm));
   const auto rows = map->getNodeElementList();
@@ -106,8 +103,7 @@ RCP<la::CrsMatrix> p1_matrix(const Adjacency& adjacency, int components,
     const int* nbr = &adjacency.neighbours[static_cast<std::size_t>(v) * Adjacency::capacity];
     columns.clear();
     for (int k = 0; k < adjacency.count[v]; ++k)
-      for (int c = 0; c < components; ++c)
-        columns.push_back(static_cast<la::GlobalOrdinal>(components) * nbr[k] + c);
+      for (int c = 0; c < components; ++c) columns.push_back(static_cast<la::GlobalOrdinal>(components) * nbr[k] + c);
     graph->insertGlobalIndices(row, Teuchos::ArrayView<const la::GlobalOrdinal>(columns));
   }
   graph->fillComplete();
@@ -123,8 +119,7 @@ RCP<la::CrsMatrix> p1_matrix(const Adjacency& adjacency, int components,
     values.assign(local.size(), -1.0);
     for (std::size_t k = 0; k < local.size(); ++k)
       if (local[k] == diagonal) values[k] = static_cast<double>(local.size());
-    A->replaceLocalValues(static_cast<la::LocalOrdinal>(r),
-                          Teuchos::ArrayView<const la::LocalOrdinal>(local),
+    A->replaceLocalValues(static_cast<la::LocalOrdinal>(r), Teuchos::ArrayView<const la::LocalOrdinal>(local),
                           Teuchos::ArrayView<const double>(values));
   }
   A->fillComplete();
@@ -174,8 +169,7 @@ double plain_csr_seconds(const la::CrsMatrix& A, int repetitions) {
   return best;
 }
 
-SpmvResult time_spmv(const std::string& name, const la::CrsMatrix& A, int repetitions,
-                     double triad_gb_per_s) {
+SpmvResult time_spmv(const std::string& name, const la::CrsMatrix& A, int repetitions, double triad_gb_per_s) {
   la::Vector x(A.getDomainMap()), y(A.getRangeMap());
   x.putScalar(1.0);
   A.apply(x, y);  // warm-up: first-touch of y and any lazily built apply data
@@ -253,20 +247,18 @@ int main(int argc, char** argv) {
   if (!root) return 0;
   std::printf("\n| kernel | rows | nnz/row | best time [ms] | GFlop/s | GB/s | of triad |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
-  std::printf("| STREAM triad (%d rank%s, 24 B/elem) | %zu | - | %.2f | %.2f | %.2f | 100 %% |\n",
-              comm->getSize(), comm->getSize() > 1 ? "s" : "", triad.elements,
-              1e3 * triad.best_seconds, 2.0 * triad.elements / triad.best_seconds * 1e-9,
-              triad_total);
+  std::printf("| STREAM triad (%d rank%s, 24 B/elem) | %zu | - | %.2f | %.2f | %.2f | 100 %% |\n", comm->getSize(),
+              comm->getSize() > 1 ? "s" : "", triad.elements, 1e3 * triad.best_seconds,
+              2.0 * triad.elements / triad.best_seconds * 1e-9, triad_total);
   nlohmann::json spmv = nlohmann::json::array();
   bool meets_target = true;
   for (const auto& r : results) {
     const double per_row = static_cast<double>(r.nonzeros) / static_cast<double>(r.rows);
     std::printf("| %s | %llu | %.2f | %.2f | %.2f | %.2f | %.0f %% |\n", r.name.c_str(),
-                static_cast<unsigned long long>(r.rows), per_row, 1e3 * r.best_seconds, r.gflops,
-                r.gb_per_s, 100.0 * r.fraction);
+                static_cast<unsigned long long>(r.rows), per_row, 1e3 * r.best_seconds, r.gflops, r.gb_per_s,
+                100.0 * r.fraction);
     std::printf("| %s, plain CSR loop (rank 0) | | | %.2f | | %.2f | %.0f %% |\n", r.name.c_str(),
-                1e3 * r.plain_seconds, r.plain_gb_per_s,
-                100.0 * r.plain_gb_per_s / triad.gb_per_s);
+                1e3 * r.plain_seconds, r.plain_gb_per_s, 100.0 * r.plain_gb_per_s / triad.gb_per_s);
     meets_target = meets_target && r.fraction >= 0.5;
     spmv.push_back({{"name", r.name},
                     {"rows", r.rows},
@@ -284,20 +276,19 @@ int main(int argc, char** argv) {
   }
   std::printf("\nSpMV target: >= 50 %% of the triad bandwidth: %s\n", meets_target ? "met" : "NOT met");
 
-  const nlohmann::json out = {
-      {"benchmark", "spmv"},
-      {"mpi_ranks", comm->getSize()},
-      {"quick", quick},
-      {"bytes_counted", "values 8 + column indices 4 per nonzero, row offsets, x and y once"},
-      {"triad",
-       {{"elements", triad.elements},
-        {"repetitions", triad.repetitions},
-        {"best_seconds_rank0", triad.best_seconds},
-        {"gb_per_s_rank0", triad.gb_per_s},
-        {"gb_per_s_all_ranks", triad_total}}},
-      {"spmv", spmv},
-      {"target_fraction", 0.5},
-      {"meets_target", meets_target}};
+  const nlohmann::json out = {{"benchmark", "spmv"},
+                              {"mpi_ranks", comm->getSize()},
+                              {"quick", quick},
+                              {"bytes_counted", "values 8 + column indices 4 per nonzero, row offsets, x and y once"},
+                              {"triad",
+                               {{"elements", triad.elements},
+                                {"repetitions", triad.repetitions},
+                                {"best_seconds_rank0", triad.best_seconds},
+                                {"gb_per_s_rank0", triad.gb_per_s},
+                                {"gb_per_s_all_ranks", triad_total}}},
+                              {"spmv", spmv},
+                              {"target_fraction", 0.5},
+                              {"meets_target", meets_target}};
   std::ofstream(json_path) << out.dump(2) << "\n";
   std::printf("wrote %s\n", json_path.c_str());
   return 0;

@@ -18,7 +18,8 @@ Assembler::Assembler(const FunctionSpace& space)
     const int* nodes = space.cell_nodes(c);
     for (int i = 0; i < npc; ++i) {
       ++valence[nodes[i]];
-      for (int k = 0; k < ncomp; ++k) cell_dofs_[static_cast<std::size_t>(c) * dofs_per_cell_ + i * ncomp + k] = nodes[i] * ncomp + k;
+      for (int k = 0; k < ncomp; ++k)
+        cell_dofs_[static_cast<std::size_t>(c) * dofs_per_cell_ + i * ncomp + k] = nodes[i] * ncomp + k;
     }
   }
   // A row couples at most (cells around its node) x (dofs per cell); an exact count is not
@@ -33,8 +34,7 @@ Assembler::Assembler(const FunctionSpace& space)
   for (int c = 0; c < nc; ++c) {
     const int* dofs = cell_dofs(c);
     for (int j = 0; j < dofs_per_cell_; ++j) gids[j] = overlap->getGlobalElement(dofs[j]);
-    for (int i = 0; i < dofs_per_cell_; ++i)
-      graph_->insertGlobalIndices(gids[i], dofs_per_cell_, gids.data());
+    for (int i = 0; i < dofs_per_cell_; ++i) graph_->insertGlobalIndices(gids[i], dofs_per_cell_, gids.data());
   }
   graph_->endAssembly();
 
@@ -71,8 +71,8 @@ Teuchos::RCP<la::FECrsMatrix> Assembler::new_matrix() const {
 }
 
 Teuchos::RCP<la::FEMultiVector> Assembler::new_rhs() const {
-  auto b = Teuchos::rcp(new la::FEMultiVector(space_->owned_map(),
-                                              Teuchos::rcp(new la::Import(space_->owned_map(), space_->overlap_map())), 1));
+  auto b = Teuchos::rcp(new la::FEMultiVector(
+      space_->owned_map(), Teuchos::rcp(new la::Import(space_->owned_map(), space_->overlap_map())), 1));
   b->beginAssembly();
   return b;
 }
@@ -116,7 +116,8 @@ void Assembler::apply_dirichlet(la::CrsMatrix& A, la::MultiVector& b, const Diri
   // Row by row through Tpetra's API: in parallel the owned rows of an FECrsMatrix are a view
   // into the owned + shared storage, which raw edits of the local matrix would bypass.
   auto* fe = dynamic_cast<la::FECrsMatrix*>(&A);  // FE matrices guard edits by a modify phase
-  if (fe) fe->beginModify(); else A.resumeFill();
+  if (fe) fe->beginModify();
+  else A.resumeFill();
   auto bv = b.getDataNonConst(0);
   const int nrows = static_cast<int>(row_map->getNodeNumElements());
   std::vector<double> row_values;
@@ -142,10 +143,10 @@ void Assembler::apply_dirichlet(la::CrsMatrix& A, la::MultiVector& b, const Diri
         changed = true;
       }
     }
-    if (changed)
-      A.replaceLocalValues(r, static_cast<int>(row_columns.size()), row_values.data(), row_columns.data());
+    if (changed) A.replaceLocalValues(r, static_cast<int>(row_columns.size()), row_values.data(), row_columns.data());
   }
-  if (fe) fe->endModify(); else A.fillComplete(domain, A.getRangeMap());
+  if (fe) fe->endModify();
+  else A.fillComplete(domain, A.getRangeMap());
 }
 
 std::vector<int> Assembler::boundary_dofs(const std::vector<int>& markers, int component) const {

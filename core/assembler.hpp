@@ -28,7 +28,7 @@ struct DirichletBC {
 };
 
 class Assembler {
-public:
+ public:
   explicit Assembler(const FunctionSpace& space);
 
   const FunctionSpace& space() const { return *space_; }
@@ -69,7 +69,7 @@ public:
   /// for a vector space only `component` (or all when component < 0).
   std::vector<int> boundary_dofs(const std::vector<int>& markers, int component = -1) const;
 
-private:
+ private:
   /// The assembly-mode (owned + shared) local matrix as raw CSR arrays: writing into them
   /// directly skips the per-row lookups and view set-up of Tpetra's sumIntoLocalValues in the
   /// inner loop of every assembly.
@@ -85,7 +85,8 @@ private:
     std::size_t lo = csr.row_begin[row], hi = csr.row_begin[row + 1];
     while (hi - lo > 8) {
       const std::size_t mid = (lo + hi) / 2;
-      if (csr.columns[mid] <= col) lo = mid; else hi = mid;
+      if (csr.columns[mid] <= col) lo = mid;
+      else hi = mid;
     }
     while (csr.columns[lo] != col) ++lo;
     return lo;

@@ -44,13 +44,10 @@ json resolve_plain_scalar(const std::string& s) {
   return s;
 }
 
-std::string where(const std::string& file, const YAML::Mark& mark) {
-  return fmt::format("{}:{}", file, mark.line + 1);
-}
+std::string where(const std::string& file, const YAML::Mark& mark) { return fmt::format("{}:{}", file, mark.line + 1); }
 
 // Converts a YAML node to JSON, recording the line of every map key under its dotted path.
-json to_json(const YAML::Node& node, const std::string& path, const std::string& file,
-             KeyOrigins& origins) {
+json to_json(const YAML::Node& node, const std::string& path, const std::string& file, KeyOrigins& origins) {
   switch (node.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null:
@@ -70,15 +67,13 @@ json to_json(const YAML::Node& node, const std::string& path, const std::string&
       for (const auto& entry : node) {
         const YAML::Node& key = entry.first;
         if (!key.IsScalar())
-          throw CaseError(fmt::format("{}: {}: expected a key name, found a {} used as a key",
-                                      where(file, key.Mark()), path.empty() ? "(top)" : path,
-                                      key.IsMap() ? "section" : "list"));
+          throw CaseError(fmt::format("{}: {}: expected a key name, found a {} used as a key", where(file, key.Mark()),
+                                      path.empty() ? "(top)" : path, key.IsMap() ? "section" : "list"));
         const std::string name = key.Scalar();
         const std::string child = path.empty() ? name : path + "." + name;
         if (section.contains(name))
-          throw CaseError(
-              fmt::format("{}: {}: expected each key once, found it again (first at {})",
-                          where(file, key.Mark()), child, origins[child]));
+          throw CaseError(fmt::format("{}: {}: expected each key once, found it again (first at {})",
+                                      where(file, key.Mark()), child, origins[child]));
         origins[child] = where(file, key.Mark());
         section[name] = to_json(entry.second, child, file, origins);
       }
@@ -93,8 +88,7 @@ void apply_override(json& settings, const Override& o, KeyOrigins& origins) {
   try {
     node = YAML::Load(o.value);
   } catch (const YAML::Exception& e) {
-    throw CaseError(fmt::format("{}: {}: expected a YAML value, found '{}' ({})", o.origin, o.path,
-                                o.value, e.msg));
+    throw CaseError(fmt::format("{}: {}: expected a YAML value, found '{}' ({})", o.origin, o.path, o.value, e.msg));
   }
   KeyOrigins inner;
   json value = to_json(node, o.path, o.origin, inner);
@@ -111,8 +105,8 @@ void apply_override(json& settings, const Override& o, KeyOrigins& origins) {
       origins.emplace(prefix, o.origin);  // a section the override brought into being
     }
     if (!next.is_object())
-      throw CaseError(fmt::format("{}: {}: expected '{}' to be a section, found {}", o.origin,
-                                  o.path, prefix, next.dump()));
+      throw CaseError(
+          fmt::format("{}: {}: expected '{}' to be a section, found {}", o.origin, o.path, prefix, next.dump()));
     at = &next;
   }
   (*at)[o.path.substr(begin)] = std::move(value);
@@ -132,9 +126,8 @@ Override parse_override(const std::string& text) {
   static const std::regex key_re(R"([A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*)");
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos)
-    throw CaseError(fmt::format(
-        "--set {}: expected key.path=value (for example --set geometry.level=2), found no '='",
-        text));
+    throw CaseError(
+        fmt::format("--set {}: expected key.path=value (for example --set geometry.level=2), found no '='", text));
   const std::string key = text.substr(0, eq);
   if (!std::regex_match(key, key_re))
     throw CaseError(
@@ -147,8 +140,7 @@ Override parse_override(const std::string& text) {
 CaseFile load_case(const fs::path& file, const std::vector<Override>& overrides) {
   const std::string name = file.string();
   std::error_code ec;
-  if (!fs::exists(file, ec))
-    throw CaseError(fmt::format("{}: case file not found (expected a YAML case file)", name));
+  if (!fs::exists(file, ec)) throw CaseError(fmt::format("{}: case file not found (expected a YAML case file)", name));
   if (!fs::is_regular_file(file, ec))
     throw CaseError(fmt::format("{}: expected a YAML case file, found a directory", name));
 
@@ -156,8 +148,7 @@ CaseFile load_case(const fs::path& file, const std::vector<Override>& overrides)
   try {
     root = YAML::LoadFile(name);
   } catch (const YAML::ParserException& e) {
-    throw CaseError(fmt::format("{}:{}:{}: malformed YAML: {}", name, e.mark.line + 1,
-                                e.mark.column + 1, e.msg));
+    throw CaseError(fmt::format("{}:{}:{}: malformed YAML: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
   } catch (const YAML::Exception& e) {
     throw CaseError(fmt::format("{}: cannot be read: {}", name, e.what()));
   }
@@ -183,10 +174,10 @@ fs::path find_case(const std::string& name_or_path, const fs::path& cases_dir) {
   if (fs::is_regular_file(given, ec)) return fs::absolute(given).lexically_normal();
   const fs::path builtin = cases_dir / (name_or_path + ".yaml");
   if (fs::is_regular_file(builtin, ec)) return builtin.lexically_normal();
-  throw CaseError(fmt::format(
-      "case '{}' not found: expected a case file or the name of a built-in case, found neither "
-      "the file '{}' nor '{}' ('fsilab cases' lists the built-in cases)",
-      name_or_path, name_or_path, builtin.string()));
+  throw CaseError(
+      fmt::format("case '{}' not found: expected a case file or the name of a built-in case, found neither "
+                  "the file '{}' nor '{}' ('fsilab cases' lists the built-in cases)",
+                  name_or_path, name_or_path, builtin.string()));
 }
 
 std::vector<CaseInfo> list_cases(const fs::path& cases_dir) {
@@ -208,8 +199,7 @@ std::vector<CaseInfo> list_cases(const fs::path& cases_dir) {
     }
     cases.push_back(std::move(info));
   }
-  std::sort(cases.begin(), cases.end(),
-            [](const CaseInfo& a, const CaseInfo& b) { return a.name < b.name; });
+  std::sort(cases.begin(), cases.end(), [](const CaseInfo& a, const CaseInfo& b) { return a.name < b.name; });
   return cases;
 }
 

@@ -42,8 +42,7 @@ CaseFile load_case(const std::filesystem::path& file, const std::vector<Override
 
 /// The file a case argument names: an existing path, or a built-in name such as
 /// "verification/poisson-2d" for `<cases_dir>/verification/poisson-2d.yaml`. Throws CaseError.
-std::filesystem::path find_case(const std::string& name_or_path,
-                                const std::filesystem::path& cases_dir);
+std::filesystem::path find_case(const std::string& name_or_path, const std::filesystem::path& cases_dir);
 
 struct CaseInfo {
   std::string name;  ///< built-in name: path under cases_dir without ".yaml"

@@ -118,12 +118,8 @@ KeySpec& KeySpec::only_when(std::string key, std::vector<nlohmann::json> values)
   return *this;
 }
 
-std::string KeySpec::leaf() const {
-  return leaf_of(path);
-}
-std::string KeySpec::parent() const {
-  return parent_of(path);
-}
+std::string KeySpec::leaf() const { return leaf_of(path); }
+std::string KeySpec::parent() const { return parent_of(path); }
 
 std::string KeySpec::expectation() const {
   std::string range;
@@ -150,8 +146,7 @@ std::string KeySpec::expectation() const {
       e = "a list of strings" + (allowed.empty() ? "" : " from: " + join(allowed, ", "));
       break;
     case KeyType::Path:
-      e = "the name of an existing file" +
-          (extensions.empty() ? "" : " ending in " + join(extensions, " or "));
+      e = "the name of an existing file" + (extensions.empty() ? "" : " ending in " + join(extensions, " or "));
       break;
     case KeyType::Section:
       e = "a section of keys (key: value)";
@@ -205,8 +200,7 @@ bool Schema::inside_free_section(const std::string& path) const {
 std::string Schema::closest_key(const std::string& path) const {
   const std::string leaf = leaf_of(path), parent = parent_of(path);
   std::string best;
-  std::size_t best_distance =
-      std::max<std::size_t>(1, std::min<std::size_t>(3, leaf.size() / 3)) + 1;
+  std::size_t best_distance = std::max<std::size_t>(1, std::min<std::size_t>(3, leaf.size() / 3)) + 1;
   for (const KeySpec& spec : keys_) {
     // A key in the wrong section ("level:" at the top) is one edit away from its right place.
     std::size_t d = edit_distance(spec.leaf(), leaf) + (spec.parent() == parent ? 0 : 1);
@@ -223,24 +217,16 @@ std::string describe_schema(const Schema& schema) {
   std::ostringstream out;
   for (const KeySpec& spec : schema.keys()) {
     std::string status;
-    if (spec.required)
-      status = "required";
-    else if (spec.required_when)
-      status = "required when " + spec.required_when->describe();
-    else if (spec.computed_default)
-      status = "default computed";
-    else if (spec.type == KeyType::Section && !spec.default_value.is_null())
-      status = "always present";
-    else if (!spec.default_value.is_null())
-      status = "default " + text_of(spec.default_value);
-    else
-      status = "optional";
-    if (spec.default_value.is_string() && spec.default_value.get<std::string>().empty())
-      status = "default \"\"";
+    if (spec.required) status = "required";
+    else if (spec.required_when) status = "required when " + spec.required_when->describe();
+    else if (spec.computed_default) status = "default computed";
+    else if (spec.type == KeyType::Section && !spec.default_value.is_null()) status = "always present";
+    else if (!spec.default_value.is_null()) status = "default " + text_of(spec.default_value);
+    else status = "optional";
+    if (spec.default_value.is_string() && spec.default_value.get<std::string>().empty()) status = "default \"\"";
     if (spec.when) status += "; only when " + spec.when->describe();
     if (spec.free) status += "; other keys passed on as they are";
-    out << spec.path << "\n    " << spec.expectation() << "; " << status << "\n    " << spec.doc
-        << "\n";
+    out << spec.path << "\n    " << spec.expectation() << "; " << status << "\n    " << spec.doc << "\n";
   }
   return out.str();
 }

@@ -30,8 +30,8 @@ struct Condition {
 
 /// A default that depends on other keys or on the case file (e.g. `output.directory` from
 /// `name`); called with the settings resolved so far.
-using ComputedDefault = std::function<nlohmann::json(const nlohmann::json& settings,
-                                                     const std::filesystem::path& file)>;
+using ComputedDefault =
+    std::function<nlohmann::json(const nlohmann::json& settings, const std::filesystem::path& file)>;
 
 struct KeySpec {
   std::string path;
@@ -125,8 +125,8 @@ using KeyOrigins = std::map<std::string, std::string>;
 /// Checks `settings` against `schema`, fills in defaults and replaces every Path by its
 /// absolute form (resolved against `case_file`'s directory). Throws CaseError on the first
 /// violation, naming the file, the key path, what was expected and what was found.
-void validate_case(const Schema& schema, nlohmann::json& settings,
-                   const std::filesystem::path& case_file, const KeyOrigins& origins);
+void validate_case(const Schema& schema, nlohmann::json& settings, const std::filesystem::path& case_file,
+                   const KeyOrigins& origins);
 
 /// Every key with its expectation, default or requirement, and doc (for `fsilab keys`).
 std::string describe_schema(const Schema& schema);

@@ -27,17 +27,20 @@ void add_coupling_keys(Schema& s) {
       .describe("problem fsi: write <output>/checkpoint.h5 every this many steps (0: at the end only)");
   s.string("coupling.restart")
       .optional()
-      .describe("problem fsi: resume from this checkpoint.h5 (relative to the working directory); the case "
-                "(mesh, dt, strategy and its settings) must be the same");
+      .describe(
+          "problem fsi: resume from this checkpoint.h5 (relative to the working directory); the case "
+          "(mesh, dt, strategy and its settings) must be the same");
   s.boolean("coupling.restart_new_dt")
       .default_to(false)
-      .describe("problem fsi: let a restart go on with the case's dt when the checkpoint was written with another "
-                "(a time-step study from a settled periodic state; the predictor restarts from the last state and "
-                "the scheme from nothing); otherwise a different dt is an error");
+      .describe(
+          "problem fsi: let a restart go on with the case's dt when the checkpoint was written with another "
+          "(a time-step study from a settled periodic state; the predictor restarts from the last state and "
+          "the scheme from nothing); otherwise a different dt is an error");
   s.boolean("coupling.verbose").default_to(false).describe("print each step's coupling residuals");
   s.free_section("coupling.convergence")
-      .describe("relative_tolerance [1e-6], absolute_tolerance [1e-12], max_iterations [100], "
-                "divergence_factor [1e4], stall_window [10] (fixed_point/convergence.hpp)");
+      .describe(
+          "relative_tolerance [1e-6], absolute_tolerance [1e-12], max_iterations [100], "
+          "divergence_factor [1e4], stall_window [10] (fixed_point/convergence.hpp)");
   s.free_section("coupling.constant").describe("omega [0.5]");
   s.free_section("coupling.aitken")
       .describe("initial_omega [0.5], omega_max [10], first_omega initial|previous, stall_omega [1e-8]");

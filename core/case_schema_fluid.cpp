@@ -29,7 +29,8 @@ void add_fluid_keys(Schema& s) {
           "pseudo-time marching with step k converges to");
 
   s.section("fluid.stabilization")
-      .describe("delta1 = kappa1/rho (k^-2 + |U-M|^2/h^2 + (kappa_nu nu/h^2)^2)^-1/2, delta2 = kappa2 rho h |U| (eq. 14)");
+      .describe(
+          "delta1 = kappa1/rho (k^-2 + |U-M|^2/h^2 + (kappa_nu nu/h^2)^2)^-1/2, delta2 = kappa2 rho h |U| (eq. 14)");
   s.number("fluid.stabilization.kappa1").at_least(0).default_to(1.0).describe("GLS (SUPG/PSPG) factor");
   s.number("fluid.stabilization.kappa2").at_least(0).default_to(1.0).describe("grad-div factor");
   s.number("fluid.stabilization.kappa_nu")
@@ -56,10 +57,11 @@ void add_fluid_keys(Schema& s) {
       .default_to(0.0)
       .at_least(0)
       .below(1)
-      .describe("0: a new factorization each iteration; in (0, 1): reuse the factorization (across iterations, "
-                "coupling passes and steps of the same dt) while each iteration shrinks the increment by this "
-                "factor, refactor when it does not (a restart then equals the whole run to the iteration's tolerance, "
-                "not to round-off)");
+      .describe(
+          "0: a new factorization each iteration; in (0, 1): reuse the factorization (across iterations, "
+          "coupling passes and steps of the same dt) while each iteration shrinks the increment by this "
+          "factor, refactor when it does not (a restart then equals the whole run to the iteration's tolerance, "
+          "not to round-off)");
 
   s.section("fluid.inflow").optional().describe("Dirichlet inflow u = profile(x) waveform(t) e_x");
   s.string_list("fluid.inflow.boundaries").require().describe("facet groups of the inlet");
@@ -118,8 +120,7 @@ void add_fluid_keys(Schema& s) {
       .greater_than(0)
       .in_unit("m")
       .describe("D, for the coefficients c_D = 2 F_D/(rho Ubar^2 D), c_L (reported when given; Ubar is the inflow's)");
-  s.number_list("fluid.pressure_points")
-      .describe("x1 y1 [z1] x2 y2 [z2]: report dp = p(x1) - p(x2)");
+  s.number_list("fluid.pressure_points").describe("x1 y1 [z1] x2 y2 [z2]: report dp = p(x1) - p(x2)");
   s.free_section("fluid.reference")
       .describe(
           "reference values: name: value (steady), name: [mean, amplitude, frequency] "

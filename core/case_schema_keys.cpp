@@ -14,14 +14,11 @@ using nlohmann::json;
 
 void add_problem_keys(Schema& s) {
   s.string("name")
-      .default_from(
-          [](const json&, const std::filesystem::path& file) { return json(file.stem().string()); })
+      .default_from([](const json&, const std::filesystem::path& file) { return json(file.stem().string()); })
       .describe(
           "short name of the case; names the default output directory "
           "(default: the case file's name without .yaml)");
-  s.string("description")
-      .default_to("")
-      .describe("one paragraph: what the case computes and checks");
+  s.string("description").default_to("").describe("one paragraph: what the case computes and checks");
   s.string("problem")
       .require()
       .one_of({"poisson", "linear-elasticity", "fluid", "solid", "fsi", "added-mass-model"})
@@ -39,9 +36,7 @@ void add_geometry_keys(Schema& s) {
       .require_when("problem", {"poisson", "linear-elasticity", "fluid", "solid", "fsi"})
       .optional()
       .describe("the domain and its mesh (the added-mass model has none)");
-  s.string("geometry.generator")
-      .one_of({"unit-box"})
-      .describe("built-in parametric geometry (unit-box: [0,1]^dim)");
+  s.string("geometry.generator").one_of({"unit-box"}).describe("built-in parametric geometry (unit-box: [0,1]^dim)");
   s.path("geometry.file")
       .with_extensions({".msh", ".geo"})
       .describe("gmsh mesh (.msh) or geometry (.geo), relative to the case file");
@@ -67,9 +62,7 @@ void add_time_keys(Schema& s) {
   s.section("time").optional().describe("time window (absent for steady problems)");
   s.number("time.dt").require().greater_than(0).in_unit("s").describe("time step");
   s.number("time.end").require().at_least(0).in_unit("s").describe("end time");
-  s.integer("time.steps")
-      .at_least(1)
-      .describe("stop after this many steps even if 'end' is not reached (optional)");
+  s.integer("time.steps").at_least(1).describe("stop after this many steps even if 'end' is not reached (optional)");
 }
 
 /// The verification problems' exact solution and discretisation, and the linear solver.
@@ -115,10 +108,7 @@ void add_output_keys(Schema& s) {
       })
       .describe("output directory, relative to the working directory (default: out/<name>)");
   s.boolean("output.fields").default_to(true).describe("write fields.xdmf + fields.h5");
-  s.integer("output.interval")
-      .at_least(1)
-      .default_to(1)
-      .describe("write fields every this many steps");
+  s.integer("output.interval").at_least(1).default_to(1).describe("write fields every this many steps");
 }
 
 Schema build_case_schema() {

@@ -24,9 +24,7 @@ void add_solid_keys(Schema& s) {
   s.number_list("solid.gravity")
       .in_unit("m/s^2")
       .describe("gravity vector, dim components; the body force is rho g per reference volume");
-  s.string_list("solid.clamped")
-      .default_to(json::array({"clamp"}))
-      .describe("facet groups where u = 0");
+  s.string_list("solid.clamped").default_to(json::array({"clamp"})).describe("facet groups where u = 0");
   s.integer("solid.load_steps")
       .at_least(1)
       .default_to(1)

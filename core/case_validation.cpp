@@ -32,10 +32,7 @@ bool holds(const Condition& c, const json& settings) {
 class Checker {
  public:
   Checker(const Schema& schema, const fs::path& file, const KeyOrigins& origins)
-      : schema_(schema),
-        file_(file),
-        origins_(origins),
-        directory_(fs::absolute(file).parent_path()) {}
+      : schema_(schema), file_(file), origins_(origins), directory_(fs::absolute(file).parent_path()) {}
 
   std::string where(const std::string& path) const {
     for (std::string p = path; !p.empty(); p = parent_of(p)) {
@@ -45,10 +42,8 @@ class Checker {
     return file_.string();
   }
 
-  [[noreturn]] void fail(const std::string& path, const std::string& expected,
-                         const std::string& found) const {
-    throw CaseError(
-        fmt::format("{}: {}: expected {}, found {}", where(path), path, expected, found));
+  [[noreturn]] void fail(const std::string& path, const std::string& expected, const std::string& found) const {
+    throw CaseError(fmt::format("{}: {}: expected {}, found {}", where(path), path, expected, found));
   }
 
   void walk(json& section, const std::string& prefix) const {
@@ -74,19 +69,15 @@ class Checker {
       if (present && !applies) {
         const json* actual = lookup(settings, spec.when->key);
         fail(spec.path, fmt::format("no such key unless {}", spec.when->describe()),
-             fmt::format("it while {} is {}", spec.when->key,
-                         actual ? text_of(*actual) : std::string("not given")));
+             fmt::format("it while {} is {}", spec.when->key, actual ? text_of(*actual) : std::string("not given")));
       }
       if (present || !applies) continue;
-      const bool required =
-          spec.required || (spec.required_when && holds(*spec.required_when, settings));
+      const bool required = spec.required || (spec.required_when && holds(*spec.required_when, settings));
       if (required)
         throw CaseError(fmt::format(
-            "{}: missing required key '{}': expected {}{}, found no such key", where(parent),
-            spec.path, spec.expectation(),
-            spec.required_when ? " (required when " + spec.required_when->describe() + ")" : ""));
-      json value =
-          spec.computed_default ? spec.computed_default(settings, file_) : spec.default_value;
+            "{}: missing required key '{}': expected {}{}, found no such key", where(parent), spec.path,
+            spec.expectation(), spec.required_when ? " (required when " + spec.required_when->describe() + ")" : ""));
+      json value = spec.computed_default ? spec.computed_default(settings, file_) : spec.default_value;
       if (!value.is_null()) (*section)[spec.leaf()] = std::move(value);
     }
   }
@@ -113,10 +104,10 @@ class Checker {
     for (const KeySpec& spec : schema_.keys())
       if (spec.parent() == parent) siblings.push_back(spec.leaf());
     const std::string suggestion = schema_.closest_key(path);
-    throw CaseError(fmt::format(
-        "{}: unknown key '{}'{}: expected one of the keys of {}: {}", where(path), path,
-        suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)",
-        parent.empty() ? std::string("the top level") : "'" + parent + "'", join(siblings, ", ")));
+    throw CaseError(fmt::format("{}: unknown key '{}'{}: expected one of the keys of {}: {}", where(path), path,
+                                suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)",
+                                parent.empty() ? std::string("the top level") : "'" + parent + "'",
+                                join(siblings, ", ")));
   }
 
   void check_range(const KeySpec& spec, const std::string& path, const json& v) const {
@@ -128,8 +119,7 @@ class Checker {
   }
 
   void check_allowed(const KeySpec& spec, const std::string& path, const json& v) const {
-    if (!spec.allowed.empty() &&
-        std::find(spec.allowed.begin(), spec.allowed.end(), v) == spec.allowed.end())
+    if (!spec.allowed.empty() && std::find(spec.allowed.begin(), spec.allowed.end(), v) == spec.allowed.end())
       fail(path, spec.expectation(), describe_found(v));
   }
 
@@ -183,8 +173,8 @@ class Checker {
 
   void check_path(const KeySpec& spec, json& v) const {
     const fs::path given(v.get<std::string>());
-    if (!spec.extensions.empty() && std::find(spec.extensions.begin(), spec.extensions.end(),
-                                              given.extension().string()) == spec.extensions.end())
+    if (!spec.extensions.empty() &&
+        std::find(spec.extensions.begin(), spec.extensions.end(), given.extension().string()) == spec.extensions.end())
       fail(spec.path, spec.expectation(), describe_found(v));
     const fs::path resolved = (given.is_absolute() ? given : directory_ / given).lexically_normal();
     std::error_code ec;

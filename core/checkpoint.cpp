@@ -33,8 +33,7 @@ constexpr long long kVersion = 1;
 /// The whole dataset `name` (every rank reads all of it: checkpoints are small next to the
 /// run), with its row count and columns (1 for a one-dimensional dataset).
 template <class T>
-std::vector<T> read_all(hid_t file, const std::string& path, const std::string& name, GlobalIndex& rows,
-                        int& columns) {
+std::vector<T> read_all(hid_t file, const std::string& path, const std::string& name, GlobalIndex& rows, int& columns) {
   const std::string what = "read dataset " + name;
   Handle dataset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose, path, what);
   Handle space(H5Dget_space(dataset), H5Sclose, path, what);
@@ -98,12 +97,13 @@ bool exists(hid_t file, const std::string& name) {
 std::vector<std::string> children(hid_t file, const std::string& group) {
   std::vector<std::string> names;
   if (!exists(file, group)) return names;
-  H5Literate_by_name(file, group.c_str(), H5_INDEX_NAME, H5_ITER_INC, nullptr,
-                     [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
-                       static_cast<std::vector<std::string>*>(out)->push_back(name);
-                       return 0;
-                     },
-                     &names, H5P_DEFAULT);
+  H5Literate_by_name(
+      file, group.c_str(), H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+        static_cast<std::vector<std::string>*>(out)->push_back(name);
+        return 0;
+      },
+      &names, H5P_DEFAULT);
   return names;
 }
 
@@ -138,7 +138,9 @@ int nodes_covered(const FunctionSpace& V, const la::Vector& u) {
 /// The reason the request lists cannot be used, or "".
 std::string check_request(const std::string& path, const Mesh& mesh, const std::vector<CheckpointVector>& vectors,
                           const std::vector<CheckpointCellArray>& cell_arrays, bool writing) {
-  auto usable = [](const std::string& name) { return !name.empty() && name.find('/') == std::string::npos && name != "."; };
+  auto usable = [](const std::string& name) {
+    return !name.empty() && name.find('/') == std::string::npos && name != ".";
+  };
   const std::string where = path + ": ";
   for (std::size_t i = 0; i < vectors.size(); ++i) {
     const auto& v = vectors[i];
@@ -201,7 +203,7 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
     Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, partial, "make a file access list");
     H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
     Handle file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access), H5Fclose, partial,
-              "create the file for writing (does its directory exist?)");
+                "create the file for writing (does its directory exist?)");
 
     write_attribute(file, partial, "format", std::string(kFormat));
     write_attribute(file, partial, "version", kVersion);
@@ -209,8 +211,8 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
     write_attribute(file, partial, "step", step);
     write_attribute(file, partial, "dim", static_cast<long long>(mesh.dim));
     write_attribute(file, partial, "ranks", static_cast<long long>(mesh.size()));
-    const std::vector<char> text = mesh.rank() == 0 ? std::vector<char>(metadata.begin(), metadata.end())
-                                                    : std::vector<char>();
+    const std::vector<char> text =
+        mesh.rank() == 0 ? std::vector<char>(metadata.begin(), metadata.end()) : std::vector<char>();
     write_rows(file, partial, "/metadata", static_cast<GlobalIndex>(metadata.size()), 1, 0, text);
 
     // Mesh: owned vertices with their current coordinates; all (owned) cells.
@@ -311,7 +313,8 @@ std::vector<GlobalIndex> read_coordinates(hid_t file, const std::string& path, M
   const auto x = read_all<double>(file, path, "/mesh/x", rows, columns);
   if (rows != mesh.num_global_vertices || columns != mesh.dim)
     throw std::runtime_error(path + ": /mesh/x is " + std::to_string(rows) + " x " + std::to_string(columns) +
-                             ", expected " + std::to_string(mesh.num_global_vertices) + " x " + std::to_string(mesh.dim));
+                             ", expected " + std::to_string(mesh.num_global_vertices) + " x " +
+                             std::to_string(mesh.dim));
   auto cell_ids = read_all<GlobalIndex>(file, path, "/mesh/cell_original_id", rows, columns);
   if (rows != mesh.num_global_cells)
     throw std::runtime_error(path + ": written for a mesh of " + std::to_string(rows) + " cells, this one has " +
@@ -325,8 +328,7 @@ std::vector<GlobalIndex> read_coordinates(hid_t file, const std::string& path, M
     if (it == row.end())
       error = path + ": has no vertex with original id " + std::to_string(mesh.vertex_original_id[v]) +
               " (written for another mesh?)";
-    else
-      std::memcpy(&moved[static_cast<std::size_t>(v) * d], &x[it->second * d], sizeof(double) * d);
+    else std::memcpy(&moved[static_cast<std::size_t>(v) * d], &x[it->second * d], sizeof(double) * d);
   }
   throw_on_every_rank(mesh.comm, error);
   mesh.x = std::move(moved);
@@ -369,10 +371,9 @@ void read_vector(hid_t file, const std::string& path, const CheckpointVector& v,
   for (int n = 0; n < nn && error.empty(); ++n) {
     const auto it = row.find(V.node_original_id(n));
     if (it == row.end())
-      error = path + ": vector '" + v.name + "' has no node with original id " +
-              std::to_string(V.node_original_id(n)) + " (written for another mesh?)";
-    else
-      std::memcpy(&target[static_cast<std::size_t>(n) * nc_v], &values[it->second * nc_v], sizeof(double) * nc_v);
+      error = path + ": vector '" + v.name + "' has no node with original id " + std::to_string(V.node_original_id(n)) +
+              " (written for another mesh?)";
+    else std::memcpy(&target[static_cast<std::size_t>(n) * nc_v], &values[it->second * nc_v], sizeof(double) * nc_v);
   }
   throw_on_every_rank(comm, error);
 }
@@ -398,8 +399,7 @@ void read_cell_array(hid_t file, const std::string& path, const CheckpointCellAr
     if (it == cell_row.end())
       error = path + ": has no cell with original id " + std::to_string(mesh.cell_original_id[c]) +
               " (written for another mesh?)";
-    else
-      std::memcpy(&(*a.values)[static_cast<std::size_t>(c) * k], &values[it->second * k], sizeof(double) * k);
+    else std::memcpy(&(*a.values)[static_cast<std::size_t>(c) * k], &values[it->second * k], sizeof(double) * k);
   }
   throw_on_every_rank(mesh.comm, error);
 }

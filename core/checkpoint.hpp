@@ -70,8 +70,7 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
 /// same mesh (same original ids) and spaces (degree, components) as when written; entries of
 /// the file not asked for are ignored. Throws std::runtime_error naming the path and what
 /// differs (missing file, missing name, other mesh or space).
-CheckpointState read_checkpoint(const std::string& path, Mesh& mesh,
-                                const std::vector<CheckpointVector>& vectors,
+CheckpointState read_checkpoint(const std::string& path, Mesh& mesh, const std::vector<CheckpointVector>& vectors,
                                 const std::vector<CheckpointCellArray>& cell_arrays = {});
 
 /// Only the time, step and metadata of `path` (to decide what to ask read_checkpoint for, or

@@ -7,8 +7,22 @@
 
 namespace fsilab {
 
+namespace {
+
+/// The global dofs of `nodes` with `components` interleaved per node: gid * components + k.
+std::vector<la::GlobalOrdinal> interleaved_dofs(const std::vector<GlobalIndex>& nodes, int components) {
+  std::vector<la::GlobalOrdinal> dofs(nodes.size() * static_cast<std::size_t>(components));
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    for (int k = 0; k < components; ++k) dofs[n * components + k] = nodes[n] * components + k;
+  return dofs;
+}
+
+}  // namespace
+
 FunctionSpace::FunctionSpace(const Mesh& mesh, int degree, int components)
-    : mesh_(&mesh), degree_(degree), components_(components),
+    : mesh_(&mesh),
+      degree_(degree),
+      components_(components),
       nodes_per_cell_(lagrange_nodes_per_cell(mesh.dim, degree)) {
   if (degree != 1 && degree != 2)
     throw std::invalid_argument("FunctionSpace: degree " + std::to_string(degree) + " (need 1 or 2)");
@@ -81,9 +95,7 @@ FunctionSpace::FunctionSpace(const Mesh& mesh, int degree, int components)
   const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
   owned_map_ = Teuchos::rcp(new la::Map(static_cast<Tpetra::global_size_t>(num_global_dofs()),
                                         static_cast<std::size_t>(num_owned_dofs()), 0, comm));
-  std::vector<la::GlobalOrdinal> overlap(static_cast<std::size_t>(num_nodes()) * components_);
-  for (int n = 0; n < num_nodes(); ++n)
-    for (int k = 0; k < components_; ++k) overlap[static_cast<std::size_t>(n) * components_ + k] = node_gid_[n] * components_ + k;
+  const std::vector<la::GlobalOrdinal> overlap = interleaved_dofs(node_gid_, components_);
   overlap_map_ = Teuchos::rcp(new la::Map(invalid, Teuchos::ArrayView<const la::GlobalOrdinal>(overlap), 0, comm));
   importer_ = Teuchos::rcp(new la::Import(owned_map_, overlap_map_));
 }

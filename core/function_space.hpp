@@ -17,7 +17,7 @@
 namespace fsilab {
 
 class FunctionSpace {
-public:
+ public:
   /// degree 1 or 2; components 1 (scalar) or mesh.dim (vector), or any count for mixed use.
   FunctionSpace(const Mesh& mesh, int degree, int components);
 
@@ -62,7 +62,7 @@ public:
     }
   }
 
-private:
+ private:
   const Mesh* mesh_;
   int degree_, components_, nodes_per_cell_;
   int num_owned_nodes_ = 0;

@@ -13,8 +13,7 @@ namespace fsilab::linear_solver {
 using Teuchos::ParameterList;
 using Teuchos::RCP;
 
-void GatheredDirectSolver::throw_if_failed_on_root(const la::Comm& comm, const std::string& why,
-                                                   bool failed) const {
+void GatheredDirectSolver::throw_if_failed_on_root(const la::Comm& comm, const std::string& why, bool failed) const {
   const std::string error =
       "linear solver: " + package_ + " failed" + (why.empty() ? std::string(" on rank 0") : ": " + why);
   throw_on_every_rank(comm, failed ? error : std::string());
@@ -22,17 +21,14 @@ void GatheredDirectSolver::throw_if_failed_on_root(const la::Comm& comm, const s
 
 void GatheredDirectSolver::factor(const RCP<const la::CrsMatrix>& A, bool same_graph) {
   if (!same_graph || gather_map_.is_null()) {
-    if (!A->getRangeMap()->isSameAs(*A->getRowMap()) ||
-        !A->getDomainMap()->isSameAs(*A->getRowMap()))
-      throw std::invalid_argument(
-          "LinearSolver: a direct solve needs the row, range and domain maps to agree");
+    if (!A->getRangeMap()->isSameAs(*A->getRowMap()) || !A->getDomainMap()->isSameAs(*A->getRowMap()))
+      throw std::invalid_argument("LinearSolver: a direct solve needs the row, range and domain maps to agree");
     gather_map_ = Tpetra::Details::computeGatherMap<la::Map>(A->getRowMap(), Teuchos::null);
     import_ = Teuchos::rcp(new la::Import(A->getRowMap(), gather_map_));
     serial_map_ = Teuchos::null;
     solver_ = Teuchos::null;
   }
-  auto gathered =
-      Tpetra::importAndFillCompleteCrsMatrix<la::CrsMatrix>(A, *import_, gather_map_, gather_map_);
+  auto gathered = Tpetra::importAndFillCompleteCrsMatrix<la::CrsMatrix>(A, *import_, gather_map_, gather_map_);
   std::string why;
   bool failed = false;
   if (A->getComm()->getRank() == 0) {
@@ -96,8 +92,7 @@ GatheredDirectSolver::SerialCsr GatheredDirectSolver::serial_csr(const la::CrsMa
 RCP<la::CrsMatrix> GatheredDirectSolver::renumbered(const la::CrsMatrix& gathered) {
   using LO = la::LocalOrdinal;
   if (serial_map_.is_null())
-    serial_map_ = Teuchos::rcp(
-        new la::Map(gather_map_->getGlobalNumElements(), 0, la::make_comm(MPI_COMM_SELF)));
+    serial_map_ = Teuchos::rcp(new la::Map(gather_map_->getGlobalNumElements(), 0, la::make_comm(MPI_COMM_SELF)));
   const SerialCsr csr = serial_csr(gathered);
   Teuchos::ArrayRCP<size_t> offsets(csr.row_begin.size());
   Teuchos::ArrayRCP<LO> indices(csr.columns.size());

@@ -15,7 +15,7 @@ namespace {
 
 /// gmsh is a process-wide singleton: initialise it for one model's lifetime, quietly.
 class GmshSession {
-public:
+ public:
   GmshSession() {
     gmsh::initialize();
     gmsh::option::setNumber("General.Terminal", 0);
@@ -40,9 +40,8 @@ void collect_elements(int dim, std::vector<std::size_t>& node_tags, std::vector<
     const int npe = dim + 1;
     for (std::size_t t = 0; t < types.size(); ++t) {
       if (types[t] != simplex_type(dim))
-        throw std::runtime_error("gmsh mesh has non-simplex elements of dimension " +
-                                 std::to_string(dim) + " (type " + std::to_string(types[t]) +
-                                 "); fsilab needs triangles/tetrahedra");
+        throw std::runtime_error("gmsh mesh has non-simplex elements of dimension " + std::to_string(dim) + " (type " +
+                                 std::to_string(types[t]) + "); fsilab needs triangles/tetrahedra");
       for (std::size_t e = 0; e < tags[t].size(); ++e) {
         if (!seen.emplace(tags[t][e], true).second) continue;  // in two groups: first wins
         node_tags.insert(node_tags.end(), nodes[t].begin() + e * npe, nodes[t].begin() + (e + 1) * npe);
@@ -188,8 +187,8 @@ GlobalMesh unit_box_mesh(int dim, double h, int level, const std::array<double, 
   return mesh_generated(dim, level, [&] {
     namespace occ = gmsh::model::occ;
     const int body = dim == 2 ? occ::addRectangle(lower[0], lower[1], 0, upper[0] - lower[0], upper[1] - lower[1])
-                              : occ::addBox(lower[0], lower[1], lower[2], upper[0] - lower[0],
-                                            upper[1] - lower[1], upper[2] - lower[2]);
+                              : occ::addBox(lower[0], lower[1], lower[2], upper[0] - lower[0], upper[1] - lower[1],
+                                            upper[2] - lower[2]);
     occ::synchronize();
     gmsh::option::setNumber("Mesh.MeshSizeMin", h);
     gmsh::option::setNumber("Mesh.MeshSizeMax", h);

@@ -3,8 +3,8 @@
 namespace fsilab::hdf5 {
 
 template <class T>
-void write_rows(hid_t file, const std::string& path, const std::string& name, GlobalIndex global_rows,
-                int columns, GlobalIndex offset, const std::vector<T>& local) {
+void write_rows(hid_t file, const std::string& path, const std::string& name, GlobalIndex global_rows, int columns,
+                GlobalIndex offset, const std::vector<T>& local) {
   const int rank = columns == 1 ? 1 : 2;
   const hsize_t local_rows = local.size() / static_cast<std::size_t>(columns);
   const hsize_t global_dims[2] = {static_cast<hsize_t>(global_rows), static_cast<hsize_t>(columns)};
@@ -15,8 +15,8 @@ void write_rows(hid_t file, const std::string& path, const std::string& name, Gl
   Handle link_props(H5Pcreate(H5P_LINK_CREATE), H5Pclose, path, what);
   H5Pset_create_intermediate_group(link_props, 1);
   Handle file_space(H5Screate_simple(rank, global_dims, nullptr), H5Sclose, path, what);
-  Handle dataset(H5Dcreate2(file, name.c_str(), file_type<T>(), file_space, link_props, H5P_DEFAULT,
-                            H5P_DEFAULT), H5Dclose, path, "create dataset " + name);
+  Handle dataset(H5Dcreate2(file, name.c_str(), file_type<T>(), file_space, link_props, H5P_DEFAULT, H5P_DEFAULT),
+                 H5Dclose, path, "create dataset " + name);
   Handle memory_space(H5Screate_simple(rank, local_dims, nullptr), H5Sclose, path, what);
   // A rank without rows still takes part in the collective write, selecting nothing.
   if (local_rows == 0) {

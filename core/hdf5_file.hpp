@@ -29,10 +29,9 @@ namespace fsilab::hdf5 {
 /// throws "<file>: HDF5 could not <what>" when the id is invalid, which turns every HDF5
 /// call's return code into an exception at the place it was made.
 class Handle {
-public:
+ public:
   using Closer = herr_t (*)(hid_t);
-  Handle(hid_t id, Closer close, const std::string& file, const std::string& what)
-      : id_(id), close_(close) {
+  Handle(hid_t id, Closer close, const std::string& file, const std::string& what) : id_(id), close_(close) {
     if (id_ < 0) throw std::runtime_error(file + ": HDF5 could not " + what);
   }
   ~Handle() { close_(id_); }
@@ -40,7 +39,7 @@ public:
   Handle& operator=(const Handle&) = delete;
   operator hid_t() const { return id_; }
 
-private:
+ private:
   hid_t id_;
   Closer close_;
 };
@@ -73,8 +72,8 @@ hid_t file_type() {
 /// `offset`. Every rank must call it, also one with no rows. `path` is for messages only.
 /// T is one of is_stored_type (instantiated in hdf5_file.cpp).
 template <class T>
-void write_rows(hid_t file, const std::string& path, const std::string& name, GlobalIndex global_rows,
-                int columns, GlobalIndex offset, const std::vector<T>& local);
+void write_rows(hid_t file, const std::string& path, const std::string& name, GlobalIndex global_rows, int columns,
+                GlobalIndex offset, const std::vector<T>& local);
 
 /// First global row of this rank's block when blocks follow rank order (an exclusive scan of
 /// the local counts). Collective.

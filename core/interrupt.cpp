@@ -41,7 +41,9 @@ int agreed_interrupt(MPI_Comm comm) {
 
 Interrupted::Interrupted(int signal, long step, double time, std::string checkpoint, std::string restart_key)
     : std::runtime_error(fmt::format("{} after step {} (t = {:.6g}); checkpoint {}",
-                                     signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "signal",
+                                     signal == SIGINT    ? "SIGINT"
+                                     : signal == SIGTERM ? "SIGTERM"
+                                                         : "signal",
                                      step, time, checkpoint)),
       signal_(signal),
       step_(step),

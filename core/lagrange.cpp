@@ -4,8 +4,7 @@
 
 namespace fsilab {
 
-void lagrange_basis(int dim, int degree, const std::array<double, 3>& xi, double* values,
-                    double* gradients) {
+void lagrange_basis(int dim, int degree, const std::array<double, 3>& xi, double* values, double* gradients) {
   if (dim != 2 && dim != 3) throw std::invalid_argument("lagrange_basis: dim must be 2 or 3");
   // Barycentric coordinates and their (constant) reference gradients.
   double lambda[4];
@@ -47,7 +46,9 @@ void lagrange_basis(int dim, int degree, const std::array<double, 3>& xi, double
 namespace fsilab {
 
 ReferenceTabulation::ReferenceTabulation(int dim_, int degree_, int quadrature_degree)
-    : dim(dim_), degree(degree_), nodes(lagrange_nodes_per_cell(dim_, degree_)),
+    : dim(dim_),
+      degree(degree_),
+      nodes(lagrange_nodes_per_cell(dim_, degree_)),
       rule(&simplex_quadrature(dim_, quadrature_degree)) {
   values.resize(static_cast<std::size_t>(rule->size()) * nodes);
   gradients.resize(values.size() * dim);

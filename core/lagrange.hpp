@@ -18,13 +18,10 @@ inline constexpr int kTriangleEdges[3][2] = {{0, 1}, {1, 2}, {2, 0}};
 inline constexpr int kTetrahedronEdges[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
 inline const int (*reference_edges(int dim))[2] { return dim == 2 ? kTriangleEdges : kTetrahedronEdges; }
 
-inline int lagrange_nodes_per_cell(int dim, int degree) {
-  return degree == 1 ? dim + 1 : (dim == 2 ? 6 : 10);
-}
+inline int lagrange_nodes_per_cell(int dim, int degree) { return degree == 1 ? dim + 1 : (dim == 2 ? 6 : 10); }
 
 /// Values (n) and reference gradients (n x dim, row i = grad of node i) at reference point xi.
-void lagrange_basis(int dim, int degree, const std::array<double, 3>& xi, double* values,
-                    double* gradients);
+void lagrange_basis(int dim, int degree, const std::array<double, 3>& xi, double* values, double* gradients);
 
 /// The affine map x = x0 + J xi of a simplex with vertex coordinates `vertices` (dim+1 rows).
 template <int D>

@@ -4,8 +4,6 @@
 
 namespace fsilab::la {
 
-Teuchos::RCP<const Comm> make_comm(MPI_Comm comm) {
-  return Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
-}
+Teuchos::RCP<const Comm> make_comm(MPI_Comm comm) { return Teuchos::rcp(new Teuchos::MpiComm<int>(comm)); }
 
 }  // namespace fsilab::la

@@ -32,10 +32,8 @@ namespace {
 using Teuchos::ParameterList;
 using Teuchos::RCP;
 using RowMatrix = Tpetra::RowMatrix<la::Scalar, la::LocalOrdinal, la::GlobalOrdinal, la::Node>;
-using Ifpack2Preconditioner =
-    Ifpack2::Preconditioner<la::Scalar, la::LocalOrdinal, la::GlobalOrdinal, la::Node>;
-using MueLuPreconditioner =
-    MueLu::TpetraOperator<la::Scalar, la::LocalOrdinal, la::GlobalOrdinal, la::Node>;
+using Ifpack2Preconditioner = Ifpack2::Preconditioner<la::Scalar, la::LocalOrdinal, la::GlobalOrdinal, la::Node>;
+using MueLuPreconditioner = MueLu::TpetraOperator<la::Scalar, la::LocalOrdinal, la::GlobalOrdinal, la::Node>;
 using BelosProblem = Belos::LinearProblem<la::Scalar, la::MultiVector, la::Operator>;
 using BelosSolver = Belos::SolverManager<la::Scalar, la::MultiVector, la::Operator>;
 
@@ -76,13 +74,11 @@ struct LinearSolver::Impl {
 };
 
 void LinearSolver::Impl::setup_direct(const RCP<const la::CrsMatrix>& m, bool same_graph) {
-  if (!direct)
-    direct = std::make_unique<GatheredDirectSolver>(options.direct_package, options.amesos2);
+  if (!direct) direct = std::make_unique<GatheredDirectSolver>(options.direct_package, options.amesos2);
   direct->factor(m, same_graph);
 }
 
-void LinearSolver::Impl::setup_preconditioner(const RCP<const la::CrsMatrix>& m, bool same_graph,
-                                              bool same_object) {
+void LinearSolver::Impl::setup_preconditioner(const RCP<const la::CrsMatrix>& m, bool same_graph, bool same_object) {
   switch (options.preconditioner) {
     case Preconditioner::none:
       return;
@@ -122,24 +118,19 @@ RCP<const la::Operator> LinearSolver::Impl::preconditioner() const {
   return Teuchos::null;
 }
 
-void LinearSolver::Impl::krylov_solve(const la::MultiVector& b, la::MultiVector& x,
-                                      SolveStats& stats) {
-  auto problem = Teuchos::rcp(new BelosProblem(matrix, Teuchos::rcpFromRef(x),
-                                               Teuchos::rcpFromRef(b)));
+void LinearSolver::Impl::krylov_solve(const la::MultiVector& b, la::MultiVector& x, SolveStats& stats) {
+  auto problem = Teuchos::rcp(new BelosProblem(matrix, Teuchos::rcpFromRef(x), Teuchos::rcpFromRef(b)));
   if (auto prec = preconditioner(); !prec.is_null()) {
-    if (options.right_preconditioning)
-      problem->setRightPrec(prec);
-    else
-      problem->setLeftPrec(prec);
+    if (options.right_preconditioning) problem->setRightPrec(prec);
+    else problem->setLeftPrec(prec);
   }
   if (!problem->setProblem()) fail("Belos rejected the linear problem");
   krylov->setProblem(problem);
   try {
     stats.converged = krylov->solve() == Belos::Converged;
     if (!stats.converged)
-      stats.message = "Belos " + options.method + " stopped after " +
-                      std::to_string(krylov->getNumIters()) + " iterations (max iterations " +
-                      std::to_string(options.max_iterations) + ")";
+      stats.message = "Belos " + options.method + " stopped after " + std::to_string(krylov->getNumIters()) +
+                      " iterations (max iterations " + std::to_string(options.max_iterations) + ")";
   } catch (const Belos::BelosError& e) {
     // A breakdown (NaN, indefinite operator for CG) is a failed solve, not a crash.
     stats.converged = false;
@@ -173,21 +164,17 @@ LinearSolver& LinearSolver::operator=(LinearSolver&&) noexcept = default;
 void LinearSolver::set_operator(Teuchos::RCP<const la::CrsMatrix> matrix) {
   const auto start = std::chrono::steady_clock::now();
   if (matrix.is_null()) throw std::invalid_argument("LinearSolver::set_operator: null matrix");
-  if (!matrix->isFillComplete())
-    throw std::invalid_argument("LinearSolver::set_operator: matrix is not fill-complete");
+  if (!matrix->isFillComplete()) throw std::invalid_argument("LinearSolver::set_operator: matrix is not fill-complete");
   Impl& s = *impl_;
   const void* graph = matrix->getCrsGraph().get();
-  const bool same_graph = !s.matrix.is_null() && graph == s.graph &&
-                          matrix->getGlobalNumEntries() == s.num_entries;
+  const bool same_graph = !s.matrix.is_null() && graph == s.graph && matrix->getGlobalNumEntries() == s.num_entries;
   const bool same_object = same_graph && matrix.get() == s.matrix.get();
   // Until the setup below succeeds there is no usable operator: a failed factorization must
   // not leave solve() working with half-built package state.
   s.matrix = Teuchos::null;
 
-  if (s.options.direct)
-    s.setup_direct(matrix, same_graph);
-  else
-    s.setup_preconditioner(matrix, same_graph, same_object);
+  if (s.options.direct) s.setup_direct(matrix, same_graph);
+  else s.setup_preconditioner(matrix, same_graph, same_object);
 
   s.matrix = matrix;
   s.graph = graph;
@@ -200,8 +187,7 @@ SolveStats LinearSolver::solve(const la::MultiVector& b, la::MultiVector& x) {
   if (s.matrix.is_null()) throw std::logic_error("LinearSolver::solve: set_operator() first");
   if (b.getNumVectors() != x.getNumVectors())
     throw std::invalid_argument("LinearSolver::solve: b and x have different column counts");
-  if (!b.getMap()->isSameAs(*s.matrix->getRangeMap()) ||
-      !x.getMap()->isSameAs(*s.matrix->getDomainMap()))
+  if (!b.getMap()->isSameAs(*s.matrix->getRangeMap()) || !x.getMap()->isSameAs(*s.matrix->getDomainMap()))
     throw std::invalid_argument("LinearSolver::solve: vector maps do not match the matrix");
 
   const auto start = std::chrono::steady_clock::now();

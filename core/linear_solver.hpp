@@ -65,7 +65,7 @@ struct SolveStats {
   bool converged = false;          ///< Belos reached the tolerance / the direct solve is finite
   double setup_seconds = 0.0;      ///< set_operator() time spent since the previous solve
   double solve_seconds = 0.0;
-  std::string message;             ///< why it did not converge (a Belos breakdown...), or empty
+  std::string message;  ///< why it did not converge (a Belos breakdown...), or empty
 };
 
 class LinearSolver {

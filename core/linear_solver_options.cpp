@@ -15,12 +15,26 @@ namespace fsilab::linear_solver {
 using Teuchos::ParameterList;
 
 const std::vector<std::string>& known_keys() {
-  static const std::vector<std::string> keys = {
-      "type",       "direct package",  "method",   "tolerance", "max iterations",
-      "restart",    "preconditioner",  "preconditioner side",   "fill level",
-      "overlap",    "relaxation type", "sweeps",   "damping",   "belos",
-      "ifpack2",    "amesos2",         "muelu",    "block sizes", "teko",
-      "teko inverse"};
+  static const std::vector<std::string> keys = {"type",
+                                                "direct package",
+                                                "method",
+                                                "tolerance",
+                                                "max iterations",
+                                                "restart",
+                                                "preconditioner",
+                                                "preconditioner side",
+                                                "fill level",
+                                                "overlap",
+                                                "relaxation type",
+                                                "sweeps",
+                                                "damping",
+                                                "belos",
+                                                "ifpack2",
+                                                "amesos2",
+                                                "muelu",
+                                                "block sizes",
+                                                "teko",
+                                                "teko inverse"};
   return keys;
 }
 
@@ -29,8 +43,7 @@ void fail(const std::string& what) { throw std::runtime_error("linear solver: " 
 namespace {
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -72,8 +85,7 @@ std::string get_choice(const ParameterList& p, const std::string& key, const std
   }
   std::vector<std::string> allowed;
   for (const auto& [canonical, alias] : choices) {
-    if (lower(value) == lower(canonical) || (!alias.empty() && lower(value) == lower(alias)))
-      return canonical;
+    if (lower(value) == lower(canonical) || (!alias.empty() && lower(value) == lower(alias))) return canonical;
     allowed.push_back(canonical);
   }
   fail("'" + key + "' = \"" + value + "\" is not one of " + join(allowed));
@@ -87,13 +99,14 @@ ParameterList get_sublist(const ParameterList& p, const std::string& key) {
 
 // Amesos2 names we may see on some build; only those that Amesos2::query accepts are offered.
 const std::vector<std::string> amesos2_candidates = {
-    "KLU2", "Tacho", "Basker", "ShyLUBasker", "SuperLU", "SuperLU_DIST", "SuperLU_MT",
-    "UMFPACK", "MUMPS", "PardisoMKL", "LAPACK", "Cholmod", "STRUMPACK"};
+    "KLU2",    "Tacho", "Basker",     "ShyLUBasker", "SuperLU", "SuperLU_DIST", "SuperLU_MT",
+    "UMFPACK", "MUMPS", "PardisoMKL", "LAPACK",      "Cholmod", "STRUMPACK"};
 
 // Built, but not usable: a segfault is worse than a clear refusal.
 const std::vector<std::pair<std::string, std::string>> amesos2_broken = {
-    {"Tacho", "crashes in its numeric factorization (Trilinos 13.2 as built here) beyond "
-              "about a thousand rows"}};
+    {"Tacho",
+     "crashes in its numeric factorization (Trilinos 13.2 as built here) beyond "
+     "about a thousand rows"}};
 
 std::string checked_direct_package(const ParameterList& p) {
   std::vector<std::pair<std::string, std::string>> available;
@@ -101,15 +114,14 @@ std::string checked_direct_package(const ParameterList& p) {
   available.emplace_back("UMFPACK", "");
   for (const auto& name : amesos2_candidates) {
     if (name == "UMFPACK") continue;
-    const bool broken = std::any_of(amesos2_broken.begin(), amesos2_broken.end(),
-                                    [&](const auto& b) { return b.first == name; });
+    const bool broken =
+        std::any_of(amesos2_broken.begin(), amesos2_broken.end(), [&](const auto& b) { return b.first == name; });
     if (!broken && Amesos2::query(name)) available.emplace_back(name, "");
   }
   if (p.isType<std::string>("direct package"))
     for (const auto& [name, why] : amesos2_broken)
       if (lower(p.get<std::string>("direct package")) == lower(name))
-        fail("'direct package' = \"" + name + "\" " + why + "; use one of " +
-             join([&] {
+        fail("'direct package' = \"" + name + "\" " + why + "; use one of " + join([&] {
                std::vector<std::string> names;
                for (const auto& a : available) names.push_back(a.first);
                return names;
@@ -149,16 +161,13 @@ Options read_options(const ParameterList& p) {
                      : name == "MueLu"      ? Preconditioner::muelu
                      : name == "Teko"       ? Preconditioner::teko
                                             : Preconditioner::schwarz;
-  o.right_preconditioning =
-      get_choice(p, "preconditioner side", "right", {{"right", ""}, {"left", ""}}) == "right";
+  o.right_preconditioning = get_choice(p, "preconditioner side", "right", {{"right", ""}, {"left", ""}}) == "right";
   o.fill_level = get_count(p, "fill level", 0, 0);
   if (name == "block-jacobi-ilu0" && o.fill_level != 0)
     fail("'fill level' must be 0 for \"block-jacobi-ilu0\"; use \"block relaxation\"");
   o.overlap = get_count(p, "overlap", 0, 0);
   o.relaxation_type = get_choice(p, "relaxation type", "Jacobi",
-                                 {{"Jacobi", ""},
-                                  {"Symmetric Gauss-Seidel", "SGS"},
-                                  {"Gauss-Seidel", "GS"}});
+                                 {{"Jacobi", ""}, {"Symmetric Gauss-Seidel", "SGS"}, {"Gauss-Seidel", "GS"}});
   o.sweeps = get_count(p, "sweeps", 1, 1);
   o.damping = get_number(p, "damping", 1.0);
 
@@ -168,7 +177,8 @@ Options read_options(const ParameterList& p) {
   o.muelu = get_sublist(p, "muelu");
   o.teko = get_sublist(p, "teko");
   if (p.isParameter("teko inverse")) {
-    if (!p.isType<std::string>("teko inverse")) fail("'teko inverse' must be a string (an entry of the 'teko' library)");
+    if (!p.isType<std::string>("teko inverse"))
+      fail("'teko inverse' must be a string (an entry of the 'teko' library)");
     o.teko_inverse = p.get<std::string>("teko inverse");
   }
   if (p.isParameter("block sizes")) {
@@ -187,13 +197,16 @@ std::string describe(const Options& o) {
   std::string s = "krylov " + o.method;
   if (o.method == "GMRES") s += "(" + std::to_string(o.restart) + ")";
   switch (o.preconditioner) {
-    case Preconditioner::none: return s;
-    case Preconditioner::ilu: return s + " + ILU(" + std::to_string(o.fill_level) + ")";
-    case Preconditioner::relaxation: return s + " + " + o.relaxation_type;
+    case Preconditioner::none:
+      return s;
+    case Preconditioner::ilu:
+      return s + " + ILU(" + std::to_string(o.fill_level) + ")";
+    case Preconditioner::relaxation:
+      return s + " + " + o.relaxation_type;
     case Preconditioner::schwarz:
-      return s + " + block Jacobi ILU(" + std::to_string(o.fill_level) + "), overlap " +
-             std::to_string(o.overlap);
-    case Preconditioner::muelu: return s + " + MueLu";
+      return s + " + block Jacobi ILU(" + std::to_string(o.fill_level) + "), overlap " + std::to_string(o.overlap);
+    case Preconditioner::muelu:
+      return s + " + MueLu";
     case Preconditioner::teko: {
       std::string layout;
       for (int n : o.block_sizes) layout += (layout.empty() ? "" : "+") + std::to_string(n);

@@ -16,12 +16,8 @@ int lookup(const std::map<std::string, int>& groups, const std::string& name, co
 }
 }  // namespace
 
-int PhysicalNames::cell_tag(const std::string& name) const {
-  return lookup(cell_groups, name, "cell");
-}
-int PhysicalNames::facet_tag(const std::string& name) const {
-  return lookup(facet_groups, name, "facet");
-}
+int PhysicalNames::cell_tag(const std::string& name) const { return lookup(cell_groups, name, "cell"); }
+int PhysicalNames::facet_tag(const std::string& name) const { return lookup(facet_groups, name, "facet"); }
 
 double Mesh::cell_volume(int c) const {
   const int* v = cell_vertices(c);
@@ -34,7 +30,8 @@ double Mesh::cell_volume(int c) const {
   const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
   const double z[3] = {e[0] - a[0], e[1] - a[1], e[2] - a[2]};
   return (u[0] * (w[1] * z[2] - w[2] * z[1]) - u[1] * (w[0] * z[2] - w[2] * z[0]) +
-          u[2] * (w[0] * z[1] - w[1] * z[0])) / 6.0;
+          u[2] * (w[0] * z[1] - w[1] * z[0])) /
+         6.0;
 }
 
 double Mesh::cell_diameter(int c) const {

@@ -60,35 +60,35 @@ struct Mesh {
   int dim = 2;
 
   // --- vertices: [0, num_owned_vertices) owned, the rest ghosts
-  std::vector<double> x;                 ///< dim * num_vertices, current coordinates
-  std::vector<GlobalIndex> vertex_gid;   ///< global number (contiguous per owner)
+  std::vector<double> x;                ///< dim * num_vertices, current coordinates
+  std::vector<GlobalIndex> vertex_gid;  ///< global number (contiguous per owner)
   std::vector<GlobalIndex> vertex_original_id;
-  std::vector<int> vertex_owner;         ///< owning rank
+  std::vector<int> vertex_owner;  ///< owning rank
   int num_owned_vertices = 0;
   GlobalIndex num_global_vertices = 0;
 
   // --- edges (needed by P2): [0, num_owned_edges) owned, the rest ghosts
-  std::vector<int> edges;                ///< 2 * num_edges local vertex indices
+  std::vector<int> edges;  ///< 2 * num_edges local vertex indices
   std::vector<GlobalIndex> edge_gid;
   std::vector<int> edge_owner;
   int num_owned_edges = 0;
   GlobalIndex num_global_edges = 0;
-  std::vector<int> cell_edges;           ///< edges_per_cell() local edge indices per cell,
-                                         ///< in the reference order of lagrange.hpp
+  std::vector<int> cell_edges;  ///< edges_per_cell() local edge indices per cell,
+                                ///< in the reference order of lagrange.hpp
 
   // --- cells: all owned by this rank
-  std::vector<int> cells;                ///< (dim+1) * num_cells local vertex indices
-  std::vector<GlobalIndex> cell_gid;     ///< global number (contiguous per rank)
+  std::vector<int> cells;             ///< (dim+1) * num_cells local vertex indices
+  std::vector<GlobalIndex> cell_gid;  ///< global number (contiguous per rank)
   std::vector<GlobalIndex> cell_original_id;
   std::vector<int> cell_marker;
   GlobalIndex num_global_cells = 0;
-  GlobalIndex cell_offset = 0;           ///< first global cell number of this rank
+  GlobalIndex cell_offset = 0;  ///< first global cell number of this rank
 
   // --- boundary facets of this rank's cells that carry a physical tag
-  std::vector<int> facets;               ///< dim * num_facets local vertex indices
+  std::vector<int> facets;  ///< dim * num_facets local vertex indices
   std::vector<int> facet_marker;
-  std::vector<int> facet_cell;           ///< the local cell the facet belongs to
-  std::vector<int> facet_local_index;    ///< which facet of that cell (opposite vertex index)
+  std::vector<int> facet_cell;         ///< the local cell the facet belongs to
+  std::vector<int> facet_local_index;  ///< which facet of that cell (opposite vertex index)
 
   PhysicalNames names;
 

@@ -33,8 +33,8 @@ GlobalMesh build_global_mesh(const nlohmann::json& geometry, MPI_Comm comm) {
   if (geometry.contains("regions"))
     mesh = restrict_to_regions(mesh, geometry.at("regions").get<std::vector<std::string>>());
   if (mesh.dim != dim)
-    throw std::runtime_error("geometry.dim is " + std::to_string(dim) + " but the mesh is " +
-                             std::to_string(mesh.dim) + "-dimensional");
+    throw std::runtime_error("geometry.dim is " + std::to_string(dim) + " but the mesh is " + std::to_string(mesh.dim) +
+                             "-dimensional");
   return mesh;
 }
 

@@ -62,8 +62,7 @@ void broadcast_mesh(GlobalMesh& g, MPI_Comm comm) {
 }
 
 /// Global numbers contiguous per owner, in original order within each owner.
-std::vector<GlobalIndex> number_by_owner(const std::vector<int>& owner, int size,
-                                         std::vector<GlobalIndex>& offsets) {
+std::vector<GlobalIndex> number_by_owner(const std::vector<int>& owner, int size, std::vector<GlobalIndex>& offsets) {
   offsets.assign(size + 1, 0);
   for (int r : owner) ++offsets[r + 1];
   for (int r = 0; r < size; ++r) offsets[r + 1] += offsets[r];
@@ -108,16 +107,17 @@ std::vector<int> partition_cells(const GlobalMesh& g, int num_parts) {
   const int nc = g.num_cells();
   std::vector<int> part(nc, 0);
   if (num_parts <= 1) return part;
-  if (nc < num_parts) throw std::runtime_error("cannot partition " + std::to_string(nc) + " cells over " +
-                                               std::to_string(num_parts) + " ranks");
+  if (nc < num_parts)
+    throw std::runtime_error("cannot partition " + std::to_string(nc) + " cells over " + std::to_string(num_parts) +
+                             " ranks");
   idx_t ne = nc, nn = g.num_vertices(), ncommon = g.dim, nparts = num_parts, objval = 0;
   std::vector<idx_t> eptr(nc + 1), eind(g.cells.begin(), g.cells.end()), epart(nc), npart(nn);
   for (int c = 0; c <= nc; ++c) eptr[c] = static_cast<idx_t>(c) * (g.dim + 1);
   idx_t options[METIS_NOPTIONS];
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_SEED] = 1;
-  const int status = METIS_PartMeshDual(&ne, &nn, eptr.data(), eind.data(), nullptr, nullptr, &ncommon,
-                                        &nparts, nullptr, options, &objval, epart.data(), npart.data());
+  const int status = METIS_PartMeshDual(&ne, &nn, eptr.data(), eind.data(), nullptr, nullptr, &ncommon, &nparts,
+                                        nullptr, options, &objval, epart.data(), npart.data());
   if (status != METIS_OK) throw std::runtime_error("METIS_PartMeshDual failed with status " + std::to_string(status));
   for (int c = 0; c < nc; ++c) part[c] = static_cast<int>(epart[c]);
   return part;
@@ -127,8 +127,8 @@ namespace {
 
 /// Who owns what and how it is numbered, decided alike on every rank from the whole mesh.
 struct Ownership {
-  std::vector<int> part;          // each cell's rank
-  std::vector<int> vertex_owner;  // an entity shared by several ranks belongs to the lowest
+  std::vector<int> part;                                   // each cell's rank
+  std::vector<int> vertex_owner;                           // an entity shared by several ranks belongs to the lowest
   std::vector<int> cell_edges, edge_vertices, edge_owner;  // edges in first-seen order
   std::vector<GlobalIndex> vertex_gid, edge_gid, cell_gid;
   std::vector<GlobalIndex> vertex_offsets, edge_offsets, cell_offsets;
@@ -206,8 +206,8 @@ Ownership decide_ownership(const GlobalMesh& g, std::vector<int> part, int size)
 
 /// This rank's vertices and edges (owned, then ghosts); returns each global vertex's local
 /// index (-1 where absent) in `local_vertex` and each edge's in `local_edge`.
-void add_vertices_and_edges(const GlobalMesh& g, const Ownership& o, int rank, Mesh& m,
-                            std::vector<int>& local_vertex, std::vector<int>& local_edge) {
+void add_vertices_and_edges(const GlobalMesh& g, const Ownership& o, int rank, Mesh& m, std::vector<int>& local_vertex,
+                            std::vector<int>& local_edge) {
   const int d = g.dim, nv = g.num_vertices(), vpc = d + 1, epc = d == 2 ? 3 : 6;
   std::vector<char> vertex_used(nv, 0), edge_used(o.num_edges(), 0);
   for (int c = 0; c < g.num_cells(); ++c)

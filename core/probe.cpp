@@ -139,7 +139,8 @@ std::vector<double> PointProbe::evaluate(const la::Vector& ghosted) const {
   return result;
 }
 
-std::vector<double> boundary_integral(const FunctionSpace& V, const la::Vector& ghosted, const std::vector<int>& markers) {
+std::vector<double> boundary_integral(const FunctionSpace& V, const la::Vector& ghosted,
+                                      const std::vector<int>& markers) {
   const int ncomp = V.components();
   std::vector<double> local(ncomp, 0.0), global(ncomp, 0.0), u(ncomp);
   auto values = ghosted.getData(0);

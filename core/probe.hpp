@@ -17,14 +17,14 @@ namespace fsilab {
 /// (a point on a partition boundary) the lowest evaluates, so the value does not depend on
 /// the partition. Collective.
 class PointProbe {
-public:
+ public:
   PointProbe(const FunctionSpace& space, const std::array<double, 3>& point);
 
   /// All components at the point, on every rank. Throws if no cell contains the point.
   std::vector<double> evaluate(const la::Vector& ghosted) const;
   const std::array<double, 3>& point() const { return point_; }
 
-private:
+ private:
   bool locate() const;  ///< this rank's cell containing the point, into cell_
   const FunctionSpace* space_;
   std::array<double, 3> point_;

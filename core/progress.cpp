@@ -15,8 +15,7 @@ std::string format_duration(double seconds) {
   return fmt::format("{}:{:02}:{:02}", s / 3600, (s / 60) % 60, s % 60);
 }
 
-Progress::Progress(MPI_Comm comm, double end_time, long max_steps, std::ostream& out,
-                   double interval_seconds)
+Progress::Progress(MPI_Comm comm, double end_time, long max_steps, std::ostream& out, double interval_seconds)
     : end_time_(end_time),
       max_steps_(max_steps),
       out_(out),

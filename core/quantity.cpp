@@ -40,8 +40,9 @@ json series_quantity(const std::vector<double>& t, const std::vector<double>& y,
   const bool periodic_reference = reference.is_array() && reference.size() == 3;
   const PeriodicStats s = last_period(t, y);
   if (s.found) {
-    json ref = periodic_reference ? json{{"mean", reference[0]}, {"amplitude", reference[1]}, {"frequency", reference[2]}}
-                                  : json();
+    json ref = periodic_reference
+                   ? json{{"mean", reference[0]}, {"amplitude", reference[1]}, {"frequency", reference[2]}}
+                   : json();
     json q = compared_periodic(s.mean, s.amplitude, s.frequency, ref);
     q["periods"] = s.periods;
     q["final"] = y.back();

@@ -24,6 +24,7 @@ nlohmann::json compared_periodic(double mean, double amplitude, double frequency
 /// one: the last full period's statistics, or the final value with "periodic": false when no
 /// full period was found — which says the run was too short), or nothing (periodic if a full
 /// period is found, else the final value).
-nlohmann::json series_quantity(const std::vector<double>& t, const std::vector<double>& y, const nlohmann::json& reference);
+nlohmann::json series_quantity(const std::vector<double>& t, const std::vector<double>& y,
+                               const nlohmann::json& reference);
 
 }  // namespace fsilab

@@ -49,15 +49,13 @@ void write_atomically(const fs::path& target, const std::string& text) {
   const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp");
   std::FILE* f = std::fopen(temporary.c_str(), "w");
   if (f == nullptr)
-    throw std::runtime_error(
-        fmt::format("cannot write {}: {}", temporary.string(), std::strerror(errno)));
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() &&
-                       std::fflush(f) == 0 && fsync(fileno(f)) == 0;
+    throw std::runtime_error(fmt::format("cannot write {}: {}", temporary.string(), std::strerror(errno)));
+  const bool written =
+      std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 && fsync(fileno(f)) == 0;
   const int saved_errno = errno;
   std::fclose(f);
   if (!written)
-    throw std::runtime_error(
-        fmt::format("cannot write {}: {}", temporary.string(), std::strerror(saved_errno)));
+    throw std::runtime_error(fmt::format("cannot write {}: {}", temporary.string(), std::strerror(saved_errno)));
   fs::rename(temporary, target);
 }
 
@@ -99,8 +97,8 @@ RunRecord::RunRecord(MPI_Comm comm, fs::path directory)
   std::error_code ec;
   fs::create_directories(directory_, ec);
   if (ec)
-    throw std::runtime_error(fmt::format("cannot create the output directory {}: {}",
-                                         directory_.string(), ec.message()));
+    throw std::runtime_error(
+        fmt::format("cannot create the output directory {}: {}", directory_.string(), ec.message()));
   // An earlier run's history is not this run's — unless this run resumes it (resume()), so it
   // is kept aside until the first row is written.
   fs::rename(directory_ / "history.csv", directory_ / "history.csv.earlier", ec);
@@ -125,14 +123,11 @@ void RunRecord::set_case(std::string name, std::string strategy, json settings) 
   settings_ = std::move(settings);
 }
 
-void RunRecord::set_mesh(long long cells, long long vertices,
-                         std::map<std::string, long long> dofs) {
+void RunRecord::set_mesh(long long cells, long long vertices, std::map<std::string, long long> dofs) {
   mesh_ = {{"cells", cells}, {"vertices", vertices}, {"dofs", dofs}};
 }
 
-void RunRecord::set_quantity(const std::string& name, json quantity) {
-  quantities_[name] = std::move(quantity);
-}
+void RunRecord::set_quantity(const std::string& name, json quantity) { quantities_[name] = std::move(quantity); }
 
 RunRecord::PhaseTimer::PhaseTimer(RunRecord& record, std::string name)
     : record_(&record), name_(std::move(name)), start_(std::chrono::steady_clock::now()) {}
@@ -145,8 +140,7 @@ RunRecord::PhaseTimer::PhaseTimer(PhaseTimer&& other) noexcept
 RunRecord::PhaseTimer::~PhaseTimer() {
   if (record_ == nullptr) return;
   Phase& phase = record_->phases_[name_];
-  phase.wall_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  phase.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   ++phase.calls;
 }
 
@@ -187,10 +181,8 @@ void RunRecord::write_history_row(const StepReport& report) {
     const fs::path file = directory_ / "history.csv";
     history_ = std::fopen(file.c_str(), "w");
     if (history_ == nullptr)
-      throw std::runtime_error(
-          fmt::format("cannot write {}: {}", file.string(), std::strerror(errno)));
-    std::string header =
-        "step,time,nonlinear_iterations,linear_iterations,coupling_iterations,wall_seconds";
+      throw std::runtime_error(fmt::format("cannot write {}: {}", file.string(), std::strerror(errno)));
+    std::string header = "step,time,nonlinear_iterations,linear_iterations,coupling_iterations,wall_seconds";
     for (const std::string& c : columns_) header += "," + c;
     std::fprintf(history_, "%s\n", header.c_str());
     if (earlier_rows_.first == header)
@@ -203,15 +195,13 @@ void RunRecord::write_history_row(const StepReport& report) {
       throw std::logic_error("history.csv: column '" + value.first +
                              "' was not in the first row; the columns are fixed by it");
 
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::string row =
-      fmt::format("{},{},{},{},{},{}", report.step, report.time, report.iterations.nonlinear,
-                  report.iterations.linear, report.iterations.coupling, wall);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::string row = fmt::format("{},{},{},{},{},{}", report.step, report.time, report.iterations.nonlinear,
+                                report.iterations.linear, report.iterations.coupling, wall);
   for (const std::string& c : columns_) {
     row += ",";
-    const auto it = std::find_if(report.values.begin(), report.values.end(),
-                                 [&](const auto& v) { return v.first == c; });
+    const auto it =
+        std::find_if(report.values.begin(), report.values.end(), [&](const auto& v) { return v.first == c; });
     if (it != report.values.end()) row += fmt::format("{}", it->second);
   }
   std::fprintf(history_, "%s\n", row.c_str());
@@ -220,8 +210,7 @@ void RunRecord::write_history_row(const StepReport& report) {
 
 RunRecord::Cost RunRecord::local_cost() const {
   Cost cost;
-  cost.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  cost.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   cost.cpu_seconds = cpu_seconds_now() - cpu_start_;
   cost.peak_rss_mb = peak_rss_mb();
   cost.phases = phases_;
@@ -245,12 +234,10 @@ RunRecord::Cost RunRecord::reduced_cost() const {
   MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, comm_);
   for (int r = 1; r < size_; ++r) offsets[r] = offsets[r - 1] + lengths[r - 1];
   std::vector<char> all(rank_ == 0 ? offsets.back() + lengths.back() : 0);
-  MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
-              0, comm_);
+  MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, comm_);
   if (rank_ == 0) {
     for (int r = 1; r < size_; ++r) {
-      const json other =
-          json::parse(all.begin() + offsets[r], all.begin() + offsets[r] + lengths[r]);
+      const json other = json::parse(all.begin() + offsets[r], all.begin() + offsets[r] + lengths[r]);
       for (const auto& item : other.items()) {
         Phase& phase = cost.phases[item.key()];
         phase.wall_seconds = std::max(phase.wall_seconds, item.value()[0].get<double>());
@@ -318,9 +305,7 @@ void RunRecord::resume(long step, const json& earlier) {
 
 json RunRecord::make_summary(RunStatus status, const std::string& reason, const Cost& cost) const {
   const auto iterations = [this](const Counter& c) {
-    return json{{"total", c.total},
-                {"mean", steps_ > 0 ? static_cast<double>(c.total) / steps_ : 0.0},
-                {"max", c.max}};
+    return json{{"total", c.total}, {"mean", steps_ > 0 ? static_cast<double>(c.total) / steps_ : 0.0}, {"max", c.max}};
   };
   json phases = json::object();
   for (const auto& [name, phase] : cost.phases)
@@ -336,9 +321,7 @@ json RunRecord::make_summary(RunStatus status, const std::string& reason, const 
       {"started", started_},
       {"steps", steps_},
       {"iterations",
-       {{"nonlinear", iterations(nonlinear_)},
-        {"linear", iterations(linear_)},
-        {"coupling", iterations(coupling_)}}},
+       {{"nonlinear", iterations(nonlinear_)}, {"linear", iterations(linear_)}, {"coupling", iterations(coupling_)}}},
       {"cost",
        {{"wall_seconds", cost.wall_seconds},
         {"cpu_seconds", cost.cpu_seconds},
@@ -346,8 +329,7 @@ json RunRecord::make_summary(RunStatus status, const std::string& reason, const 
         {"steps", steps_},
         {"phases", phases}}},
       {"quantities", quantities_},
-      {"resumed", resumed_after_ < 0 ? json(nullptr)
-                                     : json{{"after_step", resumed_after_}, {"whole_run", whole_run_}}},
+      {"resumed", resumed_after_ < 0 ? json(nullptr) : json{{"after_step", resumed_after_}, {"whole_run", whole_run_}}},
       {"resume", resume_},
   };
 }
@@ -392,7 +374,8 @@ std::map<std::string, std::vector<double>> read_history(const std::filesystem::p
       try {
         columns[name].push_back(cell.empty() ? std::nan("") : std::stod(cell));
       } catch (const std::exception&) {
-        throw std::runtime_error(fmt::format("{}:{}: column '{}': '{}' is not a number", file.string(), row, name, cell));
+        throw std::runtime_error(
+            fmt::format("{}:{}: column '{}': '{}' is not a number", file.string(), row, name, cell));
       }
     }
   }

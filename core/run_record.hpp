@@ -175,7 +175,7 @@ class RunRecord {
   nlohmann::json resume_;            ///< set_resume's, null unless interrupted
 
   std::FILE* history_ = nullptr;
-  std::vector<std::string> columns_;  ///< the extra columns, fixed by the first row
+  std::vector<std::string> columns_;                               ///< the extra columns, fixed by the first row
   std::pair<std::string, std::vector<std::string>> earlier_rows_;  ///< header and rows resumed
 };
 

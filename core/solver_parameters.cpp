@@ -25,17 +25,22 @@ Teuchos::Array<T> array_of(const nlohmann::json& values) {
   return out;
 }
 
-void set_from_json(ParameterList& list, const std::string& key, const nlohmann::json& value,
-                   const std::string& path) {
+void set_from_json(ParameterList& list, const std::string& key, const nlohmann::json& value, const std::string& path) {
   using Type = nlohmann::json::value_t;
   switch (value.type()) {
     case Type::object:
       for (const auto& [k, v] : value.items()) set_from_json(list.sublist(key), k, v, path + "." + k);
       if (value.empty()) list.sublist(key);
       return;
-    case Type::string: list.set(key, value.get<std::string>()); return;
-    case Type::boolean: list.set(key, value.get<bool>()); return;
-    case Type::number_float: list.set(key, value.get<double>()); return;
+    case Type::string:
+      list.set(key, value.get<std::string>());
+      return;
+    case Type::boolean:
+      list.set(key, value.get<bool>());
+      return;
+    case Type::number_float:
+      list.set(key, value.get<double>());
+      return;
     case Type::number_integer:
     case Type::number_unsigned: {
       // Trilinos reads counts as int; a larger integer can only be meant as a number.
@@ -44,24 +49,18 @@ void set_from_json(ParameterList& list, const std::string& key, const nlohmann::
           i <= std::numeric_limits<int>::max())
         list.set(key, static_cast<int>(i));
       else if (value.type() == Type::number_unsigned &&
-               value.get<unsigned long long>() <= static_cast<unsigned long long>(
-                                                      std::numeric_limits<int>::max()))
+               value.get<unsigned long long>() <= static_cast<unsigned long long>(std::numeric_limits<int>::max()))
         list.set(key, static_cast<int>(value.get<unsigned long long>()));
-      else
-        list.set(key, value.get<double>());
+      else list.set(key, value.get<double>());
       return;
     }
     case Type::array: {
       auto all = [&](auto pred) { return std::all_of(value.begin(), value.end(), pred); };
       if (value.empty()) fail("'" + path + "': an empty array has no element type");
-      if (all([](const auto& v) { return v.is_number_integer(); }))
-        list.set(key, array_of<int>(value));
-      else if (all([](const auto& v) { return v.is_number(); }))
-        list.set(key, array_of<double>(value));
-      else if (all([](const auto& v) { return v.is_string(); }))
-        list.set(key, array_of<std::string>(value));
-      else
-        fail("'" + path + "': arrays must hold only numbers or only strings");
+      if (all([](const auto& v) { return v.is_number_integer(); })) list.set(key, array_of<int>(value));
+      else if (all([](const auto& v) { return v.is_number(); })) list.set(key, array_of<double>(value));
+      else if (all([](const auto& v) { return v.is_string(); })) list.set(key, array_of<std::string>(value));
+      else fail("'" + path + "': arrays must hold only numbers or only strings");
       return;
     }
     default:

@@ -54,14 +54,14 @@ TekoPreconditioner::TekoPreconditioner(std::vector<int> blocks, const ParameterL
   for (auto it = library.begin(); it != library.end(); ++it) {
     const std::string& name = library.name(it);
     if (!library.isSublist(name))
-      throw std::runtime_error("solver: 'teko' entry \"" + name + "\" must be a sublist (an inverse-library entry with a Type)");
+      throw std::runtime_error("solver: 'teko' entry \"" + name +
+                               "\" must be a sublist (an inverse-library entry with a Type)");
     if (entries.isParameter(name)) entries.remove(name);
     entries.set(name, library.sublist(name));
   }
   if (!entries.isSublist(inverse)) {
     std::string names;
-    for (auto it = entries.begin(); it != entries.end(); ++it)
-      names += (names.empty() ? "" : ", ") + entries.name(it);
+    for (auto it = entries.begin(); it != entries.end(); ++it) names += (names.empty() ? "" : ", ") + entries.name(it);
     throw std::runtime_error("solver: 'teko inverse' \"" + inverse +
                              "\" is not an entry of the Teko library; its entries are " + names);
   }

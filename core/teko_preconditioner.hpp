@@ -27,8 +27,8 @@ class TekoPreconditioner {
   /// `blocks`: unknowns per node of each block, in their interleaved order ({2, 1} in 2D);
   /// `library`: Teko inverse-library entries over the defaults; `inverse`: the entry used;
   /// `fill_level`: the ILU(k) of the default entry's blocks. Throws for an unknown entry.
-  TekoPreconditioner(std::vector<int> blocks, const Teuchos::ParameterList& library,
-                     const std::string& inverse, int fill_level);
+  TekoPreconditioner(std::vector<int> blocks, const Teuchos::ParameterList& library, const std::string& inverse,
+                     int fill_level);
   ~TekoPreconditioner();
 
   /// Builds the preconditioner for `matrix`; with `same_object` (values changed in place)

@@ -73,10 +73,10 @@ class Loop {
     clock_.last = clock_.n0 + std::lround((settings_.end_time - clock_.t0) / settings_.dt);
     if (settings_.max_steps > 0) clock_.last = std::min(clock_.last, settings_.max_steps);
     if (clock_.first > clock_.last + 1)
-      throw std::runtime_error(fmt::format(
-          "{}.restart: {} is at step {} (t = {}), past this case's end at step {} (t = {}): raise time.end",
-          settings_.section, settings_.restart, clock_.first - 1, clock_.time_of(clock_.first - 1), clock_.last,
-          clock_.time_of(clock_.last)));
+      throw std::runtime_error(
+          fmt::format("{}.restart: {} is at step {} (t = {}), past this case's end at step {} (t = {}): raise time.end",
+                      settings_.section, settings_.restart, clock_.first - 1, clock_.time_of(clock_.first - 1),
+                      clock_.last, clock_.time_of(clock_.last)));
     Progress progress(record_.comm(), settings_.end_time, clock_.last);
     progress.resumed_from(clock_.first - 1, clock_.time_of(clock_.first - 1));
     const InterruptHandlers handlers;

@@ -71,13 +71,13 @@ class TimeStepper {
 
 struct TimeLoopSettings {
   double dt = 0.0, end_time = 0.0;
-  long max_steps = 0;            ///< 0: none
-  int checkpoint_interval = 0;   ///< steps; 0: at the end only
-  std::string restart;           ///< checkpoint to resume, or empty
-  bool restart_new_dt = false;   ///< the checkpoint may have another time step
-  std::string section;           ///< "unified" or "coupling": where the keys above live, for messages
+  long max_steps = 0;           ///< 0: none
+  int checkpoint_interval = 0;  ///< steps; 0: at the end only
+  std::string restart;          ///< checkpoint to resume, or empty
+  bool restart_new_dt = false;  ///< the checkpoint may have another time step
+  std::string section;          ///< "unified" or "coupling": where the keys above live, for messages
   nlohmann::json reference = nlohmann::json::object();  ///< per quantity (coupling.reference)
-  std::string reference_source;  ///< added to each reference, if not empty
+  std::string reference_source;                         ///< added to each reference, if not empty
 };
 
 /// Runs the stepper from the start (or the checkpoint) to the end of the window. Throws

@@ -12,8 +12,8 @@ namespace {
 void check(int status, const char* what) {
   if (status == UMFPACK_OK) return;
   const std::string reason = status == UMFPACK_WARNING_singular_matrix ? "the matrix is singular"
-                             : status == UMFPACK_ERROR_out_of_memory  ? "out of memory"
-                                                                      : "status " + std::to_string(status);
+                             : status == UMFPACK_ERROR_out_of_memory   ? "out of memory"
+                                                                       : "status " + std::to_string(status);
   throw std::runtime_error(std::string("UMFPACK ") + what + ": " + reason);
 }
 
@@ -55,8 +55,9 @@ void UmfpackLU::factor(const double* values) {
   if (!symbolic_) throw std::logic_error("UmfpackLU::factor before analyze");
   if (numeric_) umfpack_di_free_numeric(&numeric_);
   values_.assign(values, values + columns_.size());
-  check(umfpack_di_numeric(row_begin_.data(), columns_.data(), values_.data(), symbolic_, &numeric_, control(), nullptr),
-        "numeric factorization");
+  check(
+      umfpack_di_numeric(row_begin_.data(), columns_.data(), values_.data(), symbolic_, &numeric_, control(), nullptr),
+      "numeric factorization");
 }
 
 void UmfpackLU::solve(const double* b, double* x) const {

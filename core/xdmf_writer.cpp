@@ -71,9 +71,9 @@ std::vector<int> block_rows(const std::vector<GlobalIndex>& gids, GlobalIndex of
     const GlobalIndex r = gids[i] - offset;
     if (r < 0 || r >= n || seen[r])
       throw std::runtime_error(std::string("XdmfWriter: owned ") + what +
-                               " are not numbered contiguously per rank (global number " +
-                               std::to_string(gids[i]) + " outside [" + std::to_string(offset) + ", " +
-                               std::to_string(offset + n) + ") or repeated)");
+                               " are not numbered contiguously per rank (global number " + std::to_string(gids[i]) +
+                               " outside [" + std::to_string(offset) + ", " + std::to_string(offset + n) +
+                               ") or repeated)");
     seen[r] = 1;
     rows[i] = static_cast<int>(r);
   }
@@ -107,12 +107,23 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -122,8 +133,7 @@ std::string xml_escape(const std::string& s) {
 
 // --- fields ------------------------------------------------------------------------------------
 
-XdmfWriter::Field XdmfWriter::Field::nodal(std::string name, const FunctionSpace& space,
-                                           const la::Vector& values) {
+XdmfWriter::Field XdmfWriter::Field::nodal(std::string name, const FunctionSpace& space, const la::Vector& values) {
   Field f;
   f.name = std::move(name);
   f.space = &space;
@@ -146,8 +156,7 @@ XdmfWriter::Field XdmfWriter::rank_field(const Mesh& mesh) {
 
 // --- files -------------------------------------------------------------------------------------
 
-XdmfWriter::XdmfWriter(const Mesh& mesh, const std::string& directory, const std::string& base_name)
-    : mesh_(&mesh) {
+XdmfWriter::XdmfWriter(const Mesh& mesh, const std::string& directory, const std::string& base_name) : mesh_(&mesh) {
   const std::filesystem::path dir(directory);
   xdmf_path_ = (dir / (base_name + ".xdmf")).string();
   h5_path_ = (dir / (base_name + ".h5")).string();
@@ -205,17 +214,15 @@ void XdmfWriter::write(double time, const std::vector<Field>& fields) {
   }
   step.geometry = last_geometry_;
 
-  const auto p2 = std::find_if(fields.begin(), fields.end(), [](const Field& f) {
-    return !f.is_cell_field() && f.space->degree() == 2;
-  });
+  const auto p2 = std::find_if(fields.begin(), fields.end(),
+                               [](const Field& f) { return !f.is_cell_field() && f.space->degree() == 2; });
   if (p2 != fields.end()) {
     if (!p2_.space) write_topology_p2(*p2->space);
     if (last_geometry_p2_.empty()) last_geometry_p2_ = write_geometry_p2(k);
     step.geometry_p2 = last_geometry_p2_;
   }
 
-  for (const Field& f : fields)
-    step.attributes.push_back(f.is_cell_field() ? write_cell(f, k) : write_nodal(f, k));
+  for (const Field& f : fields) step.attributes.push_back(f.is_cell_field() ? write_cell(f, k) : write_nodal(f, k));
 
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0)
     throw std::runtime_error(h5_path_ + ": HDF5 could not flush step " + std::to_string(k));
@@ -239,8 +246,8 @@ void XdmfWriter::check_fields(const std::vector<Field>& fields) const {
       if (f.components < 1) reject(f, "has " + std::to_string(f.components) + " components (need >= 1)");
       const std::size_t expected = static_cast<std::size_t>(mesh_->num_cells()) * std::max(f.components, 0);
       if (f.cell_values.size() != expected)
-        reject(f, "has " + std::to_string(f.cell_values.size()) + " cell values, expected " +
-                      std::to_string(expected) + " (cells x components)");
+        reject(f, "has " + std::to_string(f.cell_values.size()) + " cell values, expected " + std::to_string(expected) +
+                      " (cells x components)");
       continue;
     }
     const FunctionSpace& V = *f.space;
@@ -255,8 +262,8 @@ void XdmfWriter::check_fields(const std::vector<Field>& fields) const {
     const std::size_t length = f.values->getLocalLength();
     const std::size_t owned = V.num_owned_dofs(), overlap = static_cast<std::size_t>(V.num_nodes()) * V.components();
     if (length != owned && length != overlap)
-      reject(f, "has a vector of local length " + std::to_string(length) + ", expected " +
-                    std::to_string(owned) + " (owned map) or " + std::to_string(overlap) + " (overlap map)");
+      reject(f, "has a vector of local length " + std::to_string(length) + ", expected " + std::to_string(owned) +
+                    " (owned map) or " + std::to_string(overlap) + " (overlap map)");
     if (V.degree() == 2) {
       // One P2 grid serves all P2 fields: their node numbering must be the same.
       if (!p2_reference) p2_reference = &V;
@@ -270,8 +277,8 @@ void XdmfWriter::check_fields(const std::vector<Field>& fields) const {
 
 bool XdmfWriter::geometry_changed() const {
   const std::size_t n = static_cast<std::size_t>(mesh_->num_owned_vertices) * mesh_->dim;
-  const bool same = last_coordinates_.size() == n && std::equal(last_coordinates_.begin(),
-                                                                last_coordinates_.end(), mesh_->x.begin());
+  const bool same =
+      last_coordinates_.size() == n && std::equal(last_coordinates_.begin(), last_coordinates_.end(), mesh_->x.begin());
   int local = same ? 0 : 1, any = 0;
   MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, mesh_->comm);
   return any != 0;
@@ -352,7 +359,7 @@ XdmfWriter::Attribute XdmfWriter::write_nodal(const Field& f, int step) {
       data[static_cast<std::size_t>(rows[n]) * layout.columns + layout.column_of[k]] =
           values[static_cast<std::size_t>(n) * nc + k];
 
-  Attribute a{f.name, "Node", layout.type, "/fields/" + f.name + "/" + std::to_string(step),
+  Attribute a{f.name,      "Node",         layout.type,    "/fields/" + f.name + "/" + std::to_string(step),
               global_rows, layout.columns, V.degree() == 2};
   write_rows(file_, h5_path_, a.dataset, a.rows, a.columns, offset, data);
   return a;
@@ -369,8 +376,8 @@ XdmfWriter::Attribute XdmfWriter::write_cell(const Field& f, int step) {
       data[static_cast<std::size_t>(rows[c]) * layout.columns + layout.column_of[k]] =
           f.cell_values[static_cast<std::size_t>(c) * comps + k];
 
-  Attribute a{f.name, "Cell", layout.type, "/fields/" + f.name + "/" + std::to_string(step),
-              m.num_global_cells, layout.columns, false};
+  Attribute a{f.name,         "Cell", layout.type, "/fields/" + f.name + "/" + std::to_string(step), m.num_global_cells,
+              layout.columns, false};
   write_rows(file_, h5_path_, a.dataset, a.rows, a.columns, m.cell_offset, data);
   return a;
 }
@@ -382,8 +389,7 @@ void XdmfWriter::write_index() const {
   if (mesh_->rank() == 0) {
     const Mesh& m = *mesh_;
     const GlobalIndex cells = m.num_global_cells;
-    auto data_item = [&](std::ostream& out, const std::string& dataset, GlobalIndex rows, int columns,
-                         bool integer) {
+    auto data_item = [&](std::ostream& out, const std::string& dataset, GlobalIndex rows, int columns, bool integer) {
       out << "<DataItem Dimensions=\"" << rows;
       if (columns > 1) out << ' ' << columns;
       out << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">"
@@ -394,16 +400,16 @@ void XdmfWriter::write_index() const {
       const char* type = m.dim == 2 ? (p2 ? "Triangle_6" : "Triangle") : (p2 ? "Tetrahedron_10" : "Tetrahedron");
       out << "      <Grid Name=\"" << (p2 ? "mesh_p2" : "mesh") << "\" GridType=\"Uniform\">\n"
           << "        <Time Value=\"" << s.time << "\"/>\n"
-          << "        <Topology TopologyType=\"" << type << "\" NumberOfElements=\"" << cells
-          << "\" NodesPerElement=\"" << npc << "\">\n          ";
+          << "        <Topology TopologyType=\"" << type << "\" NumberOfElements=\"" << cells << "\" NodesPerElement=\""
+          << npc << "\">\n          ";
       data_item(out, p2 ? "/mesh/topology_p2" : "/mesh/topology", cells, npc, true);
       out << "        </Topology>\n        <Geometry GeometryType=\"XYZ\">\n          ";
       data_item(out, p2 ? s.geometry_p2 : s.geometry, p2 ? p2_.num_global_nodes : m.num_global_vertices, 3, false);
       out << "        </Geometry>\n";
       for (const Attribute& a : s.attributes) {
         if (a.center == "Node" && a.on_p2 != p2) continue;
-        out << "        <Attribute Name=\"" << xml_escape(a.name) << "\" AttributeType=\"" << a.type
-            << "\" Center=\"" << a.center << "\">\n          ";
+        out << "        <Attribute Name=\"" << xml_escape(a.name) << "\" AttributeType=\"" << a.type << "\" Center=\""
+            << a.center << "\">\n          ";
         data_item(out, a.dataset, a.rows, a.columns, false);
         out << "        </Attribute>\n";
       }

@@ -35,7 +35,7 @@
 namespace fsilab {
 
 class XdmfWriter {
-public:
+ public:
   /// One field of a step: nodal (a vector of a P1 or P2 space) or cellwise.
   struct Field {
     std::string name;
@@ -70,7 +70,7 @@ public:
   const std::string& xdmf_path() const { return xdmf_path_; }
   const std::string& h5_path() const { return h5_path_; }
 
-private:
+ private:
   /// What the .xdmf says about one dataset (kept to rewrite the index after every step).
   struct Attribute {
     std::string name, center, type, dataset;  ///< center "Node" or "Cell"; type Scalar/Vector/...

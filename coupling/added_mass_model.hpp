@@ -35,8 +35,8 @@ namespace fsilab::coupling {
 
 struct AddedMassModelParameters {
   double length = 0.05, height = 0.005, wall_thickness = 1e-3;  // m
-  double fluid_density = 1000.0, density_ratio = 1.2;             // ρ_s = ratio · ρ_f
-  double youngs_modulus = 3e5, poisson_ratio = 0.3;              // Pa, -
+  double fluid_density = 1000.0, density_ratio = 1.2;           // ρ_s = ratio · ρ_f
+  double youngs_modulus = 3e5, poisson_ratio = 0.3;             // Pa, -
   int modes = 32;
   // The inlet pulse: p_in ramps up over `ramp`, holds `pressure` until `duration`, ramps down.
   double pressure = 1333.2, duration = 3e-3, ramp = 1e-4;  // Pa, s, s
@@ -47,9 +47,9 @@ struct AddedMassModelParameters {
 
 /// What the model predicts for a time step dt, before anything runs.
 struct AddedMassPrediction {
-  double sigma_max = 0.0, sigma_min = 0.0;  ///< σ_1 and σ_N: the slopes of H
-  double critical_density_ratio = 0.0;      ///< σ_1 = 1 at this dt
-  double critical_density_ratio_dt0 = 0.0;  ///< the same for dt → 0
+  double sigma_max = 0.0, sigma_min = 0.0;         ///< σ_1 and σ_N: the slopes of H
+  double critical_density_ratio = 0.0;             ///< σ_1 = 1 at this dt
+  double critical_density_ratio_dt0 = 0.0;         ///< the same for dt → 0
   double optimal_omega = 0.0, optimal_rate = 0.0;  ///< constant relaxation at its best
   /// Spectral radius of one explicit step (one pass per step from the predictor of the given
   /// order), the largest over the modes: above 1 the explicit scheme grows without bound.

@@ -17,11 +17,17 @@ namespace {
 template <class T>
 MPI_Datatype mpi_type();
 template <>
-MPI_Datatype mpi_type<int>() { return MPI_INT; }
+MPI_Datatype mpi_type<int>() {
+  return MPI_INT;
+}
 template <>
-MPI_Datatype mpi_type<long long>() { return MPI_LONG_LONG; }
+MPI_Datatype mpi_type<long long>() {
+  return MPI_LONG_LONG;
+}
 template <>
-MPI_Datatype mpi_type<double>() { return MPI_DOUBLE; }
+MPI_Datatype mpi_type<double>() {
+  return MPI_DOUBLE;
+}
 
 int comm_size(MPI_Comm comm) {
   int size = 1;
@@ -145,7 +151,8 @@ InterfaceMap::InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int
     }
   number_solid_entries(solid, solid_parent, numbering);
   match_fluid_vertices(fluid, fluid_parent, numbering);
-  if (solid_space.degree() == 2) find_edge_nodes(solid_space, solid.num_global_vertices, facets, solid_parent, numbering);
+  if (solid_space.degree() == 2)
+    find_edge_nodes(solid_space, solid.num_global_vertices, facets, solid_parent, numbering);
 }
 
 void InterfaceMap::number_solid_entries(const Mesh& solid, const std::vector<int>& solid_parent,
@@ -223,7 +230,8 @@ std::vector<double> InterfaceMap::allgather(const Eigen::VectorXd& local, const 
   return gather_with_counts(local.data(), counts, comm_);
 }
 
-void InterfaceMap::gather_solid(const FunctionSpace& space, const la::Vector& u, Eigen::Ref<Eigen::VectorXd> out) const {
+void InterfaceMap::gather_solid(const FunctionSpace& space, const la::Vector& u,
+                                Eigen::Ref<Eigen::VectorXd> out) const {
   auto values = u.getData(0);
   const int c = space.components();
   for (int i = 0; i < local_size(); ++i) {
@@ -276,7 +284,8 @@ void InterfaceMap::forces_to_traction(const Eigen::VectorXd& forces, la::Vector&
   }
   for (const auto& [node, ka, kb] : edge_nodes_)
     for (int a = 0; a < dim_; ++a)
-      out[node * dim_ + a] = 0.5 * (t[static_cast<std::size_t>(ka) * dim_ + a] + t[static_cast<std::size_t>(kb) * dim_ + a]);
+      out[node * dim_ + a] =
+          0.5 * (t[static_cast<std::size_t>(ka) * dim_ + a] + t[static_cast<std::size_t>(kb) * dim_ + a]);
 }
 
 InterfaceMap::Largest InterfaceMap::largest(const InterfaceVector& x) const {

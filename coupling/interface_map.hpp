@@ -96,8 +96,8 @@ class InterfaceMap {
   MPI_Comm comm_;
   int dim_;
   const FunctionSpace* solid_space_;
-  std::vector<double> lumped_length_;               ///< m_v per interface number
-  std::vector<std::array<double, 3>> position_;     ///< reference position per interface number
+  std::vector<double> lumped_length_;            ///< m_v per interface number
+  std::vector<std::array<double, 3>> position_;  ///< reference position per interface number
   // This rank's entries of the interface vector.
   std::vector<int> solid_vertices_, entry_number_;  ///< solid vertex, interface number
   std::vector<int> entry_counts_;                   ///< entries (values) per rank
@@ -105,8 +105,8 @@ class InterfaceMap {
   // The fluid side.
   std::vector<int> fluid_vertices_, fluid_number_;  ///< local fluid vertex, its interface number
   std::vector<int> fluid_owned_vertices_;
-  std::vector<int> force_counts_;                   ///< force values per rank
-  std::vector<int> force_number_;                   ///< gathered force slot -> interface number
+  std::vector<int> force_counts_;  ///< force values per rank
+  std::vector<int> force_number_;  ///< gathered force slot -> interface number
   /// P2: (owned edge node, interface numbers a and b of its facet).
   std::vector<std::array<int, 3>> edge_nodes_;
 };

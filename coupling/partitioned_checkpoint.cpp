@@ -39,9 +39,15 @@ std::string differences(const json& found, const json& expected) {
 
 PartitionedCheckpoint::PartitionedCheckpoint(Mesh& fluid_mesh, fluid::NavierStokes& fluid,
                                              solid::CouplingInterface& solid, const InterfaceMap& interface,
-                                             InterfacePredictor& predictor, fixed_point::Acceleration& scheme, double dt)
-    : fluid_mesh_(&fluid_mesh), fluid_(&fluid), solid_(&solid), interface_(&interface), predictor_(&predictor),
-      scheme_(&scheme), dt_(dt) {}
+                                             InterfacePredictor& predictor, fixed_point::Acceleration& scheme,
+                                             double dt)
+    : fluid_mesh_(&fluid_mesh),
+      fluid_(&fluid),
+      solid_(&solid),
+      interface_(&interface),
+      predictor_(&predictor),
+      scheme_(&scheme),
+      dt_(dt) {}
 
 json PartitionedCheckpoint::identity() const {
   const FunctionSpace& S = solid_->solid().space();
@@ -98,11 +104,13 @@ CheckpointState PartitionedCheckpoint::read(const std::string& path, bool new_dt
   // Refused before any state is touched: the metadata is the same on every rank.
   const json& m = state.metadata;
   if (m.value("kind", "") != kKind)
-    throw std::runtime_error(fmt::format("{} is not a checkpoint of the partitioned FSI solver (kind '{}'; a "
-                                         "unified run's checkpoint resumes with unified.restart)",
-                                         where, m.value("kind", "none")));
+    throw std::runtime_error(
+        fmt::format("{} is not a checkpoint of the partitioned FSI solver (kind '{}'; a "
+                    "unified run's checkpoint resumes with unified.restart)",
+                    where, m.value("kind", "none")));
   json expected = identity();
-  if (m.at("case").value("strategy", "") != scheme_->name()) expected.erase("scheme_settings");  // of course they differ
+  if (m.at("case").value("strategy", "") != scheme_->name())
+    expected.erase("scheme_settings");  // of course they differ
   const bool new_dt = std::abs(m.at("case").value("dt", dt_) - dt_) > 1e-14 * dt_;
   if (new_dt_allowed) expected.erase("dt");
   if (const std::string d = differences(m.at("case"), expected); !d.empty())

@@ -15,8 +15,7 @@ std::array<double, 3> extrapolation_weights(int order) {
     case 2:
       return {3.0, -3.0, 1.0};
     default:
-      throw std::invalid_argument(
-          fmt::format("interface predictor: order must be 0, 1 or 2, got {}", order));
+      throw std::invalid_argument(fmt::format("interface predictor: order must be 0, 1 or 2, got {}", order));
   }
 }
 
@@ -40,9 +39,8 @@ InterfaceVector InterfacePredictor::predict() const {
 
 void InterfacePredictor::restore(std::deque<InterfaceVector> states) {
   if (static_cast<int>(states.size()) > order_ + 1)
-    throw std::invalid_argument(
-        fmt::format("interface predictor: {} states to restore, order {} keeps at most {}",
-                    states.size(), order_, order_ + 1));
+    throw std::invalid_argument(fmt::format("interface predictor: {} states to restore, order {} keeps at most {}",
+                                            states.size(), order_, order_ + 1));
   states_ = std::move(states);
 }
 

@@ -22,9 +22,10 @@ using nlohmann::json;
 void check_wall(const AddedMassModel& wall, double height, long step) {
   const double largest = wall.displacement().cwiseAbs().sum();  // bounds max_x |w(x)|
   if (!std::isfinite(largest) || largest >= height)
-    throw Diverged(fmt::format("step {} (t = {:.6g} s): the wall displacement reached {:.3g} m, beyond the "
-                               "channel height {:.3g} m: the coupling is unstable",
-                               step, wall.time(), largest, height));
+    throw Diverged(
+        fmt::format("step {} (t = {:.6g} s): the wall displacement reached {:.3g} m, beyond the "
+                    "channel height {:.3g} m: the coupling is unstable",
+                    step, wall.time(), largest, height));
 }
 
 /// Step n of the partitioned wall: the scheme iterates the Dirichlet–Neumann pass to the step's
@@ -37,8 +38,8 @@ void coupled_step(AddedMassModel& wall, fixed_point::Acceleration& scheme, Inter
   InterfaceVector x = predictor.predict();
   const fixed_point::IterationReport report = scheme.solve_step(H, x, criteria);
   if (!report.converged() && report.status != fixed_point::IterationStatus::single_pass)
-    throw Diverged(fmt::format("step {} (t = {:.6g} s): coupling {}: {}", n, wall.time() + dt,
-                               to_string(report.status), report.reason));
+    throw Diverged(fmt::format("step {} (t = {:.6g} s): coupling {}: {}", n, wall.time() + dt, to_string(report.status),
+                               report.reason));
   predictor.push(x);
   wall.advance(x.local());
   row.iterations.coupling = report.iterations;
@@ -67,14 +68,16 @@ void run_added_mass_model(const CaseFile& case_file, RunRecord& record) {
   const bool monolithic = strategy == "unified";
   std::unique_ptr<fixed_point::Acceleration> scheme;
   if (!monolithic) scheme = fixed_point::make_acceleration(strategy, cs.value(strategy, json::object()));
-  const fixed_point::ConvergenceCriteria criteria = fixed_point::criteria_from_json(cs.value("convergence", json::object()));
+  const fixed_point::ConvergenceCriteria criteria =
+      fixed_point::criteria_from_json(cs.value("convergence", json::object()));
   InterfacePredictor predictor(order);
   predictor.push(InterfaceVector(MPI_COMM_SELF, Eigen::VectorXd::Zero(wall.modes())));
   if (record.rank() == 0)
-    std::cout << fmt::format("  added-mass model, {}: {} modes, density ratio {}, sigma_1 {:.4g} (critical ratio {:.4g}), "
-                             "explicit amplification {:.4g}\n",
-                             strategy, wall.modes(), parameters.density_ratio, prediction.sigma_max,
-                             prediction.critical_density_ratio, prediction.explicit_amplification);
+    std::cout << fmt::format(
+        "  added-mass model, {}: {} modes, density ratio {}, sigma_1 {:.4g} (critical ratio {:.4g}), "
+        "explicit amplification {:.4g}\n",
+        strategy, wall.modes(), parameters.density_ratio, prediction.sigma_max, prediction.critical_density_ratio,
+        prediction.explicit_amplification);
 
   Progress progress(MPI_COMM_SELF, end, steps);
   long total_coupling = 0, max_coupling = 0;
@@ -111,9 +114,10 @@ void run_added_mass_model(const CaseFile& case_file, RunRecord& record) {
     record.set_quantity("coupling_iterations", {{"total", total_coupling}, {"mean", mean}, {"max", max_coupling}});
     record.set_quantity("coupling_scheme", {{"name", scheme->name()}, {"settings", scheme->settings()}});
     if (record.rank() == 0)
-      std::cout << fmt::format("  coupling iterations: mean {:.2f}, max {}; largest |w(L/2)| {:.6e} m "
-                               "(monolithic {:.6e}, largest difference {:.2e})\n",
-                               mean, max_coupling, largest, largest_reference, largest_difference);
+      std::cout << fmt::format(
+          "  coupling iterations: mean {:.2f}, max {}; largest |w(L/2)| {:.6e} m "
+          "(monolithic {:.6e}, largest difference {:.2e})\n",
+          mean, max_coupling, largest, largest_reference, largest_difference);
   } else if (record.rank() == 0) {
     std::cout << fmt::format("  largest |w(L/2)| {:.6e} m\n", largest);
   }

@@ -17,9 +17,7 @@ namespace {
 class ScopedTimer {
  public:
   explicit ScopedTimer(double& seconds) : seconds_(seconds) {}
-  ~ScopedTimer() {
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  ~ScopedTimer() { seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
  private:
   double& seconds_;
@@ -28,8 +26,7 @@ class ScopedTimer {
 
 }  // namespace
 
-IterationReport Acceleration::solve_step(const FixedPointMap& H, Vector& x,
-                                        const ConvergenceCriteria& criteria) {
+IterationReport Acceleration::solve_step(const FixedPointMap& H, Vector& x, const ConvergenceCriteria& criteria) {
   IterationReport report;
   report.scheme = name();
   ConvergenceMonitor monitor(criteria, report);
@@ -42,8 +39,7 @@ IterationReport Acceleration::solve_step(const FixedPointMap& H, Vector& x,
     try {
       H(x, x_tilde);
     } catch (const fsilab::Diverged& e) {
-      monitor.diverged(fmt::format("the fixed-point map failed at iteration {}: {}",
-                                   report.iterations, e.what()));
+      monitor.diverged(fmt::format("the fixed-point map failed at iteration {}: {}", report.iterations, e.what()));
       break;
     }
     const auto status = monitor.record(norm(x_tilde - x), norm(x_tilde));
@@ -69,9 +65,8 @@ void Acceleration::end_step(const Vector&, const Vector&) {}
 
 void Acceleration::restore(const CarriedState& state) {
   if (!state.values.empty() || !state.vectors.empty())
-    throw std::invalid_argument(
-        fmt::format("{}: carries nothing across steps, but the state to restore holds {}", name(),
-                    state.values.dump()));
+    throw std::invalid_argument(fmt::format("{}: carries nothing across steps, but the state to restore holds {}",
+                                            name(), state.values.dump()));
 }
 
 }  // namespace fsilab::fixed_point

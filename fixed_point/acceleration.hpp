@@ -64,8 +64,7 @@ class Acceleration {
   /// is the last iterate and the last call of H was H(x), so the sub-solvers hold the state
   /// of x (explicit coupling: x = H(x_pred), its one pass). The report says whether it converged
   /// and why it stopped; a failure is a result, not an exception. Collective.
-  virtual IterationReport solve_step(const FixedPointMap& H, Vector& x,
-                                    const ConvergenceCriteria& criteria);
+  virtual IterationReport solve_step(const FixedPointMap& H, Vector& x, const ConvergenceCriteria& criteria);
 
   // The per-iteration part, called by the common loop of solve_step.
 

@@ -9,15 +9,12 @@ namespace fsilab::fixed_point {
 
 AitkenRelaxation::AitkenRelaxation(const AitkenSettings& settings) : settings_(settings) {
   if (!(settings.omega_max > 0.0))
-    throw std::invalid_argument(
-        fmt::format("aitken: omega_max must be > 0, got {}", settings.omega_max));
+    throw std::invalid_argument(fmt::format("aitken: omega_max must be > 0, got {}", settings.omega_max));
   if (!(settings.initial_omega > 0.0) || settings.initial_omega > settings.omega_max)
-    throw std::invalid_argument(
-        fmt::format("aitken: initial_omega must be in (0, omega_max = {}], got {}",
-                    settings.omega_max, settings.initial_omega));
+    throw std::invalid_argument(fmt::format("aitken: initial_omega must be in (0, omega_max = {}], got {}",
+                                            settings.omega_max, settings.initial_omega));
   if (!(settings.stall_omega >= 0.0))
-    throw std::invalid_argument(
-        fmt::format("aitken: stall_omega must be >= 0, got {}", settings.stall_omega));
+    throw std::invalid_argument(fmt::format("aitken: stall_omega must be >= 0, got {}", settings.stall_omega));
 }
 
 nlohmann::json AitkenRelaxation::settings() const {
@@ -41,8 +38,7 @@ AccelerationInfo AitkenRelaxation::accelerate(Vector& x, const Vector& x_tilde) 
   Vector r = x_tilde - x;
   if (iteration_ == 0) {
     if (settings_.first_omega == FirstOmega::previous && have_previous_step_) {
-      info.notes.push_back(
-          fmt::format("first omega of the step: the previous step's last, {:.6g}", omega_));
+      info.notes.push_back(fmt::format("first omega of the step: the previous step's last, {:.6g}", omega_));
       omega_ = capped(omega_, info);
     } else {
       omega_ = settings_.initial_omega;
@@ -52,10 +48,8 @@ AccelerationInfo AitkenRelaxation::accelerate(Vector& x, const Vector& x_tilde) 
     // Küttler & Wall (2008) eq. (44), with previous_residual_ = r_k and r = r_{k+1}.
     const Vector dr = r - previous_residual_;
     const double dr_dr = dot(dr, dr);
-    if (dr_dr > 0.0)
-      omega_ = capped(-omega_ * dot(previous_residual_, dr) / dr_dr, info);
-    else
-      info.notes.push_back("r_{k+1} = r_k: omega kept");
+    if (dr_dr > 0.0) omega_ = capped(-omega_ * dot(previous_residual_, dr) / dr_dr, info);
+    else info.notes.push_back("r_{k+1} = r_k: omega kept");
   }
   x += omega_ * r;
   previous_residual_ = std::move(r);
@@ -67,8 +61,8 @@ AccelerationInfo AitkenRelaxation::accelerate(Vector& x, const Vector& x_tilde) 
 
 std::string AitkenRelaxation::stall_reason() const {
   if (iteration_ > 0 && std::abs(omega_) < settings_.stall_omega)
-    return fmt::format("Aitken omega collapsed towards 0: |omega| = {:.3e} < stall_omega = {:.1e}",
-                       std::abs(omega_), settings_.stall_omega);
+    return fmt::format("Aitken omega collapsed towards 0: |omega| = {:.3e} < stall_omega = {:.1e}", std::abs(omega_),
+                       settings_.stall_omega);
   return {};
 }
 

@@ -22,7 +22,7 @@ struct Iteration {
   const AndersonSettings& settings;
   ConvergenceMonitor& monitor;
   IterationReport& report;
-  Vector last_x;    ///< the last x given to H
+  Vector last_x;             ///< the last x given to H
   bool stopped = false;      ///< the monitor ended the step
   std::exception_ptr error;  ///< an exception of H other than fsilab::Diverged
   std::chrono::steady_clock::time_point returned_from_kinsol;
@@ -34,10 +34,8 @@ struct Iteration {
 AccelerationInfo update_info(const AndersonSettings& s, int evaluation) {
   AccelerationInfo info;
   const int anderson_iteration = evaluation - 1 - s.delay;
-  if (anderson_iteration <= 0)
-    info.omega = s.damping;
-  else
-    info.columns = std::min(anderson_iteration, s.m);
+  if (anderson_iteration <= 0) info.omega = s.damping;
+  else info.columns = std::min(anderson_iteration, s.m);
   return info;
 }
 
@@ -45,19 +43,16 @@ AccelerationInfo update_info(const AndersonSettings& s, int evaluation) {
 int fixed_point_function(N_Vector u, N_Vector g, void* user_data) {
   auto& it = *static_cast<Iteration*>(user_data);
   const auto now = std::chrono::steady_clock::now();
-  it.report.acceleration_seconds +=
-      std::chrono::duration<double>(now - it.returned_from_kinsol).count();
+  it.report.acceleration_seconds += std::chrono::duration<double>(now - it.returned_from_kinsol).count();
   const Vector& x = vector_of(u);
   Vector& x_tilde = vector_of(g);
-  if (it.report.iterations > 0)
-    it.report.updates.push_back(update_info(it.settings, it.report.iterations));
+  if (it.report.iterations > 0) it.report.updates.push_back(update_info(it.settings, it.report.iterations));
   it.last_x = x;
   try {
     it.H(x, x_tilde);
     if (it.monitor.record(norm(x_tilde - x), norm(x_tilde))) it.stopped = true;
   } catch (const fsilab::Diverged& e) {
-    it.monitor.diverged(fmt::format("the fixed-point map failed at iteration {}: {}",
-                                    it.report.iterations, e.what()));
+    it.monitor.diverged(fmt::format("the fixed-point map failed at iteration {}: {}", it.report.iterations, e.what()));
     it.stopped = true;
   } catch (...) {
     it.error = std::current_exception();
@@ -73,8 +68,7 @@ void capture_message(int, const char* module, const char* function, char* messag
 }
 
 void check(int flag, const char* call) {
-  if (flag != KIN_SUCCESS)
-    throw std::runtime_error(fmt::format("anderson: {} failed with flag {}", call, flag));
+  if (flag != KIN_SUCCESS) throw std::runtime_error(fmt::format("anderson: {} failed with flag {}", call, flag));
 }
 
 /// The SUNDIALS objects of one KINSol call, freed in any case.
@@ -93,14 +87,11 @@ struct KinsolObjects {
 }  // namespace
 
 AndersonKinsol::AndersonKinsol(const AndersonSettings& settings) : settings_(settings) {
-  if (settings.m < 1)
-    throw std::invalid_argument(fmt::format("anderson: m must be >= 1, got {}", settings.m));
+  if (settings.m < 1) throw std::invalid_argument(fmt::format("anderson: m must be >= 1, got {}", settings.m));
   if (!(settings.damping > 0.0 && settings.damping <= 1.0))
-    throw std::invalid_argument(
-        fmt::format("anderson: damping must be in (0, 1], got {}", settings.damping));
+    throw std::invalid_argument(fmt::format("anderson: damping must be in (0, 1], got {}", settings.damping));
   if (settings.delay < 0)
-    throw std::invalid_argument(
-        fmt::format("anderson: delay must be >= 0, got {}", settings.delay));
+    throw std::invalid_argument(fmt::format("anderson: delay must be >= 0, got {}", settings.delay));
 }
 
 nlohmann::json AndersonKinsol::settings() const {
@@ -111,8 +102,7 @@ AccelerationInfo AndersonKinsol::accelerate(Vector&, const Vector&) {
   throw std::logic_error("anderson: KINSOL drives its own iteration; call solve_step");
 }
 
-IterationReport AndersonKinsol::solve_step(const FixedPointMap& H, Vector& x,
-                                          const ConvergenceCriteria& criteria) {
+IterationReport AndersonKinsol::solve_step(const FixedPointMap& H, Vector& x, const ConvergenceCriteria& criteria) {
   IterationReport report;
   report.scheme = name();
   ConvergenceMonitor monitor(criteria, report);
@@ -144,14 +134,12 @@ IterationReport AndersonKinsol::solve_step(const FixedPointMap& H, Vector& x,
   it.returned_from_kinsol = std::chrono::steady_clock::now();
   const int flag = KINSol(k.memory, k.u, KIN_FP, k.scale, k.scale);
   report.acceleration_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - it.returned_from_kinsol)
-          .count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - it.returned_from_kinsol).count();
   if (it.error) std::rethrow_exception(it.error);
   x = it.last_x;
   if (!it.stopped)  // KINSOL stopped by itself: its update no longer moved the iterate
-    monitor.stalled(
-        fmt::format("KINSOL stopped (flag {}) before the coupling criteria were met: {}", flag,
-                    kinsol_message.empty() ? "the update did not change x" : kinsol_message));
+    monitor.stalled(fmt::format("KINSOL stopped (flag {}) before the coupling criteria were met: {}", flag,
+                                kinsol_message.empty() ? "the update did not change x" : kinsol_message));
   return report;
 }
 

@@ -30,8 +30,7 @@ class AndersonKinsol final : public Acceleration {
   std::string name() const override { return "anderson"; }
   nlohmann::json settings() const override;
 
-  IterationReport solve_step(const FixedPointMap& H, Vector& x,
-                            const ConvergenceCriteria& criteria) override;
+  IterationReport solve_step(const FixedPointMap& H, Vector& x, const ConvergenceCriteria& criteria) override;
   /// Throws std::logic_error: KINSOL drives its own iteration; call solve_step.
   AccelerationInfo accelerate(Vector& x, const Vector& x_tilde) override;
 

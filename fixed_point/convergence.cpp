@@ -27,8 +27,7 @@ std::string to_string(IterationStatus status) {
 std::vector<std::string> IterationReport::notes() const {
   std::vector<std::string> all;
   for (std::size_t k = 0; k < updates.size(); ++k)
-    for (const auto& note : updates[k].notes)
-      all.push_back(fmt::format("iteration {}: {}", k, note));
+    for (const auto& note : updates[k].notes) all.push_back(fmt::format("iteration {}: {}", k, note));
   return all;
 }
 
@@ -51,12 +50,10 @@ nlohmann::json IterationReport::to_json() const {
 void validate(const ConvergenceCriteria& criteria) {
   if (!(criteria.relative_tolerance >= 0.0) || !(criteria.absolute_tolerance >= 0.0))
     throw std::invalid_argument("coupling convergence: tolerances must be >= 0");
-  if (criteria.max_iterations < 1)
-    throw std::invalid_argument("coupling convergence: max_iterations must be >= 1");
+  if (criteria.max_iterations < 1) throw std::invalid_argument("coupling convergence: max_iterations must be >= 1");
   if (!(criteria.divergence_factor > 1.0))
     throw std::invalid_argument("coupling convergence: divergence_factor must be > 1");
-  if (criteria.stall_window < 0)
-    throw std::invalid_argument("coupling convergence: stall_window must be >= 0");
+  if (criteria.stall_window < 0) throw std::invalid_argument("coupling convergence: stall_window must be >= 0");
 }
 
 ConvergenceMonitor::ConvergenceMonitor(const ConvergenceCriteria& criteria, IterationReport& report)
@@ -90,15 +87,15 @@ std::optional<IterationStatus> ConvergenceMonitor::record(double residual, doubl
   if (!std::isfinite(residual) || !std::isfinite(x_tilde_norm))
     return stop(IterationStatus::diverged, fmt::format("residual not finite at iteration {}", k));
   if (residual <= c.absolute_tolerance || residual <= c.relative_tolerance * x_tilde_norm)
-    return stop(IterationStatus::converged,
-                fmt::format("|r| = {:.3e} <= max(absolute {:.1e}, relative {:.1e} * |H(x)| = "
-                            "{:.3e}) after {} iterations",
-                            residual, c.absolute_tolerance, c.relative_tolerance,
-                            c.relative_tolerance * x_tilde_norm, k + 1));
+    return stop(
+        IterationStatus::converged,
+        fmt::format("|r| = {:.3e} <= max(absolute {:.1e}, relative {:.1e} * |H(x)| = "
+                    "{:.3e}) after {} iterations",
+                    residual, c.absolute_tolerance, c.relative_tolerance, c.relative_tolerance * x_tilde_norm, k + 1));
   if (residual > c.divergence_factor * r[0])
     return stop(IterationStatus::diverged,
-                fmt::format("residual grew past {:.0e} * |r_0|: |r_{}| = {:.3e}, |r_0| = {:.3e}",
-                            c.divergence_factor, k, residual, r[0]));
+                fmt::format("residual grew past {:.0e} * |r_0|: |r_{}| = {:.3e}, |r_0| = {:.3e}", c.divergence_factor,
+                            k, residual, r[0]));
 
   if (residual < r[best_iteration_]) best_iteration_ = k;
   const int w = c.stall_window;

@@ -6,8 +6,7 @@
 
 namespace fsilab::fixed_point {
 
-IterationReport ExplicitCoupling::solve_step(const FixedPointMap& H, Vector& x,
-                                            const ConvergenceCriteria& criteria) {
+IterationReport ExplicitCoupling::solve_step(const FixedPointMap& H, Vector& x, const ConvergenceCriteria& criteria) {
   IterationReport report;
   report.scheme = name();
   ConvergenceMonitor monitor(criteria, report);

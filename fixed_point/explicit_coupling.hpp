@@ -16,8 +16,7 @@ class ExplicitCoupling final : public Acceleration {
   nlohmann::json settings() const override { return nlohmann::json::object(); }
 
   /// One pass: x ← H(x). On return the last call of H was H(x_pred), not H(x).
-  IterationReport solve_step(const FixedPointMap& H, Vector& x,
-                            const ConvergenceCriteria& criteria) override;
+  IterationReport solve_step(const FixedPointMap& H, Vector& x, const ConvergenceCriteria& criteria) override;
   /// x_{k+1} = x̃_k (ω = 1).
   AccelerationInfo accelerate(Vector& x, const Vector& x_tilde) override;
 };

@@ -24,13 +24,12 @@ class Reader {
       : owner_(std::move(owner)), settings_(settings) {
     if (settings.is_null()) return;
     if (!settings.is_object())
-      throw std::invalid_argument(
-          fmt::format("{}: settings must be an object, got {}", owner_, settings.dump()));
+      throw std::invalid_argument(fmt::format("{}: settings must be an object, got {}", owner_, settings.dump()));
     for (const auto& [key, value] : settings.items())
       if (std::find(keys.begin(), keys.end(), key) == keys.end())
-        throw std::invalid_argument(fmt::format(
-            "{}: unknown key '{}'; allowed: {}", owner_, key,
-            keys.empty() ? std::string("none") : fmt::format("{}", fmt::join(keys, ", "))));
+        throw std::invalid_argument(
+            fmt::format("{}: unknown key '{}'; allowed: {}", owner_, key,
+                        keys.empty() ? std::string("none") : fmt::format("{}", fmt::join(keys, ", "))));
   }
 
   void number(const char* key, double& value) const {
@@ -47,8 +46,7 @@ class Reader {
   }
   void string(const char* key, std::string& value, const std::vector<std::string>& allowed) const {
     if (const auto* v = find(key)) {
-      if (!v->is_string() ||
-          std::find(allowed.begin(), allowed.end(), v->get<std::string>()) == allowed.end())
+      if (!v->is_string() || std::find(allowed.begin(), allowed.end(), v->get<std::string>()) == allowed.end())
         fail(key, fmt::format("one of \"{}\"", fmt::join(allowed, "\", \"")), *v);
       value = v->get<std::string>();
     }
@@ -60,10 +58,8 @@ class Reader {
     const auto it = settings_.find(key);
     return it == settings_.end() ? nullptr : &*it;
   }
-  [[noreturn]] void fail(const char* key, const std::string& expected,
-                         const nlohmann::json& got) const {
-    throw std::invalid_argument(
-        fmt::format("{}: '{}' must be {}, got {}", owner_, key, expected, got.dump()));
+  [[noreturn]] void fail(const char* key, const std::string& expected, const nlohmann::json& got) const {
+    throw std::invalid_argument(fmt::format("{}: '{}' must be {}, got {}", owner_, key, expected, got.dump()));
   }
 
   std::string owner_;
@@ -73,13 +69,11 @@ class Reader {
 }  // namespace
 
 const std::vector<std::string>& scheme_names() {
-  static const std::vector<std::string> names{"explicit", "constant", "aitken", "iqn-ils",
-                                              "anderson"};
+  static const std::vector<std::string> names{"explicit", "constant", "aitken", "iqn-ils", "anderson"};
   return names;
 }
 
-std::unique_ptr<Acceleration> make_acceleration(const std::string& name,
-                                                const nlohmann::json& json) {
+std::unique_ptr<Acceleration> make_acceleration(const std::string& name, const nlohmann::json& json) {
   const std::string owner = fmt::format("coupling scheme '{}'", name);
   if (name == "explicit") {
     Reader read(owner, json, {});
@@ -104,8 +98,7 @@ std::unique_ptr<Acceleration> make_acceleration(const std::string& name,
   }
   if (name == "iqn-ils") {
     IqnIlsSettings s;
-    Reader read(owner, json,
-                {"initial_relaxation", "max_columns", "reused_steps", "filter_tolerance"});
+    Reader read(owner, json, {"initial_relaxation", "max_columns", "reused_steps", "filter_tolerance"});
     read.number("initial_relaxation", s.initial_relaxation);
     read.integer("max_columns", s.max_columns);
     read.integer("reused_steps", s.reused_steps);
@@ -120,15 +113,14 @@ std::unique_ptr<Acceleration> make_acceleration(const std::string& name,
     read.integer("delay", s.delay);
     return std::make_unique<AndersonKinsol>(s);  // checks the ranges
   }
-  throw std::invalid_argument(fmt::format("unknown coupling scheme '{}'; known: {}", name,
-                                          fmt::join(scheme_names(), ", ")));
+  throw std::invalid_argument(
+      fmt::format("unknown coupling scheme '{}'; known: {}", name, fmt::join(scheme_names(), ", ")));
 }
 
 ConvergenceCriteria criteria_from_json(const nlohmann::json& json) {
   ConvergenceCriteria c;
   Reader read("coupling convergence", json,
-              {"relative_tolerance", "absolute_tolerance", "max_iterations", "divergence_factor",
-               "stall_window"});
+              {"relative_tolerance", "absolute_tolerance", "max_iterations", "divergence_factor", "stall_window"});
   read.number("relative_tolerance", c.relative_tolerance);
   read.number("absolute_tolerance", c.absolute_tolerance);
   read.integer("max_iterations", c.max_iterations);

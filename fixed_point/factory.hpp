@@ -26,8 +26,8 @@ namespace fsilab::fixed_point {
 /// "explicit", "constant", "aitken", "iqn-ils", "anderson".
 const std::vector<std::string>& scheme_names();
 
-std::unique_ptr<Acceleration> make_acceleration(
-    const std::string& name, const nlohmann::json& settings = nlohmann::json::object());
+std::unique_ptr<Acceleration> make_acceleration(const std::string& name,
+                                                const nlohmann::json& settings = nlohmann::json::object());
 
 ConvergenceCriteria criteria_from_json(const nlohmann::json& settings);
 

@@ -24,8 +24,7 @@ FilteredQR filtered_qr(MPI_Comm comm, const Eigen::MatrixXd& V, double filter_to
     }
     const double v_perp = std::sqrt(sum_over_ranks(comm, v.squaredNorm()));
     if (v_norm == 0.0 || v_perp < filter_tolerance * v_norm) {
-      qr.dropped.push_back(
-          {static_cast<int>(j), v_norm == 0.0, v_norm == 0.0 ? 0.0 : v_perp / v_norm});
+      qr.dropped.push_back({static_cast<int>(j), v_norm == 0.0, v_norm == 0.0 ? 0.0 : v_perp / v_norm});
       continue;
     }
     qr.Q.col(kept) = v / v_perp;

@@ -10,17 +10,15 @@ namespace fsilab::fixed_point {
 
 IqnIls::IqnIls(const IqnIlsSettings& settings) : settings_(settings) {
   if (!(settings.initial_relaxation > 0.0))
-    throw std::invalid_argument(fmt::format("iqn-ils: initial_relaxation must be > 0, got {}",
-                                            settings.initial_relaxation));
+    throw std::invalid_argument(
+        fmt::format("iqn-ils: initial_relaxation must be > 0, got {}", settings.initial_relaxation));
   if (settings.max_columns < 1)
-    throw std::invalid_argument(
-        fmt::format("iqn-ils: max_columns must be >= 1, got {}", settings.max_columns));
+    throw std::invalid_argument(fmt::format("iqn-ils: max_columns must be >= 1, got {}", settings.max_columns));
   if (settings.reused_steps < 0)
-    throw std::invalid_argument(
-        fmt::format("iqn-ils: reused_steps must be >= 0, got {}", settings.reused_steps));
+    throw std::invalid_argument(fmt::format("iqn-ils: reused_steps must be >= 0, got {}", settings.reused_steps));
   if (!(settings.filter_tolerance >= 0.0 && settings.filter_tolerance < 1.0))
-    throw std::invalid_argument(fmt::format("iqn-ils: filter_tolerance must be in [0, 1), got {}",
-                                            settings.filter_tolerance));
+    throw std::invalid_argument(
+        fmt::format("iqn-ils: filter_tolerance must be in [0, 1), got {}", settings.filter_tolerance));
 }
 
 nlohmann::json IqnIls::settings() const {
@@ -32,8 +30,7 @@ nlohmann::json IqnIls::settings() const {
 
 void IqnIls::drop_expired_columns() {
   // After step s, the columns of steps s − q + 1 .. s serve the next step.
-  while (!columns_.empty() && step_ - columns_.back().step >= settings_.reused_steps)
-    columns_.pop_back();
+  while (!columns_.empty() && step_ - columns_.back().step >= settings_.reused_steps) columns_.pop_back();
 }
 
 void IqnIls::begin_step(const Vector& x0) {
@@ -45,8 +42,8 @@ void IqnIls::begin_step(const Vector& x0) {
 
 void IqnIls::add_column(const Vector& r, const Vector& x_tilde) {
   if (iteration_ > 0) {
-    columns_.push_front({r.local() - previous_residual_.local(),
-                         x_tilde.local() - previous_x_tilde_.local(), step_, iteration_});
+    columns_.push_front(
+        {r.local() - previous_residual_.local(), x_tilde.local() - previous_x_tilde_.local(), step_, iteration_});
     if (static_cast<int>(columns_.size()) > settings_.max_columns) columns_.pop_back();
   }
   previous_residual_ = r;
@@ -64,26 +61,23 @@ AccelerationInfo IqnIls::accelerate(Vector& x, const Vector& x_tilde) {
   const FilteredQR qr = filtered_qr(x.comm(), V, settings_.filter_tolerance);
   for (auto it = qr.dropped.rbegin(); it != qr.dropped.rend(); ++it) {  // back to front
     const Column& c = columns_[it->column];
-    info.notes.push_back(
-        it->zero ? fmt::format("QR2 filter dropped the column of step {} iteration {}: zero "
-                               "residual difference",
-                               c.step, c.iteration)
-                 : fmt::format("QR2 filter dropped the column of step {} iteration {}: (nearly) "
-                               "dependent, |v_perp|/|v| = {:.3e} < {:.1e}",
-                               c.step, c.iteration, it->ratio, settings_.filter_tolerance));
+    info.notes.push_back(it->zero ? fmt::format("QR2 filter dropped the column of step {} iteration {}: zero "
+                                                "residual difference",
+                                                c.step, c.iteration)
+                                  : fmt::format("QR2 filter dropped the column of step {} iteration {}: (nearly) "
+                                                "dependent, |v_perp|/|v| = {:.3e} < {:.1e}",
+                                                c.step, c.iteration, it->ratio, settings_.filter_tolerance));
     columns_.erase(columns_.begin() + it->column);
   }
 
   if (columns_.empty()) {
     info.omega = settings_.initial_relaxation;
-    info.notes.push_back(
-        fmt::format("no columns: relaxation with initial_relaxation = {:.6g}", info.omega));
+    info.notes.push_back(fmt::format("no columns: relaxation with initial_relaxation = {:.6g}", info.omega));
     x += info.omega * r;
     return info;
   }
   if (iteration_ == 1)
-    info.notes.push_back(
-        fmt::format("first iteration: quasi-Newton on {} columns of past steps", columns_.size()));
+    info.notes.push_back(fmt::format("first iteration: quasi-Newton on {} columns of past steps", columns_.size()));
   // c = argmin |V c + r|: R c = −Qᵀ r.
   Eigen::VectorXd rhs = -(qr.Q.transpose() * r.local());
   sum_over_ranks(x.comm(), rhs);
@@ -116,8 +110,7 @@ CarriedState IqnIls::carried_state() const {
 void IqnIls::restore(const CarriedState& state) {
   const auto& v = state.values;
   if (!v.contains("step") || !v.contains("column_steps") || !v.contains("column_iterations") ||
-      state.vectors.size() != 2 * v["column_steps"].size() ||
-      v["column_iterations"].size() != v["column_steps"].size())
+      state.vectors.size() != 2 * v["column_steps"].size() || v["column_iterations"].size() != v["column_steps"].size())
     throw std::invalid_argument(
         "iqn-ils: the state to restore must hold step, column_steps, column_iterations and two "
         "vectors (v, w) per column");

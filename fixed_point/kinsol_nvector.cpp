@@ -46,40 +46,31 @@ void space(N_Vector v, sunindextype* real_words, sunindextype* integer_words) {
   *integer_words = 1;
 }
 
-sunindextype global_length(N_Vector v) {
-  return static_cast<sunindextype>(vector_of(v).global_size());
-}
+sunindextype global_length(N_Vector v) { return static_cast<sunindextype>(vector_of(v).global_size()); }
 
 void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   values(z) = a * values(x) + b * values(y);
 }
 void constant(realtype c, N_Vector z) { values(z).setConstant(c); }
 void product(N_Vector x, N_Vector y, N_Vector z) { values(z) = values(x).cwiseProduct(values(y)); }
-void quotient(N_Vector x, N_Vector y, N_Vector z) {
-  values(z) = values(x).cwiseQuotient(values(y));
-}
+void quotient(N_Vector x, N_Vector y, N_Vector z) { values(z) = values(x).cwiseQuotient(values(y)); }
 void scale(realtype c, N_Vector x, N_Vector z) { values(z) = c * values(x); }
 void absolute(N_Vector x, N_Vector z) { values(z) = values(x).cwiseAbs(); }
 void inverse(N_Vector x, N_Vector z) { values(z) = values(x).cwiseInverse(); }
 void add_constant(N_Vector x, realtype b, N_Vector z) { values(z) = values(x).array() + b; }
 
-realtype dot_product(N_Vector x, N_Vector y) {
-  return dot(vector_of(x), vector_of(y));
-}
+realtype dot_product(N_Vector x, N_Vector y) { return dot(vector_of(x), vector_of(y)); }
 realtype maximum_norm(N_Vector x) { return max_norm(vector_of(x)); }
 
 /// Σ (x_i w_i)² over all ranks.
 double weighted_square_sum(N_Vector x, N_Vector w) {
-  return sum_over_ranks(vector_of(x).comm(),
-                        values(x).cwiseProduct(values(w)).squaredNorm());
+  return sum_over_ranks(vector_of(x).comm(), values(x).cwiseProduct(values(w)).squaredNorm());
 }
 realtype wrms_norm(N_Vector x, N_Vector w) {
   return std::sqrt(weighted_square_sum(x, w) / static_cast<double>(global_length(x)));
 }
 realtype wl2_norm(N_Vector x, N_Vector w) { return std::sqrt(weighted_square_sum(x, w)); }
-realtype l1_norm(N_Vector x) {
-  return sum_over_ranks(vector_of(x).comm(), values(x).cwiseAbs().sum());
-}
+realtype l1_norm(N_Vector x) { return sum_over_ranks(vector_of(x).comm(), values(x).cwiseAbs().sum()); }
 realtype minimum(N_Vector x) {
   const auto& v = values(x);
   const double local = v.size() ? v.minCoeff() : HUGE_VAL;

@@ -7,15 +7,11 @@
 
 namespace fsilab::fixed_point {
 
-Vector::Vector(MPI_Comm comm, Eigen::Index local_size)
-    : comm_(comm), values_(Eigen::VectorXd::Zero(local_size)) {}
+Vector::Vector(MPI_Comm comm, Eigen::Index local_size) : comm_(comm), values_(Eigen::VectorXd::Zero(local_size)) {}
 
-Vector::Vector(MPI_Comm comm, Eigen::VectorXd local_values)
-    : comm_(comm), values_(std::move(local_values)) {}
+Vector::Vector(MPI_Comm comm, Eigen::VectorXd local_values) : comm_(comm), values_(std::move(local_values)) {}
 
-Vector Vector::zeros_like(const Vector& like) {
-  return Vector(like.comm_, like.local_size());
-}
+Vector Vector::zeros_like(const Vector& like) { return Vector(like.comm_, like.local_size()); }
 
 Eigen::Index Vector::global_size() const {
   long long local = values_.size(), global = 0;
@@ -52,8 +48,7 @@ double sum_over_ranks(MPI_Comm comm, double local_value) {
 
 void sum_over_ranks(MPI_Comm comm, Eigen::Ref<Eigen::VectorXd> local_values) {
   if (local_values.size() == 0) return;
-  MPI_Allreduce(MPI_IN_PLACE, local_values.data(), static_cast<int>(local_values.size()),
-                MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(MPI_IN_PLACE, local_values.data(), static_cast<int>(local_values.size()), MPI_DOUBLE, MPI_SUM, comm);
 }
 
 double max_over_ranks(MPI_Comm comm, double local_value) {

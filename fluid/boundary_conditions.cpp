@@ -38,7 +38,9 @@ VelocityCondition inflow_condition(const Mesh& mesh, const InflowSettings& inflo
 }
 
 VelocityCondition no_slip_condition(const Mesh& mesh, const std::vector<std::string>& groups) {
-  return {facet_tags(mesh, groups), [](const std::array<double, 3>&, double) { return std::array<double, 3>{0, 0, 0}; }};
+  return {facet_tags(mesh, groups), [](const std::array<double, 3>&, double) {
+            return std::array<double, 3>{0, 0, 0};
+          }};
 }
 
 int symmetry_axis(const Mesh& mesh, const std::string& group) {
@@ -70,9 +72,10 @@ int symmetry_axis(const Mesh& mesh, const std::string& group) {
   for (int a = 0; a < d; ++a)
     if (range[2 * a] <= -range[2 * a + 1] && -range[2 * a + 1] - range[2 * a] <= 1e-10 * size) axis = a;
   if (axis < 0)
-    throw std::runtime_error(fmt::format(
-        "fluid.symmetry: group '{}' is not a straight {} normal to a coordinate axis (the slip condition "
-        "u.n = 0 is imposed on one velocity component)", group, d == 2 ? "line" : "plane"));
+    throw std::runtime_error(
+        fmt::format("fluid.symmetry: group '{}' is not a straight {} normal to a coordinate axis (the slip condition "
+                    "u.n = 0 is imposed on one velocity component)",
+                    group, d == 2 ? "line" : "plane"));
   return axis;
 }
 

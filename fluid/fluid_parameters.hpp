@@ -24,10 +24,10 @@ enum class InflowProfile {
 struct InflowSettings {
   std::vector<std::string> boundaries;  ///< facet groups of the inlet
   InflowProfile profile = InflowProfile::parabolic;
-  double mean_velocity = 0.0;            ///< Ubar [m/s], in +x
+  double mean_velocity = 0.0;  ///< Ubar [m/s], in +x
   Waveform waveform = Waveform::constant;
-  double period = 2.0;                   ///< T of the waveform [s]
-  double value(double t) const;          ///< waveform(t)
+  double period = 2.0;           ///< T of the waveform [s]
+  double value(double t) const;  ///< waveform(t)
 };
 
 /// Time dependence of a prescribed pressure: p(t) = pressure * shape(t).
@@ -42,8 +42,8 @@ struct TractionSettings {
   std::vector<std::string> boundaries;  ///< facet groups; empty: none
   double pressure = 0.0;                ///< p [Pa]
   PulseShape shape = PulseShape::constant;
-  double duration = 0.0;  ///< step: how long the full pressure acts [s]
-  double ramp = 0.0;      ///< step: the linear ramp down after it [s]; 0 is a jump
+  double duration = 0.0;         ///< step: how long the full pressure acts [s]
+  double ramp = 0.0;             ///< step: the linear ramp down after it [s]; 0 is a jump
   double value(double t) const;  ///< p(t)
 };
 
@@ -85,15 +85,15 @@ struct FluidParameters {
   ViscousForm viscous_form = ViscousForm::symmetric;
   Stabilization stabilization;
   NonlinearSettings nonlinear;
-  InflowSettings inflow;                  ///< no boundaries: no inflow condition
-  TractionSettings traction;              ///< no boundaries: none
-  std::vector<std::string> no_slip;       ///< facet groups with u = 0
+  InflowSettings inflow;             ///< no boundaries: no inflow condition
+  TractionSettings traction;         ///< no boundaries: none
+  std::vector<std::string> no_slip;  ///< facet groups with u = 0
   /// Straight facet groups normal to a coordinate axis (a symmetry line): u.n = 0, and the
   /// tangential traction is left natural (zero).
   std::vector<std::string> symmetry;
-  std::vector<std::string> flow_rate;     ///< facet groups whose flow rate is reported (Q_<group>)
-  std::vector<std::string> body;          ///< facet groups whose force is reported (drag/lift)
-  std::vector<std::string> outflow;       ///< do-nothing boundaries (nothing to impose; listed for checks)
+  std::vector<std::string> flow_rate;  ///< facet groups whose flow rate is reported (Q_<group>)
+  std::vector<std::string> body;       ///< facet groups whose force is reported (drag/lift)
+  std::vector<std::string> outflow;    ///< do-nothing boundaries (nothing to impose; listed for checks)
   /// Steady mode: solve the steady equations directly (Newton); `steady_k` is the time step
   /// that the stabilization delta1 is computed with, so that the steady solution is exactly
   /// the state that pseudo-time marching with that step converges to.

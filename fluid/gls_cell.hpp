@@ -22,9 +22,9 @@ namespace fsilab::fluid {
 /// One cell's geometry and nodal data, rows = vertices.
 template <int D>
 struct FluidCellData {
-  Eigen::Matrix<double, D + 1, D> G;  ///< P1 gradients on the current configuration
-  double abs_det = 0.0;                ///< |det J| of the reference-to-cell map
-  double h = 0.0;                      ///< longest edge
+  Eigen::Matrix<double, D + 1, D> G;            ///< P1 gradients on the current configuration
+  double abs_det = 0.0;                         ///< |det J| of the reference-to-cell map
+  double h = 0.0;                               ///< longest edge
   Eigen::Matrix<double, D + 1, D> w, u_old, m;  ///< iterate Ū, previous U^{n-1}, mesh velocity M
   /// Iterate pressure P. Only the Newton matrix reads it (the streamline test function's
   /// derivative multiplies the momentum residual); the residual A(w) w - b(w) never does.
@@ -87,6 +87,23 @@ inline GlsCoefficients gls_coefficients(const FluidParameters& p, double k, bool
   return c;
 }
 
+/// The terms of a GLS cell that are constant over it: viscosity (its symmetric part when
+/// `symmetric`) and the grad-div stabilization delta2 (div u, div v).
+template <int D>
+void add_gls_cell_constant_terms(const Eigen::Matrix<double, D + 1, D>& G,
+                                 const Eigen::Matrix<double, D + 1, D + 1>& GG, double volume, double mu, double delta2,
+                                 bool symmetric, ElementMatrix<(D + 1) * (D + 1)>& Ae) {
+  constexpr int Nodes = D + 1, C = D + 1;
+  for (int i = 0; i < Nodes; ++i)
+    for (int j = 0; j < Nodes; ++j)
+      for (int a = 0; a < D; ++a) {
+        Ae(i * C + a, j * C + a) += volume * mu * GG(i, j);
+        for (int e = 0; e < D; ++e)
+          Ae(i * C + a, j * C + e) +=
+              volume * ((symmetric ? mu * G(j, a) * G(i, e) : 0.0) + delta2 * G(i, a) * G(j, e));
+      }
+}
+
 /// Adds the cell's linearized operator to Ae and right-hand side to be (both of size
 /// (D+1)^2, dof = vertex * (D+1) + component). `tab`: P1 values at a degree-2 rule.
 template <int D>
@@ -106,21 +123,15 @@ void add_gls_cell(const FluidCellData<D>& cell, const GlsCoefficients& co, const
   const Eigen::Matrix<double, 1, D> beta_delta = u_delta - cell.m.colwise().mean();
   const double h = cell.h;
   const double viscous = co.stabilization.kappa_nu * mu / (rho * h * h);
-  const double delta1 = co.stabilization.kappa1 / rho /
-                        std::sqrt(1.0 / (co.k_delta * co.k_delta) + beta_delta.squaredNorm() / (h * h) + viscous * viscous);
+  const double delta1 =
+      co.stabilization.kappa1 / rho /
+      std::sqrt(1.0 / (co.k_delta * co.k_delta) + beta_delta.squaredNorm() / (h * h) + viscous * viscous);
   const double delta2 = co.stabilization.kappa2 * rho * h * u_delta.norm();
   const Eigen::Matrix<double, D, D> grad_w = w.transpose() * G;  // (grad w)_ab = d w_a / d x_b
   const Eigen::Matrix<double, D, 1> grad_p = G.transpose() * cell.p;
 
-  // Terms constant over the cell: viscosity, grad-div.
   const Eigen::Matrix<double, Nodes, Nodes> GG = G * G.transpose();
-  for (int i = 0; i < Nodes; ++i)
-    for (int j = 0; j < Nodes; ++j)
-      for (int a = 0; a < D; ++a) {
-        Ae(i * C + a, j * C + a) += volume * mu * GG(i, j);
-        for (int e = 0; e < D; ++e)
-          Ae(i * C + a, j * C + e) += volume * ((co.symmetric ? mu * G(j, a) * G(i, e) : 0.0) + delta2 * G(i, a) * G(j, e));
-      }
+  add_gls_cell_constant_terms<D>(G, GG, volume, mu, delta2, co.symmetric, Ae);
 
   for (int q = 0; q < tab.rule->size(); ++q) {
     const double wq = tab.rule->weights[q] * cell.abs_det;
@@ -129,7 +140,7 @@ void add_gls_cell(const FluidCellData<D>& cell, const GlsCoefficients& co, const
     const Eigen::Matrix<double, 1, D> w_q = phi.transpose() * w;
     const Eigen::Matrix<double, 1, D> beta = w_q - phi.transpose() * cell.m;  // Ū - M
     const Eigen::Matrix<double, 1, D> u_old_q = phi.transpose() * cell.u_old;
-    const Eigen::Matrix<double, Nodes, 1> bG = G * beta.transpose();     // beta . grad phi_i
+    const Eigen::Matrix<double, Nodes, 1> bG = G * beta.transpose();      // beta . grad phi_i
     const Eigen::Matrix<double, D, 1> conv_w = grad_w * w_q.transpose();  // (w . grad) w
     // The GLS momentum residual rho (beta . grad) w + grad p, which the streamline test
     // function delta1 rho beta . grad v multiplies; its derivative in beta is a Newton term.
@@ -139,7 +150,8 @@ void add_gls_cell(const FluidCellData<D>& cell, const GlsCoefficients& co, const
       for (int a = 0; a < D; ++a) {
         be[i * C + a] += wq * mass * phi[i] * u_old_q[a];
         if (co.newton)
-          be[i * C + a] += wq * (rho * conv_w[a] * (phi[i] + delta1 * rho * bG[i]) + delta1 * rho * wG[i] * gls_residual[a]);
+          be[i * C + a] +=
+              wq * (rho * conv_w[a] * (phi[i] + delta1 * rho * bG[i]) + delta1 * rho * wG[i] * gls_residual[a]);
       }
       if (co.newton) be[i * C + D] += wq * delta1 * rho * G.row(i).dot(conv_w);
       for (int j = 0; j < Nodes; ++j) {
@@ -157,8 +169,9 @@ void add_gls_cell(const FluidCellData<D>& cell, const GlsCoefficients& co, const
           // (delta_u . grad) v in the streamline test function.
           for (int a = 0; a < D; ++a)
             for (int e = 0; e < D; ++e)
-              Ae(i * C + a, j * C + e) += wq * rho * phi[j] *
-                                          (grad_w(a, e) * (phi[i] + delta1 * rho * bG[i]) + delta1 * G(i, e) * gls_residual[a]);
+              Ae(i * C + a, j * C + e) +=
+                  wq * rho * phi[j] *
+                  (grad_w(a, e) * (phi[i] + delta1 * rho * bG[i]) + delta1 * G(i, e) * gls_residual[a]);
           for (int e = 0; e < D; ++e)
             Ae(i * C + D, j * C + e) += wq * delta1 * rho * phi[j] * G.row(i).dot(grad_w.col(e));
         }

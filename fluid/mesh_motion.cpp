@@ -52,7 +52,8 @@ LinearSmoother::LinearSmoother(Mesh& mesh, std::vector<BoundaryMotion> moving, c
   }
   std::set<int> prescribed(moving_dofs_.begin(), moving_dofs_.end());
   for (int dof : assembler_.boundary_dofs(fixed)) prescribed.insert(dof);
-  elimination_ = std::make_unique<DirichletElimination>(matrix_, std::vector<int>(prescribed.begin(), prescribed.end()));
+  elimination_ =
+      std::make_unique<DirichletElimination>(matrix_, std::vector<int>(prescribed.begin(), prescribed.end()));
   solver_.set_operator(elimination_->eliminated());
 }
 

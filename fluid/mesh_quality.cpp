@@ -29,7 +29,10 @@ double quality(const Mesh& mesh, int c) {
 double cell_quality(const Mesh& mesh, int c) { return mesh.dim == 2 ? quality<2>(mesh, c) : quality<3>(mesh, c); }
 
 MeshQuality mesh_quality(const Mesh& mesh) {
-  struct { double q; int rank; } local{1.0, mesh.rank()}, global{};
+  struct {
+    double q;
+    int rank;
+  } local{1.0, mesh.rank()}, global{};
   double sums[2] = {0, 0}, global_sums[2];
   double min_volume = INFINITY;
   long long worst = -1;
@@ -53,9 +56,10 @@ MeshQuality mesh_quality(const Mesh& mesh) {
 
 void check_not_inverted(const MeshQuality& quality, double t) {
   if (quality.min_volume <= 0.0)
-    throw Diverged(fmt::format("mesh motion: cell {} is inverted at t = {} (smallest cell volume {:.3e}); "
-                               "the displacement is too large for the linear smoother",
-                               quality.worst_cell, t, quality.min_volume));
+    throw Diverged(
+        fmt::format("mesh motion: cell {} is inverted at t = {} (smallest cell volume {:.3e}); "
+                    "the displacement is too large for the linear smoother",
+                    quality.worst_cell, t, quality.min_volume));
 }
 
 }  // namespace fsilab::fluid

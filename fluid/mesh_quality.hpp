@@ -9,8 +9,8 @@ namespace fsilab::fluid {
 
 struct MeshQuality {
   double min_quality = 1.0, mean_quality = 1.0;
-  double min_volume = 0.0;          ///< smallest signed cell volume (<= 0: inverted)
-  long long worst_cell = -1;        ///< original id of the lowest-quality (or inverted) cell
+  double min_volume = 0.0;    ///< smallest signed cell volume (<= 0: inverted)
+  long long worst_cell = -1;  ///< original id of the lowest-quality (or inverted) cell
 };
 
 double cell_quality(const Mesh& mesh, int c);

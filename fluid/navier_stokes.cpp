@@ -34,8 +34,7 @@ NavierStokes::NavierStokes(Mesh& mesh, const FluidParameters& parameters, const 
       solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       mesh_velocity_(static_cast<std::size_t>(mesh.num_vertices()) * mesh.dim, 0.0),
-      reuse_(parameters.nonlinear.refactor_contraction) {
-}
+      reuse_(parameters.nonlinear.refactor_contraction) {}
 
 void NavierStokes::add_velocity_condition(VelocityCondition condition, const std::vector<int>& only) {
   conditions_.add(assembler_, dim(), std::move(condition), only);
@@ -59,7 +58,10 @@ void NavierStokes::pin_pressure(const std::array<double, 3>& point, double value
     for (int k = 0; k < dim(); ++k) d2 += (x[k] - point[k]) * (x[k] - point[k]);
     if (d2 < best) best = d2, best_node = n;
   }
-  struct { double d; int rank; } local{best, mesh_->rank()}, global{};
+  struct {
+    double d;
+    int rank;
+  } local{best, mesh_->rank()}, global{};
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, mesh_->comm);
   pinned_dof_ = global.rank == mesh_->rank() ? best_node * (dim() + 1) + dim() : -1;
   pinned_value_ = value;
@@ -130,8 +132,8 @@ void NavierStokes::add_tractions(double* b, double t, double k, bool steady) con
 }
 
 nonlinear::Linearization NavierStokes::linearize(const la::Vector& w, const la::Vector& old_ghosted,
-                                                la::Vector& w_ghosted, double t, double k, bool steady,
-                                                bool jacobian) {
+                                                 la::Vector& w_ghosted, double t, double k, bool steady,
+                                                 bool jacobian) {
   space_.to_ghosted(w, w_ghosted);
   Teuchos::RCP<la::FECrsMatrix> A = jacobian ? assembler_.new_matrix() : Teuchos::null;
   auto b_fe = assembler_.new_rhs();
@@ -195,11 +197,11 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
     throw Diverged(fmt::format("fluid: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
                                report.last_solve.relative_residual, report.last_solve.message));
   if (!report.converged())
-    throw Diverged(fmt::format(
-        "fluid: the nonlinear iteration at t = {} did not converge in {} iterations (relative increments "
-        "velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
-        t, report.iterations, result.velocity_increment, result.pressure_increment, nl.tolerance,
-        result.residual_norm));
+    throw Diverged(
+        fmt::format("fluid: the nonlinear iteration at t = {} did not converge in {} iterations (relative increments "
+                    "velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
+                    t, report.iterations, result.velocity_increment, result.pressure_increment, nl.tolerance,
+                    result.residual_norm));
 
   // Accept: U^n = 2 Ū - U^{n-1} for the velocity, P^n as solved.
   if (steady) {

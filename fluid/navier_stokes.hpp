@@ -54,7 +54,6 @@
 
 namespace fsilab::fluid {
 
-
 /// The traction -pressure(t) n on the facets of `markers` (n the outward normal of the current
 /// configuration).
 struct TractionCondition {
@@ -64,11 +63,11 @@ struct TractionCondition {
 
 /// What one step (or the steady solve) did.
 struct StepResult {
-  int iterations = 0;         ///< nonlinear iterations (= linear solves)
-  int factorizations = 0;     ///< of the Jacobian (one per iteration unless it is reused)
+  int iterations = 0;          ///< nonlinear iterations (= linear solves)
+  int factorizations = 0;      ///< of the Jacobian (one per iteration unless it is reused)
   long linear_iterations = 0;  ///< Krylov iterations, summed
   double velocity_increment = 0.0, pressure_increment = 0.0;  ///< last relative increments
-  double residual_norm = 0.0;  ///< ||r|| on the free dofs at the accepted iterate
+  double residual_norm = 0.0;                                 ///< ||r|| on the free dofs at the accepted iterate
   double assembly_seconds = 0.0, solve_seconds = 0.0;
 };
 

@@ -60,7 +60,7 @@ void add_cell_derivatives(const Mesh& mesh, const FunctionSpace& space, double p
     const double s = std::pow(det, -2.0 / D), Q = F.squaredNorm() * s;
     const Eigen::Matrix<double, D, D> F_inv_T = F.inverse().transpose();
     const Eigen::Matrix<double, D, D> dQ_dF = 2.0 * s * F - (2.0 / D) * Q * F_inv_T;
-    const Eigen::Matrix<double, D, D + 1> dQ = dQ_dF * C;       // column i: dQ/dx_i
+    const Eigen::Matrix<double, D, D + 1> dQ = dQ_dF * C;  // column i: dQ/dx_i
     const Eigen::Matrix<double, D, D + 1> FC = F * C;
     const Eigen::Matrix<double, D, D + 1> grad_K = F_inv_T * C;  // barycentric gradients on K
     // E_K = phi(Q), phi(Q) = (Q/d)^p.
@@ -172,7 +172,8 @@ QualitySmoothingReport QualitySmoother::smooth(int max_steps) {
       auto s = step.getDataNonConst(0);
       for (int n = 0; n < space_.num_owned_nodes(); ++n)
         if (!fixed_[n])
-          slope += d == 2 ? newton_step<2>(&g[n * 2], &h[n * 4], &s[n * 2]) : newton_step<3>(&g[n * 3], &h[n * 9], &s[n * 3]);
+          slope += d == 2 ? newton_step<2>(&g[n * 2], &h[n * 4], &s[n * 2])
+                          : newton_step<3>(&g[n * 3], &h[n * 9], &s[n * 3]);
         else
           for (int k = 0; k < d; ++k) s[n * d + k] = 0.0;
     }

@@ -37,8 +37,8 @@
 namespace fsilab::fluid {
 
 struct QualitySmoothingReport {
-  int steps = 0;                     ///< pseudo-time steps taken (accepted)
-  bool stalled = false;              ///< stopped early: no step length decreased E enough
+  int steps = 0;         ///< pseudo-time steps taken (accepted)
+  bool stalled = false;  ///< stopped early: no step length decreased E enough
   MeshQuality before, after;
   double objective_before = 0.0, objective_after = 0.0;
 };
@@ -47,8 +47,8 @@ class QualitySmoother {
  public:
   /// `fixed_markers`: facet markers whose vertices stay; `fixed_vertices`: local vertex
   /// indices (owned or ghost) that stay as well. A vertex listed on any rank stays on all.
-  QualitySmoother(Mesh& mesh, const std::vector<int>& fixed_markers,
-                  const std::vector<int>& fixed_vertices = {}, double exponent = 3.0);
+  QualitySmoother(Mesh& mesh, const std::vector<int>& fixed_markers, const std::vector<int>& fixed_vertices = {},
+                  double exponent = 3.0);
 
   /// At most `max_steps` pseudo-time steps. A mesh with an inverted cell is left as it is
   /// (E is infinite there; report.before.min_volume <= 0 says so). Collective.
@@ -67,10 +67,10 @@ class QualitySmoother {
 
   Mesh* mesh_;
   double exponent_;
-  FunctionSpace space_;              ///< P1 vector: positions and gradients
-  FunctionSpace block_space_;        ///< P1 with d^2 components: Hessian blocks
+  FunctionSpace space_;        ///< P1 vector: positions and gradients
+  FunctionSpace block_space_;  ///< P1 with d^2 components: Hessian blocks
   Teuchos::RCP<const la::Export> to_owner_, block_to_owner_;
-  std::vector<char> fixed_;          ///< per owned vertex
+  std::vector<char> fixed_;  ///< per owned vertex
 };
 
 }  // namespace fsilab::fluid

@@ -34,12 +34,14 @@ class Quantities {
     if (!p.body.empty()) body_ = facet_tags(ns.mesh(), p.body);
     for (const std::string& group : p.flow_rate) flow_rate_.push_back({"Q_" + group, facet_tags(ns.mesh(), {group})});
     if (fluid.contains("body_diameter"))
-      coefficient_ = 2.0 / (p.rho * p.inflow.mean_velocity * p.inflow.mean_velocity * fluid.at("body_diameter").get<double>());
+      coefficient_ =
+          2.0 / (p.rho * p.inflow.mean_velocity * p.inflow.mean_velocity * fluid.at("body_diameter").get<double>());
     if (fluid.contains("pressure_points")) {
       const auto xs = fluid.at("pressure_points").get<std::vector<double>>();
       const int d = ns.dim();
       if (static_cast<int>(xs.size()) != 2 * d)
-        throw std::runtime_error(fmt::format("fluid.pressure_points: expected {} numbers (two points), found {}", 2 * d, xs.size()));
+        throw std::runtime_error(
+            fmt::format("fluid.pressure_points: expected {} numbers (two points), found {}", 2 * d, xs.size()));
       std::array<double, 3> a{0, 0, 0}, b{0, 0, 0};
       for (int k = 0; k < d; ++k) a[k] = xs[k], b[k] = xs[d + k];
       probes_.emplace_back(ns.space(), a);
@@ -80,7 +82,11 @@ class Quantities {
 class FieldOutput {
  public:
   FieldOutput(const NavierStokes& ns, const std::string& directory)
-      : ns_(&ns), V_(ns.mesh(), 1, ns.dim()), Q_(ns.mesh(), 1, 1), u_(V_.owned_map()), p_(Q_.owned_map()),
+      : ns_(&ns),
+        V_(ns.mesh(), 1, ns.dim()),
+        Q_(ns.mesh(), 1, 1),
+        u_(V_.owned_map()),
+        p_(Q_.owned_map()),
         writer_(ns.mesh(), directory) {
     // write() copies by node number, which holds only if the spaces number vertices alike.
     for (int n = 0; n < V_.num_nodes(); ++n)
@@ -245,8 +251,7 @@ void run_fluid(const CaseFile& case_file, RunRecord& record) {
   };
   if (p.steady || !settings.contains("time"))
     run_steady(settings, ns, report, output.get(), record, fluid.at("reference"));
-  else
-    run_transient(settings, p, ns, report, output.get(), record);
+  else run_transient(settings, p, ns, report, output.get(), record);
 }
 
 }  // namespace fsilab::fluid

@@ -31,7 +31,7 @@ class VelocityConditions {
 
  private:
   std::vector<VelocityCondition> conditions_;
-  std::vector<int> dofs_;                  ///< per condition, flattened with offsets below
+  std::vector<int> dofs_;  ///< per condition, flattened with offsets below
   std::vector<std::size_t> offsets_ = {0};
 };
 

@@ -32,8 +32,8 @@ void Dynamics::initialize(const la::Vector& u0, const la::Vector& v0, double t0)
   solver_->set_operator(M);
   const SolveStats stats = solver_->solve(*rhs, *a_);
   if (!stats.converged)
-    throw std::runtime_error(fmt::format("solid: the initial acceleration solve failed (residual {:.2e})",
-                                         stats.relative_residual));
+    throw std::runtime_error(
+        fmt::format("solid: the initial acceleration solve failed (residual {:.2e})", stats.relative_residual));
   u_old_ = copy(*u_);
   v_old_ = copy(*v_);
   a_old_ = copy(*a_);

@@ -16,9 +16,12 @@ namespace fsilab::solid {
 
 std::string to_string(Stop stop) {
   switch (stop) {
-    case Stop::none: return "none";
-    case Stop::closed: return "closed";
-    case Stop::open: return "open";
+    case Stop::none:
+      return "none";
+    case Stop::closed:
+      return "closed";
+    case Stop::open:
+      return "open";
   }
   return "?";
 }
@@ -48,9 +51,10 @@ struct HingedLeaflet::Integrator {
   double evaluate_moment(double t, double angle, double angular_velocity) const {
     const double M = moment(t, angle, angular_velocity);
     if (!std::isfinite(M))
-      throw Diverged(fmt::format("hinged leaflet: the moment is {} at t = {}, angle = {}, "
-                                 "angular velocity = {}",
-                                 M, t, angle, angular_velocity));
+      throw Diverged(
+          fmt::format("hinged leaflet: the moment is {} at t = {}, angle = {}, "
+                      "angular velocity = {}",
+                      M, t, angle, angular_velocity));
     return M;
   }
 
@@ -155,8 +159,8 @@ struct HingedLeaflet::Integrator {
 
   void check(int flag, const char* call) const {
     if (flag < 0)
-      throw std::runtime_error(fmt::format("hinged leaflet: {} failed with flag {} ({})", call,
-                                           flag_name(flag), solver_message));
+      throw std::runtime_error(
+          fmt::format("hinged leaflet: {} failed with flag {} ({})", call, flag_name(flag), solver_message));
   }
 
   void create() {
@@ -164,12 +168,10 @@ struct HingedLeaflet::Integrator {
     y = N_VNew_Serial(2, context);
     load_state();
     arkode = ERKStepCreate(rhs, state.time, y, context);
-    if (!y || !arkode)
-      throw std::runtime_error("hinged leaflet: could not create the ARKODE objects");
+    if (!y || !arkode) throw std::runtime_error("hinged leaflet: could not create the ARKODE objects");
     check(ERKStepSetErrHandlerFn(arkode, capture_message, &solver_message), "ERKStepSetErrHandlerFn");
     check(ERKStepSetUserData(arkode, this), "ERKStepSetUserData");
-    check(ERKStepSStolerances(arkode, settings.relative_tolerance, settings.absolute_tolerance),
-          "ERKStepSStolerances");
+    check(ERKStepSStolerances(arkode, settings.relative_tolerance, settings.absolute_tolerance), "ERKStepSStolerances");
     check(ERKStepRootInit(arkode, 2, roots), "ERKStepRootInit");
     // The released leaflet starts on a stop root (g = 0); ARKODE rightly sets it aside until the
     // leaflet has left the stop, and needs not say so.
@@ -206,8 +208,8 @@ struct HingedLeaflet::Integrator {
       const int flag = ERKStepEvolve(arkode, t_end, y, &t_reached, ARK_NORMAL);
       if (callback_error) std::rethrow_exception(callback_error);
       if (flag < 0)
-        throw Diverged(fmt::format("hinged leaflet: ARKODE failed at t = {} on the way to t = {}: {} ({})",
-                                   t_reached, t_end, flag_name(flag), solver_message));
+        throw Diverged(fmt::format("hinged leaflet: ARKODE failed at t = {} on the way to t = {}: {} ({})", t_reached,
+                                   t_end, flag_name(flag), solver_message));
       const double* u = N_VGetArrayPointer(y);
       state.time = flag == ARK_ROOT_RETURN ? t_reached : t_end;
       if (state.stop == Stop::none) {
@@ -250,8 +252,8 @@ void require(bool ok, const std::string& message) {
 
 }  // namespace
 
-HingedLeaflet::HingedLeaflet(const HingeSettings& s, HingeMoment moment, double angle0,
-                             double angular_velocity0, double t0)
+HingedLeaflet::HingedLeaflet(const HingeSettings& s, HingeMoment moment, double angle0, double angular_velocity0,
+                             double t0)
     : impl_(std::make_unique<Integrator>()) {
   require(std::isfinite(s.inertia) && s.inertia > 0.0, fmt::format("inertia must be > 0, got {}", s.inertia));
   require(std::isfinite(s.closed_angle), fmt::format("closed_angle must be finite, got {}", s.closed_angle));
@@ -259,17 +261,14 @@ HingedLeaflet::HingedLeaflet(const HingeSettings& s, HingeMoment moment, double 
           fmt::format("open_angle must be > closed_angle = {}, got {}", s.closed_angle, s.open_angle));
   require(std::isfinite(s.cycle_period) && s.cycle_period >= 0.0,
           fmt::format("cycle_period must be >= 0 (0: none), got {}", s.cycle_period));
-  require(s.relative_tolerance > 0.0,
-          fmt::format("relative_tolerance must be > 0, got {}", s.relative_tolerance));
-  require(s.absolute_tolerance > 0.0,
-          fmt::format("absolute_tolerance must be > 0, got {}", s.absolute_tolerance));
+  require(s.relative_tolerance > 0.0, fmt::format("relative_tolerance must be > 0, got {}", s.relative_tolerance));
+  require(s.absolute_tolerance > 0.0, fmt::format("absolute_tolerance must be > 0, got {}", s.absolute_tolerance));
   require(s.max_step >= 0.0, fmt::format("max_step must be >= 0 (0: none), got {}", s.max_step));
   require(static_cast<bool>(moment), "the moment callback is empty");
   require(std::isfinite(angle0) && angle0 >= s.closed_angle && angle0 <= s.open_angle,
-          fmt::format("angle0 must lie in [closed_angle, open_angle] = [{}, {}], got {}", s.closed_angle,
-                      s.open_angle, angle0));
-  require(std::isfinite(angular_velocity0),
-          fmt::format("angular_velocity0 must be finite, got {}", angular_velocity0));
+          fmt::format("angle0 must lie in [closed_angle, open_angle] = [{}, {}], got {}", s.closed_angle, s.open_angle,
+                      angle0));
+  require(std::isfinite(angular_velocity0), fmt::format("angular_velocity0 must be finite, got {}", angular_velocity0));
   require(std::isfinite(t0), fmt::format("t0 must be finite, got {}", t0));
 
   auto& it = *impl_;
@@ -305,8 +304,7 @@ void HingedLeaflet::set_moment(HingeMoment moment) {
 void HingedLeaflet::advance_to(double t) {
   if (!(t >= impl_->state.time))
     throw std::invalid_argument(
-        fmt::format("hinged leaflet: advance_to(t = {}) is behind the leaflet's time {}", t,
-                    impl_->state.time));
+        fmt::format("hinged leaflet: advance_to(t = {}) is behind the leaflet's time {}", t, impl_->state.time));
   impl_->advance_to(t);
 }
 

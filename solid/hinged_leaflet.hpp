@@ -68,8 +68,8 @@ class HingedLeaflet {
 
   /// Throws std::invalid_argument naming the parameter for unphysical input. A leaflet that
   /// starts at a stop and does not move away from it starts locked there.
-  HingedLeaflet(const HingeSettings& settings, HingeMoment moment, double angle0,
-                double angular_velocity0 = 0.0, double t0 = 0.0);
+  HingedLeaflet(const HingeSettings& settings, HingeMoment moment, double angle0, double angular_velocity0 = 0.0,
+                double t0 = 0.0);
   ~HingedLeaflet();
   HingedLeaflet(HingedLeaflet&&) noexcept;
   HingedLeaflet& operator=(HingedLeaflet&&) noexcept;

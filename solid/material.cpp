@@ -14,9 +14,12 @@ Material make_material(const std::string& law, double mu, double lambda) {
 
 std::string material_name(const Material& material) {
   switch (material.index()) {
-    case 0: return "stvk";
-    case 1: return "neo-hookean";
-    default: return "incompressible-neo-hookean";
+    case 0:
+      return "stvk";
+    case 1:
+      return "neo-hookean";
+    default:
+      return "incompressible-neo-hookean";
   }
 }
 

@@ -39,7 +39,9 @@ json with_source(json q, const SolidCase& c) {
 class PointA {
  public:
   PointA(const FunctionSpace& V, const std::vector<double>& point) : space_(&V), ghosted_(V.overlap_map()) {
-    if (!point.empty()) probe_ = std::make_unique<PointProbe>(V, std::array<double, 3>{point[0], point[1], point.size() > 2 ? point[2] : 0.0});
+    if (!point.empty())
+      probe_ =
+          std::make_unique<PointProbe>(V, std::array<double, 3>{point[0], point[1], point.size() > 2 ? point[2] : 0.0});
   }
   bool active() const { return probe_ != nullptr; }
   std::vector<double> operator()(const la::Vector& u) {
@@ -169,17 +171,15 @@ void run_solid(const CaseFile& case_file, RunRecord& record) {
   LinearSolver solver(solver_parameters_from_json(settings.value("solver", json::object())));
   PointA point_a(op.space(), c.probe);
   std::unique_ptr<XdmfWriter> writer;
-  if (settings.at("output").at("fields").get<bool>()) writer = std::make_unique<XdmfWriter>(mesh, record.directory().string());
+  if (settings.at("output").at("fields").get<bool>())
+    writer = std::make_unique<XdmfWriter>(mesh, record.directory().string());
   if (mesh.rank() == 0)
-    std::cout << fmt::format("  solid: {} P{}, {} cells, {} dofs, {}{}\n", material_name(c.material), c.degree,
-                             mesh.num_global_cells, op.space().num_global_dofs(),
-                             c.scheme ? c.scheme->name : std::string("static"),
-                             c.scheme ? fmt::format(" dt {} to t = {}", c.dt, c.end_time)
-                                      : fmt::format(", {} load step(s)", c.load_steps));
-  if (!c.scheme)
-    run_static(c, op, clamp, solver, point_a, record, writer.get());
-  else
-    run_dynamic(c, op, clamp, solver, point_a, record, writer.get(), settings.at("output").at("interval"));
+    std::cout << fmt::format(
+        "  solid: {} P{}, {} cells, {} dofs, {}{}\n", material_name(c.material), c.degree, mesh.num_global_cells,
+        op.space().num_global_dofs(), c.scheme ? c.scheme->name : std::string("static"),
+        c.scheme ? fmt::format(" dt {} to t = {}", c.dt, c.end_time) : fmt::format(", {} load step(s)", c.load_steps));
+  if (!c.scheme) run_static(c, op, clamp, solver, point_a, record, writer.get());
+  else run_dynamic(c, op, clamp, solver, point_a, record, writer.get(), settings.at("output").at("interval"));
 }
 
 }  // namespace fsilab::solid

@@ -34,8 +34,8 @@ SolidCase read_solid_case(const json& settings) {
   if (s.contains("gravity")) {
     c.gravity = s.at("gravity").get<std::vector<double>>();
     if (static_cast<int>(c.gravity.size()) != dim)
-      throw std::runtime_error(fmt::format("solid.gravity: expected {} components (geometry.dim), found {}", dim,
-                                           c.gravity.size()));
+      throw std::runtime_error(
+          fmt::format("solid.gravity: expected {} components (geometry.dim), found {}", dim, c.gravity.size()));
   }
   c.clamped = s.at("clamped").get<std::vector<std::string>>();
   c.load_steps = s.at("load_steps");
@@ -54,8 +54,8 @@ SolidCase read_solid_case(const json& settings) {
   if (s.contains("probe")) {
     c.probe = s.at("probe").get<std::vector<double>>();
     if (static_cast<int>(c.probe.size()) != dim)
-      throw std::runtime_error(fmt::format("solid.probe: expected {} coordinates (geometry.dim), found {}", dim,
-                                           c.probe.size()));
+      throw std::runtime_error(
+          fmt::format("solid.probe: expected {} coordinates (geometry.dim), found {}", dim, c.probe.size()));
   }
   if (s.contains("reference")) {
     const std::string file = s.at("reference").at("file"), key = s.at("reference").at("case");

@@ -84,20 +84,22 @@ Teuchos::RCP<la::Vector> SolidOperator::internal_force(const la::Vector& u) cons
   dispatch(mesh_->dim, space_.degree(), [&](auto Dc, auto Pc) {
     constexpr int D = decltype(Dc)::value, Nodes = nodes_per_cell<D, decltype(Pc)::value>();
     const ReferenceTabulation tab(D, Pc, stiffness_quadrature(Pc));
-    std::visit([&](const auto& law) {
-      assembler_.add_cells<Nodes * D>(*b, [&](int c, ElementVector<Nodes * D>& be) {
-        const auto map = cell_map<D>(*mesh_, c);
-        const int* nodes = space_.cell_nodes(c);
-        for (int q = 0; q < tab.rule->size(); ++q) {
-          const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
-          const Tensor2<D> P = law.template stress<D>(deformation_gradient<D, Nodes>(G, uv, nodes));
-          const double w = tab.rule->weights[q] * std::abs(map.det);
-          const Eigen::Matrix<double, Nodes, D> PG = w * G * P.transpose();  // (i, a) = P_aJ G_iJ
-          for (int i = 0; i < Nodes; ++i)
-            for (int a = 0; a < D; ++a) be[i * D + a] += PG(i, a);
-        }
-      });
-    }, material_);
+    std::visit(
+        [&](const auto& law) {
+          assembler_.add_cells<Nodes * D>(*b, [&](int c, ElementVector<Nodes * D>& be) {
+            const auto map = cell_map<D>(*mesh_, c);
+            const int* nodes = space_.cell_nodes(c);
+            for (int q = 0; q < tab.rule->size(); ++q) {
+              const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
+              const Tensor2<D> P = law.template stress<D>(deformation_gradient<D, Nodes>(G, uv, nodes));
+              const double w = tab.rule->weights[q] * std::abs(map.det);
+              const Eigen::Matrix<double, Nodes, D> PG = w * G * P.transpose();  // (i, a) = P_aJ G_iJ
+              for (int i = 0; i < Nodes; ++i)
+                for (int a = 0; a < D; ++a) be[i * D + a] += PG(i, a);
+            }
+          });
+        },
+        material_);
   });
   return Assembler::finish(*b);
 }
@@ -113,34 +115,36 @@ Teuchos::RCP<la::FECrsMatrix> SolidOperator::tangent(const la::Vector& u, double
     constexpr int Nodes = nodes_per_cell<D, Degree>(), N = Nodes * D;
     const ReferenceTabulation tab(D, Degree, stiffness_quadrature(Degree));
     const ReferenceTabulation mass_tab(D, Degree, 2 * Degree);
-    std::visit([&](const auto& law) {
-      assembler_.add_cells<N>(*A, [&](int c, ElementMatrix<N>& Ae) {
-        const auto map = cell_map<D>(*mesh_, c);
-        const int* nodes = space_.cell_nodes(c);
-        if (stiffness_factor != 0.0)
-          for (int q = 0; q < tab.rule->size(); ++q) {
-            const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
-            const Tangent<D> Aq = law.template tangent<D>(deformation_gradient<D, Nodes>(G, uv, nodes));
-            const double w = stiffness_factor * tab.rule->weights[q] * std::abs(map.det);
-            // B(bL, j b') = dF_bL / du_(j,b') = delta_bb' G_jL: then K = B^T A B, done densely
-            // because N <= 30 makes the sparsity of B not worth exploiting.
-            Eigen::Matrix<double, D * D, N> B = Eigen::Matrix<double, D * D, N>::Zero();
-            for (int j = 0; j < Nodes; ++j)
-              for (int b = 0; b < D; ++b)
-                for (int L = 0; L < D; ++L) B(flat<D>(b, L), j * D + b) = G(j, L);
-            Ae.noalias() += w * (B.transpose() * (Aq * B));
-          }
-        if (mass_factor != 0.0)
-          for (int q = 0; q < mass_tab.rule->size(); ++q) {
-            const double w = mass_factor * density_ * mass_tab.rule->weights[q] * std::abs(map.det);
-            for (int i = 0; i < Nodes; ++i)
-              for (int j = 0; j < Nodes; ++j) {
-                const double m = w * mass_tab.value(q, i) * mass_tab.value(q, j);
-                for (int a = 0; a < D; ++a) Ae(i * D + a, j * D + a) += m;
+    std::visit(
+        [&](const auto& law) {
+          assembler_.add_cells<N>(*A, [&](int c, ElementMatrix<N>& Ae) {
+            const auto map = cell_map<D>(*mesh_, c);
+            const int* nodes = space_.cell_nodes(c);
+            if (stiffness_factor != 0.0)
+              for (int q = 0; q < tab.rule->size(); ++q) {
+                const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
+                const Tangent<D> Aq = law.template tangent<D>(deformation_gradient<D, Nodes>(G, uv, nodes));
+                const double w = stiffness_factor * tab.rule->weights[q] * std::abs(map.det);
+                // B(bL, j b') = dF_bL / du_(j,b') = delta_bb' G_jL: then K = B^T A B, done densely
+                // because N <= 30 makes the sparsity of B not worth exploiting.
+                Eigen::Matrix<double, D * D, N> B = Eigen::Matrix<double, D * D, N>::Zero();
+                for (int j = 0; j < Nodes; ++j)
+                  for (int b = 0; b < D; ++b)
+                    for (int L = 0; L < D; ++L) B(flat<D>(b, L), j * D + b) = G(j, L);
+                Ae.noalias() += w * (B.transpose() * (Aq * B));
               }
-          }
-      });
-    }, material_);
+            if (mass_factor != 0.0)
+              for (int q = 0; q < mass_tab.rule->size(); ++q) {
+                const double w = mass_factor * density_ * mass_tab.rule->weights[q] * std::abs(map.det);
+                for (int i = 0; i < Nodes; ++i)
+                  for (int j = 0; j < Nodes; ++j) {
+                    const double m = w * mass_tab.value(q, i) * mass_tab.value(q, j);
+                    for (int a = 0; a < D; ++a) Ae(i * D + a, j * D + a) += m;
+                  }
+              }
+          });
+        },
+        material_);
   });
   Assembler::finish(*A);
   return A;
@@ -252,16 +256,18 @@ double SolidOperator::strain_energy(const la::Vector& u) const {
     constexpr int Nodes = nodes_per_cell<D, Degree>();
     // W is quartic in F for St. Venant–Kirchhoff: degree 4(p-1) integrates it exactly.
     const ReferenceTabulation tab(D, Degree, 4 * (Degree - 1));
-    std::visit([&](const auto& law) {
-      for (int c = 0; c < mesh_->num_cells(); ++c) {
-        const auto map = cell_map<D>(*mesh_, c);
-        for (int q = 0; q < tab.rule->size(); ++q) {
-          const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
-          local += tab.rule->weights[q] * std::abs(map.det) *
-                   law.template energy<D>(deformation_gradient<D, Nodes>(G, uv, space_.cell_nodes(c)));
-        }
-      }
-    }, material_);
+    std::visit(
+        [&](const auto& law) {
+          for (int c = 0; c < mesh_->num_cells(); ++c) {
+            const auto map = cell_map<D>(*mesh_, c);
+            for (int q = 0; q < tab.rule->size(); ++q) {
+              const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
+              local += tab.rule->weights[q] * std::abs(map.det) *
+                       law.template energy<D>(deformation_gradient<D, Nodes>(G, uv, space_.cell_nodes(c)));
+            }
+          }
+        },
+        material_);
   });
   double global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh_->comm);

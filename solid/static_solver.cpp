@@ -9,8 +9,8 @@
 
 namespace fsilab::solid {
 
-std::vector<LoadStep> solve_static(const SolidOperator& op, la::Vector& u, const DirichletBC& bc,
-                                   LinearSolver& solver, const StaticSettings& settings,
+std::vector<LoadStep> solve_static(const SolidOperator& op, la::Vector& u, const DirichletBC& bc, LinearSolver& solver,
+                                   const StaticSettings& settings,
                                    const std::function<void(const LoadStep&)>& on_step) {
   if (settings.load_steps < 1) throw std::invalid_argument("solid: load_steps must be >= 1");
   const auto f_ext = op.external_force();

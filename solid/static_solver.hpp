@@ -25,8 +25,8 @@ struct StaticSettings {
 
 /// u (owned map) holds the initial guess and returns the equilibrium. Calls `on_step` after
 /// each load step. Throws fsilab::Diverged (with the residual history) when Newton fails.
-std::vector<LoadStep> solve_static(const SolidOperator& op, la::Vector& u, const DirichletBC& bc,
-                                   LinearSolver& solver, const StaticSettings& settings,
+std::vector<LoadStep> solve_static(const SolidOperator& op, la::Vector& u, const DirichletBC& bc, LinearSolver& solver,
+                                   const StaticSettings& settings,
                                    const std::function<void(const LoadStep&)>& on_step = {});
 
 }  // namespace fsilab::solid

@@ -47,38 +47,33 @@ std::string error_of(const fs::path& file, const std::vector<Override>& override
 
 void expect_contains(const std::string& message, std::initializer_list<std::string> parts) {
   for (const std::string& part : parts)
-    EXPECT_NE(message.find(part), std::string::npos)
-        << "message does not contain \"" << part << "\":\n  " << message;
+    EXPECT_NE(message.find(part), std::string::npos) << "message does not contain \"" << part << "\":\n  " << message;
 }
 
 }  // namespace
 
 TEST(CaseFile, UnknownKeyIsNamedWithItsLineAndTheClosestKnownKey) {
   const fs::path file = write_case("unknown.yaml", good_head + "  levle: 2\n");
-  expect_contains(error_of(file), {"unknown.yaml:6", "unknown key 'geometry.levle'",
-                                   "did you mean 'geometry.level'",
+  expect_contains(error_of(file), {"unknown.yaml:6", "unknown key 'geometry.levle'", "did you mean 'geometry.level'",
                                    "expected one of the keys of "
                                    "'geometry'"});
 }
 
 TEST(CaseFile, KeyInTheWrongSectionSuggestsItsPlace) {
   const fs::path file = write_case("misplaced.yaml", good_head + "level: 2\n");
-  expect_contains(error_of(file),
-                  {"misplaced.yaml:6", "unknown key 'level'", "did you mean 'geometry.level'"});
+  expect_contains(error_of(file), {"misplaced.yaml:6", "unknown key 'level'", "did you mean 'geometry.level'"});
 }
 
 TEST(CaseFile, WrongTypeNamesExpectationAndFinding) {
   const fs::path file = write_case("type.yaml", good_head + "  level: two\n");
-  expect_contains(error_of(file), {"type.yaml:6", "geometry.level", "expected an integer >= 0",
-                                   "found the string 'two'"});
+  expect_contains(error_of(file),
+                  {"type.yaml:6", "geometry.level", "expected an integer >= 0", "found the string 'two'"});
   const fs::path fraction = write_case("fraction.yaml", good_head + "  level: 1.5\n");
   expect_contains(error_of(fraction), {"geometry.level", "expected an integer", "1.5"});
   const fs::path flag = write_case("flag.yaml", good_head + "output:\n  fields: yes\n");
-  expect_contains(error_of(flag), {"flag.yaml:7", "output.fields", "expected true or false",
-                                   "found the string 'yes'"});
+  expect_contains(error_of(flag), {"flag.yaml:7", "output.fields", "expected true or false", "found the string 'yes'"});
   const fs::path section = write_case("section.yaml", good_head + "fem: 2\n");
-  expect_contains(error_of(section),
-                  {"section.yaml:6", "fem", "expected a section", "found the number 2"});
+  expect_contains(error_of(section), {"section.yaml:6", "fem", "expected a section", "found the number 2"});
   const fs::path quoted = write_case("quoted.yaml",
                                      "problem: poisson\ngeometry:\n"
                                      "  generator: unit-box\n  dim: \"2\"\n  h: 1\n");
@@ -87,20 +82,19 @@ TEST(CaseFile, WrongTypeNamesExpectationAndFinding) {
 
 TEST(CaseFile, DuplicateKey) {
   const fs::path file = write_case("duplicate.yaml", good_head + "  dim: 3\n");
-  expect_contains(error_of(file), {"duplicate.yaml:6", "geometry.dim", "expected each key once",
-                                   "first at", "duplicate.yaml:4"});
+  expect_contains(error_of(file),
+                  {"duplicate.yaml:6", "geometry.dim", "expected each key once", "first at", "duplicate.yaml:4"});
 }
 
 TEST(CaseFile, MissingRequiredKey) {
-  const fs::path file =
-      write_case("no_problem.yaml", "geometry: {generator: unit-box, dim: 2, h: 1}\n");
-  expect_contains(error_of(file), {"no_problem.yaml", "missing required key 'problem'",
-                                   "expected one of: poisson, linear-elasticity"});
+  const fs::path file = write_case("no_problem.yaml", "geometry: {generator: unit-box, dim: 2, h: 1}\n");
+  expect_contains(error_of(file),
+                  {"no_problem.yaml", "missing required key 'problem'", "expected one of: poisson, linear-elasticity"});
   const fs::path no_h = write_case("no_h.yaml",
                                    "problem: poisson\ngeometry:\n  generator: unit-box\n"
                                    "  dim: 2\n");
-  expect_contains(error_of(no_h), {"no_h.yaml:2", "missing required key 'geometry.h'",
-                                   "a number > 0", "required when geometry.generator is given"});
+  expect_contains(error_of(no_h), {"no_h.yaml:2", "missing required key 'geometry.h'", "a number > 0",
+                                   "required when geometry.generator is given"});
   const fs::path empty = write_case("empty.yaml", "");
   expect_contains(error_of(empty), {"empty.yaml", "missing required key 'problem'"});
 }
@@ -109,12 +103,12 @@ TEST(CaseFile, OutOfRangeValue) {
   const fs::path h = write_case("negative_h.yaml",
                                 "problem: poisson\ngeometry:\n"
                                 "  generator: unit-box\n  dim: 2\n  h: -0.1\n");
-  expect_contains(error_of(h), {"negative_h.yaml:5", "geometry.h", "expected a number > 0 [m]",
-                                "found the number -0.1"});
-  const fs::path nu = write_case("nu.yaml", "problem: linear-elasticity\n" + good_head.substr(17) +
-                                                "manufactured:\n  nu: 0.5\n");
-  expect_contains(error_of(nu), {"nu.yaml:7", "manufactured.nu", "expected a number >= 0 and < 0.5",
-                                 "found the number 0.5"});
+  expect_contains(error_of(h),
+                  {"negative_h.yaml:5", "geometry.h", "expected a number > 0 [m]", "found the number -0.1"});
+  const fs::path nu =
+      write_case("nu.yaml", "problem: linear-elasticity\n" + good_head.substr(17) + "manufactured:\n  nu: 0.5\n");
+  expect_contains(error_of(nu),
+                  {"nu.yaml:7", "manufactured.nu", "expected a number >= 0 and < 0.5", "found the number 0.5"});
 }
 
 TEST(CaseFile, ValueNotAmongTheAllowedOnes) {
@@ -128,33 +122,28 @@ TEST(CaseFile, ValueNotAmongTheAllowedOnes) {
   const fs::path dim = write_case("dim.yaml",
                                   "problem: poisson\ngeometry:\n"
                                   "  generator: unit-box\n  dim: 4\n  h: 1\n");
-  expect_contains(error_of(dim),
-                  {"dim.yaml:4", "geometry.dim", "expected one of: 2, 3", "found the number 4"});
+  expect_contains(error_of(dim), {"dim.yaml:4", "geometry.dim", "expected one of: 2, 3", "found the number 4"});
   const fs::path degree = write_case("degree.yaml", good_head + "fem: {degree: 3}\n");
-  expect_contains(error_of(degree),
-                  {"degree.yaml:6", "fem.degree", "expected one of: 1, 2", "found the number 3"});
+  expect_contains(error_of(degree), {"degree.yaml:6", "fem.degree", "expected one of: 1, 2", "found the number 3"});
 }
 
 TEST(CaseFile, KeyThatDoesNotApplyToTheProblem) {
   const fs::path file = write_case("stray_E.yaml", good_head + "manufactured:\n  E: 200\n");
-  expect_contains(error_of(file), {"stray_E.yaml:7", "manufactured.E",
-                                   "unless problem is linear-elasticity", "problem is poisson"});
+  expect_contains(error_of(file),
+                  {"stray_E.yaml:7", "manufactured.E", "unless problem is linear-elasticity", "problem is poisson"});
 }
 
 TEST(CaseFile, GeometryNeedsExactlyOneSource) {
-  const fs::path neither =
-      write_case("no_geometry_source.yaml", "problem: poisson\ngeometry:\n  dim: 2\n");
-  expect_contains(error_of(neither),
-                  {"no_geometry_source.yaml:2", "geometry",
-                   "exactly one of geometry.generator or geometry.file", "found neither"});
+  const fs::path neither = write_case("no_geometry_source.yaml", "problem: poisson\ngeometry:\n  dim: 2\n");
+  expect_contains(error_of(neither), {"no_geometry_source.yaml:2", "geometry",
+                                      "exactly one of geometry.generator or geometry.file", "found neither"});
   write_case("mesh.geo", "// empty\n");
   const fs::path both = write_case("two_geometry_sources.yaml", good_head + "  file: mesh.geo\n");
   expect_contains(error_of(both), {"two_geometry_sources.yaml", "exactly one of", "found all of"});
 }
 
 TEST(CaseFile, MissingCaseFile) {
-  expect_contains(error_of(output_dir / "no_such_case.yaml"),
-                  {"no_such_case.yaml", "case file not found"});
+  expect_contains(error_of(output_dir / "no_such_case.yaml"), {"no_such_case.yaml", "case file not found"});
   try {
     fsilab::find_case("verification/no-such-case", cases_dir);
     ADD_FAILURE() << "an unknown case name was found";
@@ -167,10 +156,8 @@ TEST(CaseFile, MissingGeometryFileIsLookedForNextToTheCase) {
   const fs::path file = write_case("sub/missing_mesh.yaml",
                                    "problem: poisson\ngeometry:\n"
                                    "  file: meshes/none.msh\n  dim: 2\n");
-  expect_contains(
-      error_of(file),
-      {"missing_mesh.yaml:3", "geometry.file", "an existing file ending in .msh or .geo",
-       "meshes/none.msh", "does not exist", (output_dir / "sub/meshes/none.msh").string()});
+  expect_contains(error_of(file), {"missing_mesh.yaml:3", "geometry.file", "an existing file ending in .msh or .geo",
+                                   "meshes/none.msh", "does not exist", (output_dir / "sub/meshes/none.msh").string()});
   const fs::path stl = write_case("sub/stl.yaml",
                                   "problem: poisson\ngeometry:\n  file: a.stl\n"
                                   "  dim: 2\n");
@@ -205,8 +192,7 @@ TEST(CaseFile, BadSetSyntax) {
     ADD_FAILURE() << "--set " << text << " was accepted";
     return "";
   };
-  expect_contains(error_of_override("geometry.level"),
-                  {"--set geometry.level", "expected key.path=value", "no '='"});
+  expect_contains(error_of_override("geometry.level"), {"--set geometry.level", "expected key.path=value", "no '='"});
   expect_contains(error_of_override("geometry..level=2"),
                   {"--set geometry..level=2", "expected key.path=value", "'geometry..level'"});
   expect_contains(error_of_override("=2"), {"--set =2", "expected key.path=value"});
@@ -218,25 +204,21 @@ TEST(CaseFile, BadSetSyntax) {
 TEST(CaseFile, OverridesAreValidatedLikeTheFile) {
   const fs::path file = write_case("override_base.yaml", good_head);
   expect_contains(error_of(file, {fsilab::parse_override("geometry.level=-1")}),
-                  {"--set geometry.level=-1", "geometry.level", "expected an integer >= 0",
-                   "found the number -1"});
+                  {"--set geometry.level=-1", "geometry.level", "expected an integer >= 0", "found the number -1"});
   expect_contains(error_of(file, {fsilab::parse_override("geometry.levl=1")}),
                   {"--set geometry.levl=1", "unknown key", "did you mean 'geometry.level'"});
   expect_contains(error_of(file, {fsilab::parse_override("geometry.h.x=1")}),
                   {"--set geometry.h.x=1", "expected 'geometry.h' to be a section"});
   // A section brought into being by an override is reported at the override.
-  expect_contains(error_of(file, {{"time.dt", "0.1", "--dt 0.1"}}),
-                  {"--dt 0.1", "missing required key 'time.end'"});
+  expect_contains(error_of(file, {{"time.dt", "0.1", "--dt 0.1"}}), {"--dt 0.1", "missing required key 'time.end'"});
 }
 
 TEST(CaseFile, OverridesSetValuesOfEveryType) {
   const fs::path file = write_case("override_types.yaml", good_head + "  level: 1\n");
   const fsilab::CaseFile c = fsilab::load_case(
-      file,
-      {fsilab::parse_override("geometry.level=3"), fsilab::parse_override("fem.degree=2"),
-       fsilab::parse_override("output.fields=false"), fsilab::parse_override("strategy=aitken"),
-       fsilab::parse_override("solver.belos.tolerance=1e-8"),
-       fsilab::parse_override("name='123'")});
+      file, {fsilab::parse_override("geometry.level=3"), fsilab::parse_override("fem.degree=2"),
+             fsilab::parse_override("output.fields=false"), fsilab::parse_override("strategy=aitken"),
+             fsilab::parse_override("solver.belos.tolerance=1e-8"), fsilab::parse_override("name='123'")});
   EXPECT_EQ(c.settings["geometry"]["level"], 3);
   EXPECT_EQ(c.settings["fem"]["degree"], 2);
   EXPECT_EQ(c.settings["output"]["fields"], false);
@@ -264,9 +246,8 @@ TEST(CaseFile, GoodFileResolvesWithDefaults) {
   EXPECT_FALSE(s.contains("time"));  // an optional section stays absent
 
   const fs::path elastic =
-      write_case("elastic.yaml",
-                 "problem: linear-elasticity\n" + good_head.substr(17) +
-                     "time: {dt: 0.5, end: 2}\nsolver: {type: krylov, preconditioner: MueLu}\n");
+      write_case("elastic.yaml", "problem: linear-elasticity\n" + good_head.substr(17) +
+                                     "time: {dt: 0.5, end: 2}\nsolver: {type: krylov, preconditioner: MueLu}\n");
   const nlohmann::json e = fsilab::load_case(elastic).settings;
   EXPECT_DOUBLE_EQ(e["manufactured"]["E"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(e["manufactured"]["nu"].get<double>(), 0.3);
@@ -278,8 +259,7 @@ TEST(CaseFile, GoodFileResolvesWithDefaults) {
 TEST(CaseFile, PlainScalarsFollowTheYamlCoreSchema) {
   const fs::path file = write_case("scalars.yaml", good_head + "description: yes\nname: 42\n");
   // "yes" is a string in YAML 1.2, so description is fine; 42 is a number, so name is not.
-  expect_contains(error_of(file),
-                  {"scalars.yaml:7", "name", "expected a string", "found the number 42"});
+  expect_contains(error_of(file), {"scalars.yaml:7", "name", "expected a string", "found the number 42"});
 }
 
 TEST(CaseFile, BuiltinCasesAreListedAndValid) {
@@ -290,8 +270,8 @@ TEST(CaseFile, BuiltinCasesAreListedAndValid) {
     EXPECT_FALSE(c.description.empty()) << c.name;
     EXPECT_NO_THROW(fsilab::load_case(c.file)) << c.name;
   }
-  for (const char* expected : {"verification/poisson-2d", "verification/poisson-3d",
-                               "verification/elasticity-2d", "verification/elasticity-3d"})
+  for (const char* expected : {"verification/poisson-2d", "verification/poisson-3d", "verification/elasticity-2d",
+                               "verification/elasticity-3d"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
 

@@ -23,10 +23,14 @@ namespace {
 /// A value per (original id, component) whose every bit matters.
 double ugly(GlobalIndex id, int k) {
   switch ((id + k) % 7) {
-    case 0: return -0.0;
-    case 1: return std::numeric_limits<double>::denorm_min() * (id + 1);
-    case 2: return std::numeric_limits<double>::quiet_NaN();
-    default: return std::sin(0.7 * id + k) / 3.0 + 1e-17 * id;
+    case 0:
+      return -0.0;
+    case 1:
+      return std::numeric_limits<double>::denorm_min() * (id + 1);
+    case 2:
+      return std::numeric_limits<double>::quiet_NaN();
+    default:
+      return std::sin(0.7 * id + k) / 3.0 + 1e-17 * id;
   }
 }
 
@@ -43,8 +47,13 @@ struct State {
   std::vector<double> stress, marker;
 
   explicit State(Mesh m)
-      : mesh(std::move(m)), velocity(mesh, 1, mesh.dim), pressure_p2(mesh, 2, 1), phase_overlap(mesh, 1, 1),
-        u(velocity.owned_map()), p(pressure_p2.owned_map()), phi(phase_overlap.overlap_map()) {}
+      : mesh(std::move(m)),
+        velocity(mesh, 1, mesh.dim),
+        pressure_p2(mesh, 2, 1),
+        phase_overlap(mesh, 1, 1),
+        u(velocity.owned_map()),
+        p(pressure_p2.owned_map()),
+        phi(phase_overlap.overlap_map()) {}
   State(const State&) = delete;
 
   /// The values a run would have: ugly(original id), and the mesh moved.
@@ -90,9 +99,15 @@ void expect_restored(State& restored, const Mesh& unmoved) {
   State expected(unmoved);
   expected.fill();
   EXPECT_TRUE(same_bits(restored.mesh.x.data(), expected.mesh.x.data(), expected.mesh.x.size())) << "coordinates";
-  EXPECT_TRUE(same_bits(restored.u.getData(0).getRawPtr(), expected.u.getData(0).getRawPtr(), expected.u.getLocalLength())) << "u";
-  EXPECT_TRUE(same_bits(restored.p.getData(0).getRawPtr(), expected.p.getData(0).getRawPtr(), expected.p.getLocalLength())) << "p";
-  EXPECT_TRUE(same_bits(restored.phi.getData(0).getRawPtr(), expected.phi.getData(0).getRawPtr(), expected.phi.getLocalLength())) << "phi, ghosts included";
+  EXPECT_TRUE(
+      same_bits(restored.u.getData(0).getRawPtr(), expected.u.getData(0).getRawPtr(), expected.u.getLocalLength()))
+      << "u";
+  EXPECT_TRUE(
+      same_bits(restored.p.getData(0).getRawPtr(), expected.p.getData(0).getRawPtr(), expected.p.getLocalLength()))
+      << "p";
+  EXPECT_TRUE(same_bits(restored.phi.getData(0).getRawPtr(), expected.phi.getData(0).getRawPtr(),
+                        expected.phi.getLocalLength()))
+      << "phi, ghosts included";
   ASSERT_EQ(restored.stress.size(), expected.stress.size());
   EXPECT_TRUE(same_bits(restored.stress.data(), expected.stress.data(), expected.stress.size())) << "stress";
   EXPECT_EQ(restored.marker, expected.marker);
@@ -195,12 +210,22 @@ TEST(CheckpointErrors, SayWhatIsWrongAndWhere) {
 
   State restored(initial);
   expect_error([&] { read_checkpoint(path + ".missing", restored.mesh, {}); }, {path + ".missing", "does not exist"});
-  expect_error([&] { read_checkpoint(path, restored.mesh, {{"w", &restored.velocity, &restored.u}}); },
-               {path, "'w'", "phi", "u"});
-  expect_error([&] { read_checkpoint(path, restored.mesh, {{"p", &restored.velocity, &restored.u}}); },
-               {path, "'p'", "P2"});
+  expect_error(
+      [&] {
+        read_checkpoint(path, restored.mesh, {{"w", &restored.velocity, &restored.u}});
+      },
+      {path, "'w'", "phi", "u"});
+  expect_error(
+      [&] {
+        read_checkpoint(path, restored.mesh, {{"p", &restored.velocity, &restored.u}});
+      },
+      {path, "'p'", "P2"});
   std::vector<double> wrong;
-  expect_error([&] { read_checkpoint(path, restored.mesh, {}, {{"stress", &wrong, 2}}); }, {path, "stress", "components"});
+  expect_error(
+      [&] {
+        read_checkpoint(path, restored.mesh, {}, {{"stress", &wrong, 2}});
+      },
+      {path, "stress", "components"});
 
   const Mesh other = distribute(unit_box(2, 4), MPI_COMM_WORLD);
   Mesh other_copy = other;

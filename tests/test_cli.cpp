@@ -17,8 +17,8 @@
 #include <string>
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using fsilab::test::read_json;
+using nlohmann::json;
 
 namespace {
 
@@ -44,8 +44,8 @@ Result run_fsilab(const std::string& args, const std::string& tag) {
   r.dir = output_dir / tag;
   fs::remove_all(r.dir);
   fs::create_directories(r.dir);
-  const std::string command = fmt::format("cd '{}' && '{}' {} > stdout.txt 2> stderr.txt",
-                                          r.dir.string(), FSILAB_BINARY, args);
+  const std::string command =
+      fmt::format("cd '{}' && '{}' {} > stdout.txt 2> stderr.txt", r.dir.string(), FSILAB_BINARY, args);
   const int status = std::system(command.c_str());
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = read_file(r.dir / "stdout.txt");
@@ -61,8 +61,7 @@ fs::path write_file(const fs::path& file, const std::string& text) {
 
 void expect_contains(const std::string& text, std::initializer_list<std::string> parts) {
   for (const std::string& part : parts)
-    EXPECT_NE(text.find(part), std::string::npos) << "does not contain \"" << part << "\":\n"
-                                                  << text;
+    EXPECT_NE(text.find(part), std::string::npos) << "does not contain \"" << part << "\":\n" << text;
 }
 
 }  // namespace
@@ -70,8 +69,8 @@ void expect_contains(const std::string& text, std::initializer_list<std::string>
 TEST(Cli, CasesListsTheVerificationCases) {
   const Result r = run_fsilab("cases", "cases");
   EXPECT_EQ(r.code, 0) << r.err;
-  expect_contains(r.out, {"verification/poisson-2d", "verification/poisson-3d",
-                          "verification/elasticity-2d", "verification/elasticity-3d", "Poisson"});
+  expect_contains(r.out, {"verification/poisson-2d", "verification/poisson-3d", "verification/elasticity-2d",
+                          "verification/elasticity-3d", "Poisson"});
 }
 
 TEST(Cli, KeysListsTheSchema) {
@@ -95,8 +94,7 @@ TEST(Cli, BadCaseExitsOneAndStillWritesAFailedSummary) {
                                   "  h: 0.5\n  levle: 1\n");
   const Result r = run_fsilab(fmt::format("run '{}' -o run_out", bad.string()), "bad_case");
   EXPECT_EQ(r.code, 1);
-  expect_contains(r.err, {"fsilab: error:", "bad_level.yaml:6", "geometry.levle",
-                          "did you mean 'geometry.level'"});
+  expect_contains(r.err, {"fsilab: error:", "bad_level.yaml:6", "geometry.levle", "did you mean 'geometry.level'"});
   const json summary = read_json(r.dir / "run_out" / "summary.json");
   EXPECT_EQ(summary["status"], "failed");
   expect_contains(summary["reason"].get<std::string>(), {"bad_level.yaml", "geometry.levle"});
@@ -116,11 +114,9 @@ TEST(Cli, NamedOverridesAreValidatedAsKeys) {
   expect_contains(level.err, {"--level -1", "geometry.level", "expected an integer >= 0"});
   EXPECT_EQ(read_json(level.dir / "o" / "summary.json")["status"], "failed");
 
-  const Result strategy =
-      run_fsilab("run verification/poisson-2d --strategy relaxed -o o", "bad_strategy");
+  const Result strategy = run_fsilab("run verification/poisson-2d --strategy relaxed -o o", "bad_strategy");
   EXPECT_EQ(strategy.code, 1);
-  expect_contains(strategy.err,
-                  {"--strategy relaxed", "strategy", "aitken", "found the string 'relaxed'"});
+  expect_contains(strategy.err, {"--strategy relaxed", "strategy", "aitken", "found the string 'relaxed'"});
 
   const Result dt = run_fsilab("run verification/poisson-2d --dt 0.1 -o o", "dt_without_end");
   EXPECT_EQ(dt.code, 1);
@@ -150,8 +146,7 @@ TEST(Cli, UnknownCommandOrOptionFails) {
 // Whatever the solver does (it may not exist yet), the summary records the resolved case with
 // the overrides in it, and the exit code agrees with the status.
 TEST(Cli, RunRecordsTheResolvedCase) {
-  const Result r = run_fsilab(
-      "run verification/poisson-2d --set geometry.h=0.5 --set fem.degree=1 -o o", "resolved");
+  const Result r = run_fsilab("run verification/poisson-2d --set geometry.h=0.5 --set fem.degree=1 -o o", "resolved");
   const json summary = read_json(r.dir / "o" / "summary.json");
   EXPECT_EQ(summary["case"], "poisson-2d");
   EXPECT_EQ(summary["strategy"], "unified");
@@ -264,8 +259,8 @@ TEST(Progress, LineShowsStepTimeIterationsAndEta) {
   fsilab::Progress progress(MPI_COMM_WORLD, 2.0, 0, out, 1.0);
   fsilab::StepReport report{10, 0.5, {3, 41, 0}, {}};
   const std::string line = progress.line(report, 30.0);
-  expect_contains(line, {"step 10", "t 0.5 / 2", "(25.0%)", "nonlinear 3", "linear 41",
-                         "elapsed 0:00:30", "ETA 0:01:30"});
+  expect_contains(line,
+                  {"step 10", "t 0.5 / 2", "(25.0%)", "nonlinear 3", "linear 41", "elapsed 0:00:30", "ETA 0:01:30"});
   EXPECT_EQ(line.find("coupling"), std::string::npos);  // none in this solver
 
   progress.update(report);              // the first step is always shown

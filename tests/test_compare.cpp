@@ -49,8 +49,7 @@ struct Result {
 // Runs a shell command in the test's output directory, its output kept under `tag`.
 Result shell(const std::string& command, const std::string& tag) {
   fs::create_directories(output_dir);
-  const std::string line =
-      fmt::format("cd '{}' && {} > '{}.out' 2> '{}.err'", output_dir.string(), command, tag, tag);
+  const std::string line = fmt::format("cd '{}' && {} > '{}.out' 2> '{}.err'", output_dir.string(), command, tag, tag);
   const int status = std::system(line.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(output_dir / (tag + ".out")),
           read_file(output_dir / (tag + ".err"))};
@@ -62,8 +61,7 @@ Result fsilab(const std::string& args, const std::string& tag) {
 
 void expect_contains(const std::string& text, std::initializer_list<std::string> parts) {
   for (const std::string& part : parts)
-    EXPECT_NE(text.find(part), std::string::npos) << "does not contain \"" << part << "\":\n"
-                                                  << text;
+    EXPECT_NE(text.find(part), std::string::npos) << "does not contain \"" << part << "\":\n" << text;
 }
 
 bool is_png(const fs::path& file) {
@@ -82,14 +80,10 @@ Table read_csv(const fs::path& file, std::vector<std::string>* header = nullptr)
     bool quoted = false;
     for (std::size_t i = 0; i < line.size(); ++i) {
       const char c = line[i];
-      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
-        cells.back() += line[++i];
-      else if (c == '"')
-        quoted = !quoted;
-      else if (c == ',' && !quoted)
-        cells.emplace_back();
-      else
-        cells.back() += c;
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') cells.back() += line[++i];
+      else if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) cells.emplace_back();
+      else cells.back() += c;
     }
     lines.push_back(cells);
   }
@@ -99,8 +93,7 @@ Table read_csv(const fs::path& file, std::vector<std::string>* header = nullptr)
   for (std::size_t r = 1; r < lines.size(); ++r) {
     EXPECT_EQ(lines[r].size(), lines[0].size()) << "row " << r << " of " << file;
     std::map<std::string, std::string> row;
-    for (std::size_t c = 0; c < lines[0].size() && c < lines[r].size(); ++c)
-      row[lines[0][c]] = lines[r][c];
+    for (std::size_t c = 0; c < lines[0].size() && c < lines[r].size(); ++c) row[lines[0][c]] = lines[r][c];
     rows.push_back(row);
   }
   return rows;
@@ -118,24 +111,21 @@ std::map<std::string, fs::file_time_type> log_times(const fs::path& runs) {
 TEST(Compare, SweepsTabulatesChartsAndReusesFinishedRuns) {
   const fs::path dir = output_dir / "poisson";
   fs::remove_all(dir);
-  const std::string p1 =
-      "compare verification/poisson-2d --levels 0,1 --set fem.degree=1 -o poisson";
+  const std::string p1 = "compare verification/poisson-2d --levels 0,1 --set fem.degree=1 -o poisson";
   const Result first = fsilab(p1 + " -j 2", "p1");
   ASSERT_EQ(first.code, 0) << first.out << first.err;
   expect_contains(first.out, {"reused 0 of 2 runs, ran 2"});
   // A second sweep into the same directory adds a second curve: the table gathers every run.
-  const Result second =
-      fsilab("compare verification/poisson-2d --levels 0,1 --set fem.degree=2 -o poisson", "p2");
+  const Result second = fsilab("compare verification/poisson-2d --levels 0,1 --set fem.degree=2 -o poisson", "p2");
   ASSERT_EQ(second.code, 0) << second.out << second.err;
 
   std::vector<std::string> header;
   const Table rows = read_csv(dir / "table.csv", &header);
   ASSERT_EQ(rows.size(), 4u) << read_file(dir / "table.csv");
   for (const char* column :
-       {"run", "case", "strategy", "level", "variant", "status", "cells", "dofs", "steps",
-        "linear_per_step", "wall_seconds", "cpu_seconds", "peak_rss_mb", "l2_error.value",
-        "l2_error.value.rel_error", "h1_error.value.rel_error", "u_centre.value",
-        "u_centre.value.rel_error"})
+       {"run", "case", "strategy", "level", "variant", "status", "cells", "dofs", "steps", "linear_per_step",
+        "wall_seconds", "cpu_seconds", "peak_rss_mb", "l2_error.value", "l2_error.value.rel_error",
+        "h1_error.value.rel_error", "u_centre.value", "u_centre.value.rel_error"})
     EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
   EXPECT_EQ(std::find(header.begin(), header.end(), "dt"), header.end());  // a steady case
 
@@ -159,8 +149,7 @@ TEST(Compare, SweepsTabulatesChartsAndReusesFinishedRuns) {
               rate_factor * std::stod(fine.at("l2_error.value.rel_error")))
         << variant;
   }
-  EXPECT_GT(std::stoll(by.at("fem.degree=2").at("0").at("dofs")),
-            std::stoll(by.at("fem.degree=1").at("0").at("dofs")));
+  EXPECT_GT(std::stoll(by.at("fem.degree=2").at("0").at("dofs")), std::stoll(by.at("fem.degree=1").at("0").at("dofs")));
 
   // table.md: a header, its rule and a row per run, printed at the end of the command.
   const std::string md = read_file(dir / "table.md");
@@ -197,15 +186,13 @@ TEST(Compare, SweepsTabulatesChartsAndReusesFinishedRuns) {
 TEST(Compare, ASweepFileNamesTheSameRunsAsTheCommandLine) {
   const fs::path dir = output_dir / "sweep_file";
   fs::remove_all(dir);
-  write_file(
-      dir / "sweep.yaml",
-      "case: verification/poisson-2d\nlevels: [0]\nset: {fem.degree: 1}\noutput: out\njobs: 2\n");
+  write_file(dir / "sweep.yaml",
+             "case: verification/poisson-2d\nlevels: [0]\nset: {fem.degree: 1}\noutput: out\njobs: 2\n");
   const Result file = fsilab("compare --sweep sweep_file/sweep.yaml", "sweep_file");
   ASSERT_EQ(file.code, 0) << file.err;
   expect_contains(file.out, {"reused 0 of 1 runs, ran 1"});
   const Result line = fsilab(
-      "compare verification/poisson-2d --levels 0 --set fem.degree=1 -o sweep_file/out --no-charts",
-      "sweep_line");
+      "compare verification/poisson-2d --levels 0 --set fem.degree=1 -o sweep_file/out --no-charts", "sweep_line");
   ASSERT_EQ(line.code, 0) << line.err;
   expect_contains(line.out, {"reused 1 of 1 runs, ran 0"});
 
@@ -220,11 +207,10 @@ TEST(Compare, AFailedRunIsARowNotTheEnd) {
   const fs::path dir = output_dir / "failing";
   fs::remove_all(dir);
   write_file(dir / "broken.geo", "this is not a geometry;\n");
-  const fs::path case_file = write_file(
-      dir / "broken.yaml", "problem: poisson\ngeometry:\n  file: broken.geo\n  dim: 2\n");
-  const Result r = fsilab(
-      fmt::format("compare '{}' --levels 0,1 -o failing/out --no-charts", case_file.string()),
-      "failing");
+  const fs::path case_file =
+      write_file(dir / "broken.yaml", "problem: poisson\ngeometry:\n  file: broken.geo\n  dim: 2\n");
+  const Result r =
+      fsilab(fmt::format("compare '{}' --levels 0,1 -o failing/out --no-charts", case_file.string()), "failing");
   EXPECT_EQ(r.code, 0) << r.err;
   const Table rows = read_csv(dir / "out" / "table.csv");
   ASSERT_EQ(rows.size(), 2u);
@@ -236,8 +222,7 @@ TEST(Compare, AFailedRunIsARowNotTheEnd) {
 }
 
 TEST(Compare, BadArgumentsFailBeforeAnyRun) {
-  const auto fails = [](const std::string& args, const std::string& tag,
-                        std::initializer_list<std::string> message) {
+  const auto fails = [](const std::string& args, const std::string& tag, std::initializer_list<std::string> message) {
     fs::remove_all(output_dir / tag);
     const Result r = fsilab(fmt::format("compare {} -o {}", args, tag), tag);
     EXPECT_EQ(r.code, 1) << args;
@@ -247,8 +232,7 @@ TEST(Compare, BadArgumentsFailBeforeAnyRun) {
   };
   fails("verification/poisson-2d --dt 0.1,0.05", "bad_dt", {"--dt 0.1,0.05", "no time section"});
   fails("verification/poisson-2d --levels 0,x", "bad_level", {"--levels 0,x", "geometry.level"});
-  fails("verification/poisson-2d --strategies unified,bogus", "bad_strategy",
-        {"bogus", "strategy"});
+  fails("verification/poisson-2d --strategies unified,bogus", "bad_strategy", {"bogus", "strategy"});
   fails("verification/poisson-2d --set output.directory=elsewhere", "bad_set", {"compare chooses"});
   fails("no-such-case", "bad_case", {"no-such-case", "not found"});
   fails("verification/poisson-2d -j 0", "bad_jobs", {"--jobs", "at least 1"});
@@ -262,11 +246,10 @@ TEST(Compare, RunWithoutACaseIsTheQuickComparison) {
   fs::remove_all(dir);
   const Result r = fsilab("run --end 0.25 -o quick", "quick");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  expect_contains(r.out, {"quick comparison", "reused 0 of 2 runs, ran 2",
-                          "| strategy | level | dt | status | steps |", "| unified | 0 | 0.25 |",
-                          "| aitken | 0 | 0.25 |", "coupling its/step", "uy_A (error)",
-                          "drag (error)", "Level 0 is a coarse mesh", "run --level 1 --end 0.25",
-                          "accuracy_vs_cost.png"});
+  expect_contains(
+      r.out, {"quick comparison", "reused 0 of 2 runs, ran 2", "| strategy | level | dt | status | steps |",
+              "| unified | 0 | 0.25 |", "| aitken | 0 | 0.25 |", "coupling its/step", "uy_A (error)", "drag (error)",
+              "Level 0 is a coarse mesh", "run --level 1 --end 0.25", "accuracy_vs_cost.png"});
   const Table rows = read_csv(dir / "table.csv");
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& row : rows) {
@@ -296,27 +279,23 @@ TEST(Compare, ChartScriptsDrawASyntheticSweep) {
       for (const char* dt : {"0.01", "0.005"}) {
         const bool diverged = std::string(strategy) == "explicit" && std::string(rho) != "1000";
         const bool unified = std::string(strategy) == "unified";
-        csv += fmt::format("r{},fsi3,{},0,{},solid.rho={},{},{},{},1.5\n", n++, strategy, dt, rho,
-                           diverged ? "diverged" : "completed",
-                           unified ? 0 : 12.0 / std::stod(rho) + 2, unified ? 3 : 1);
+        csv +=
+            fmt::format("r{},fsi3,{},0,{},solid.rho={},{},{},{},1.5\n", n++, strategy, dt, rho,
+                        diverged ? "diverged" : "completed", unified ? 0 : 12.0 / std::stod(rho) + 2, unified ? 3 : 1);
       }
   write_file(dir / "table.csv", csv);
   // One run's history and summary, for the time series and the coupling iterations.
-  write_file(
-      dir / "runs" / "r6" / "history.csv",
-      "step,time,nonlinear_iterations,linear_iterations,coupling_iterations,wall_seconds,drag\n"
-      "1,0.01,1,5,7,0.1,440\n2,0.02,1,5,6,0.2,460\n3,0.03,1,5,5,0.3,450\n");
-  write_file(
-      dir / "runs" / "r6" / "summary.json",
-      R"({"quantities": {"drag": {"mean": 450, "reference": {"mean": 457.3, "amplitude": 22.66}}}})");
+  write_file(dir / "runs" / "r6" / "history.csv",
+             "step,time,nonlinear_iterations,linear_iterations,coupling_iterations,wall_seconds,drag\n"
+             "1,0.01,1,5,7,0.1,440\n2,0.02,1,5,6,0.2,460\n3,0.03,1,5,5,0.3,450\n");
+  write_file(dir / "runs" / "r6" / "summary.json",
+             R"({"quantities": {"drag": {"mean": 450, "reference": {"mean": 457.3, "amplitude": 22.66}}}})");
 
   const std::string python = "/usr/bin/python3 '" + charts_dir.string() + "/";
-  const Result map = shell(
-      python + "stability_map.py' synthetic/table.csv --x solid.rho -o synthetic/rho.png", "map");
+  const Result map = shell(python + "stability_map.py' synthetic/table.csv --x solid.rho -o synthetic/rho.png", "map");
   EXPECT_EQ(map.code, 0) << map.err;
   EXPECT_TRUE(is_png(dir / "rho.png"));
-  const Result missing =
-      shell(python + "stability_map.py' synthetic/table.csv --x fluid.rho", "map_missing");
+  const Result missing = shell(python + "stability_map.py' synthetic/table.csv --x fluid.rho", "map_missing");
   EXPECT_NE(missing.code, 0);
   expect_contains(missing.err, {"fluid.rho"});
 

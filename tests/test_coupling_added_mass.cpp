@@ -61,9 +61,7 @@ struct Piston {
   double lagged_predictor() const { return u + dt * v + 0.5 * dt * dt * a; }
 
   FixedPointMap map() const {
-    return [this](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) {
-      x_tilde.local()[0] = H(x.local()[0]);
-    };
+    return [this](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) { x_tilde.local()[0] = H(x.local()[0]); };
   }
 };
 
@@ -102,8 +100,7 @@ TEST(CouplingAddedMass, UndampedIterationDivergesAboveTheCriticalRatioAndConverg
   EXPECT_FALSE(diverged.reason.empty());
   ASSERT_GE(diverged.residual_norms.size(), 5u);
   for (std::size_t i = 1; i < diverged.residual_norms.size(); ++i)
-    EXPECT_NEAR(diverged.residual_norms[i] / diverged.residual_norms[i - 1], 1.1 / critical_ratio,
-                1e-9);
+    EXPECT_NEAR(diverged.residual_norms[i] / diverged.residual_norms[i - 1], 1.1 / critical_ratio, 1e-9);
 
   // Below: converges, at the rate 0.9/1.0025 per iteration, so in the number of iterations
   // that the rate predicts from |r_0| and the relative tolerance.
@@ -115,8 +112,7 @@ TEST(CouplingAddedMass, UndampedIterationDivergesAboveTheCriticalRatioAndConverg
   const double rate = 0.9 / critical_ratio;
   const double target = criteria.relative_tolerance * std::abs(below.monolithic());
   const int predicted =
-      1 +
-      static_cast<int>(std::ceil(std::log(target / converged.residual_norms[0]) / std::log(rate)));
+      1 + static_cast<int>(std::ceil(std::log(target / converged.residual_norms[0]) / std::log(rate)));
   EXPECT_NEAR(converged.iterations, predicted, 1) << "predicted " << predicted;
   RecordProperty("undamped_iterations_at_ratio_0.9", converged.iterations);
 }
@@ -139,10 +135,8 @@ TEST(CouplingAddedMass, ExplicitCouplingIsUnstableAboveTheCriticalRatioInTime) {
     const double largest = run(piston, *explicit_coupling, steps, reports);
     for (const auto& r : reports) EXPECT_EQ(r.status, fixed_point::IterationStatus::single_pass);
     const double bound = reference(ratio);
-    if (ratio < critical_ratio)
-      EXPECT_LT(largest, 1.5 * bound) << "ratio " << ratio;
-    else
-      EXPECT_GT(largest, 1e6 * bound) << "ratio " << ratio;  // grows like 1.097^n
+    if (ratio < critical_ratio) EXPECT_LT(largest, 1.5 * bound) << "ratio " << ratio;
+    else EXPECT_GT(largest, 1e6 * bound) << "ratio " << ratio;  // grows like 1.097^n
   }
 }
 
@@ -156,8 +150,7 @@ TEST(CouplingAddedMass, AitkenIqnIlsAndAndersonConvergeAtRatio10) {
   {
     Piston piston{ratio};
     fixed_point::Vector x = scalar(0.0);
-    const auto report =
-        make_acceleration("constant", {{"omega", 1.0}})->solve_step(piston.map(), x, {});
+    const auto report = make_acceleration("constant", {{"omega", 1.0}})->solve_step(piston.map(), x, {});
     EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged);
     EXPECT_LE(report.iterations, 6);
   }

@@ -29,7 +29,8 @@ AddedMassModelParameters at_ratio(double ratio, int modes = 32) {
 }
 
 FixedPointMap map_of(const AddedMassModel& model) {
-  return [&model](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) { x_tilde.local() = model.pass(x.local()); };
+  return
+      [&model](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) { x_tilde.local() = model.pass(x.local()); };
 }
 
 // Steps the model `steps` times with `scheme` from the last state (predictor of order 0);
@@ -81,10 +82,8 @@ TEST(CouplingAddedMassModel, UndampedIterationFailsExactlyBelowThePredictedCriti
     model.advance(model.monolithic_step());  // a state with a load and a motion
     fixed_point::Vector x(MPI_COMM_SELF, model.displacement());
     const fixed_point::IterationReport report = undamped->solve_step(map_of(model), x, criteria);
-    if (factor < 1.0)
-      EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged) << report.reason;
-    else
-      EXPECT_TRUE(report.converged()) << report.reason;
+    if (factor < 1.0) EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged) << report.reason;
+    else EXPECT_TRUE(report.converged()) << report.reason;
   }
 }
 
@@ -118,8 +117,8 @@ TEST(CouplingAddedMassModel, AcceleratedSchemesReachTheMonolithicSolution) {
   criteria.max_iterations = 200;
   for (const char* name : {"aitken", "iqn-ils", "anderson"}) {
     AddedMassModel model(at_ratio(1.2, modes), dt);
-    auto scheme = make_acceleration(name, name == std::string("anderson") ? nlohmann::json{{"m", 10}}
-                                                                          : nlohmann::json::object());
+    auto scheme =
+        make_acceleration(name, name == std::string("anderson") ? nlohmann::json{{"m", 10}} : nlohmann::json::object());
     const int most = run_scheme(model, *scheme, steps, criteria);
     EXPECT_LT((model.displacement() - exact.displacement()).norm(), 1e-9 * exact.displacement().norm()) << name;
     // A linear map of 8 unknowns: a quasi-Newton scheme that keeps every residual difference

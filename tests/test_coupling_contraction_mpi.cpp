@@ -34,9 +34,7 @@ Problem make_problem(std::string name, const Eigen::VectorXd& lambda) {
 }
 
 /// Eigenvalues spread over [−0.5, 0.9]: plain iteration converges at the rate 0.9.
-Problem spread_spectrum() {
-  return make_problem("spread", Eigen::VectorXd::LinSpaced(n, -0.5, 0.9));
-}
+Problem spread_spectrum() { return make_problem("spread", Eigen::VectorXd::LinSpaced(n, -0.5, 0.9)); }
 
 /// One eigenvalue −0.99, the others in [−0.5, 0.5]: plain iteration crawls, alternating.
 Problem near_minus_one() {
@@ -68,8 +66,8 @@ Rows split(MPI_Comm comm, Split how) {
 
 Eigen::VectorXd gather(const fixed_point::Vector& x, const Rows& rows) {
   Eigen::VectorXd all(n);
-  MPI_Allgatherv(x.local().data(), rows.count, MPI_DOUBLE, all.data(), rows.counts.data(),
-                 rows.firsts.data(), MPI_DOUBLE, x.comm());
+  MPI_Allgatherv(x.local().data(), rows.count, MPI_DOUBLE, all.data(), rows.counts.data(), rows.firsts.data(),
+                 MPI_DOUBLE, x.comm());
   return all;
 }
 
@@ -85,8 +83,8 @@ struct Solve {
   Eigen::VectorXd x;  ///< the whole interface
 };
 
-Solve solve(const std::string& scheme, const nlohmann::json& settings, const Problem& p,
-            MPI_Comm comm, const ConvergenceCriteria& criteria, Split how = Split::blocks) {
+Solve solve(const std::string& scheme, const nlohmann::json& settings, const Problem& p, MPI_Comm comm,
+            const ConvergenceCriteria& criteria, Split how = Split::blocks) {
   const Rows rows = split(comm, how);
   fixed_point::Vector x(comm, rows.count);
   Solve s;
@@ -117,8 +115,7 @@ void expect_same_iterates(const Solve& split_solve, const Solve& one_rank) {
   EXPECT_NEAR(split_solve.report.iterations, one_rank.report.iterations, 1);
   const auto& a = split_solve.report.residual_norms;
   const auto& b = one_rank.report.residual_norms;
-  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
-    EXPECT_NEAR(a[k], b[k], 1e-10 * b[0]) << "iteration " << k;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-10 * b[0]) << "iteration " << k;
   EXPECT_LT((split_solve.x - one_rank.x).norm(), 1e-7 * one_rank.x.norm());
 }
 
@@ -126,8 +123,8 @@ struct Window {
   int low, high;
 };
 
-void check(const std::string& scheme, const nlohmann::json& settings, const Problem& p,
-           Window window, int undamped_iterations, int speedup) {
+void check(const std::string& scheme, const nlohmann::json& settings, const Problem& p, Window window,
+           int undamped_iterations, int speedup) {
   SCOPED_TRACE(scheme + " on " + p.name);
   const Solve split_solve = solve(scheme, settings, p, MPI_COMM_WORLD, criteria());
   const Solve one_rank = solve(scheme, settings, p, MPI_COMM_SELF, criteria());
@@ -150,10 +147,8 @@ void check(const std::string& scheme, const nlohmann::json& settings, const Prob
 // and 20, IQN-ILS 29 and 16, Anderson (m = 10) 32 and 17. The windows allow about ±30 %.
 TEST(CouplingContraction, AcceleratedSchemesReachTheUndampedFixedPointFaster) {
   const Problem spread = spread_spectrum(), crawling = near_minus_one();
-  const Solve undamped_spread =
-      solve("constant", {{"omega", 1.0}}, spread, MPI_COMM_WORLD, criteria());
-  const Solve undamped_crawling =
-      solve("constant", {{"omega", 1.0}}, crawling, MPI_COMM_WORLD, criteria());
+  const Solve undamped_spread = solve("constant", {{"omega", 1.0}}, spread, MPI_COMM_WORLD, criteria());
+  const Solve undamped_crawling = solve("constant", {{"omega", 1.0}}, crawling, MPI_COMM_WORLD, criteria());
   ASSERT_TRUE(undamped_spread.report.converged()) << undamped_spread.report.reason;
   ASSERT_TRUE(undamped_crawling.report.converged()) << undamped_crawling.report.reason;
   const int plain_spread = undamped_spread.report.iterations;

@@ -34,7 +34,6 @@ namespace {
 
 const std::string case_file = std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml";
 
-
 /// The fluid and solid regions of the FSI1 mesh, as run_fsi cuts and distributes them.
 struct Regions {
   Mesh fluid, solid;
@@ -58,8 +57,8 @@ void split_fsi1(Regions& r, MPI_Comm comm) {
 double field(const double* x, int k) { return k == 0 ? std::sin(7.0 * x[0]) + x[1] : std::cos(5.0 * x[1]) * x[0]; }
 
 coupling::InterfaceMap interface_of(const Regions& r, const FunctionSpace& solid_space) {
-  return coupling::InterfaceMap(r.fluid, r.fluid_parent, r.fluid.names.facet_tag("interface"), r.solid,
-                                r.solid_parent, r.solid.names.facet_tag("interface"), solid_space);
+  return coupling::InterfaceMap(r.fluid, r.fluid_parent, r.fluid.names.facet_tag("interface"), r.solid, r.solid_parent,
+                                r.solid.names.facet_tag("interface"), solid_space);
 }
 
 /// (x, y, rank) of each of `vertices`, from every rank, on rank 0.
@@ -110,7 +109,8 @@ TEST(InterfaceMapRanks, DisplacementReachesEveryFluidVertexOfTheInterface) {
   imap.scatter_to_fluid(x, at_fluid);
   for (std::size_t i = 0; i < imap.fluid_vertices().size(); ++i)
     for (int k = 0; k < 2; ++k)
-      EXPECT_NEAR(at_fluid[static_cast<Eigen::Index>(i) * 2 + k], field(r.fluid.vertex(imap.fluid_vertices()[i]), k), 1e-11);
+      EXPECT_NEAR(at_fluid[static_cast<Eigen::Index>(i) * 2 + k], field(r.fluid.vertex(imap.fluid_vertices()[i]), k),
+                  1e-11);
 
   // Every fluid vertex on a local interface facet is served (ghosts included), and each
   // interface vertex is owned by exactly one fluid rank.
@@ -126,7 +126,8 @@ TEST(InterfaceMapRanks, DisplacementReachesEveryFluidVertexOfTheInterface) {
   // The case is a test of the cross-rank transfer only if some twins lie on different ranks.
   const int split = split_twins(r, imap);
   if (rank_of(MPI_COMM_WORLD) == 0) {
-    std::printf("  %d interface vertices, %d with fluid and solid twins on different ranks\n", imap.global_size(), split);
+    std::printf("  %d interface vertices, %d with fluid and solid twins on different ranks\n", imap.global_size(),
+                split);
     if (world_size() > 1) {
       EXPECT_GT(split, 0);
     }

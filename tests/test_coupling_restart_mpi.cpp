@@ -35,11 +35,10 @@ namespace {
 const std::string case_file = std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml";
 const char* names[] = {"ux_A", "uy_A", "drag", "lift"};
 
-
 std::string directory(const std::string& tag) { return std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag; }
 
 struct Result {
-  std::vector<double> values;   ///< names[]
+  std::vector<double> values;     ///< names[]
   std::map<long, long> coupling;  ///< coupling iterations per step, from history.csv
   nlohmann::json summary;         ///< steps, iterations, cost, "resumed"
 };
@@ -145,8 +144,7 @@ void check_restart(const std::string& strategy) {
   EXPECT_EQ(resumed.summary["iterations"]["coupling"], whole.summary["iterations"]["coupling"]);
   EXPECT_EQ(resumed.summary["resumed"], (nlohmann::json{{"after_step", 2}, {"whole_run", true}}));
   EXPECT_TRUE(whole.summary["resumed"].is_null());
-  EXPECT_GE(resumed.summary["cost"]["cpu_seconds"].get<double>(),
-            first.summary["cost"]["cpu_seconds"].get<double>());
+  EXPECT_GE(resumed.summary["cost"]["cpu_seconds"].get<double>(), first.summary["cost"]["cpu_seconds"].get<double>());
   if (world_size() > 1) {
     // Every rank resumes the 2-rank checkpoint alone (no rank idles in a barrier meanwhile):
     // the same state, up to the round-off of another partition's sums.
@@ -163,9 +161,10 @@ void check_restart(const std::string& strategy) {
     const Result amnesiac = run(MPI_COMM_WORLD, np() + "-iqn-ils-resumed-without-columns", strategy, "1", forgetful);
     const double change = std::abs(amnesiac.values[1] - whole.values[1]) / std::abs(whole.values[1]);
     if (rank_of(MPI_COMM_WORLD) == 0) {
-      std::printf("  iqn-ils resumed without the columns: coupling iterations of steps 3, 4: %ld, %ld (whole run %ld, "
-                  "%ld); uy_A relative difference %.1e\n",
-                  amnesiac.coupling.at(3), amnesiac.coupling.at(4), whole.coupling.at(3), whole.coupling.at(4), change);
+      std::printf(
+          "  iqn-ils resumed without the columns: coupling iterations of steps 3, 4: %ld, %ld (whole run %ld, "
+          "%ld); uy_A relative difference %.1e\n",
+          amnesiac.coupling.at(3), amnesiac.coupling.at(4), whole.coupling.at(3), whole.coupling.at(4), change);
     }
     // The evidence is the state: iteration counts are small integers that may coincide (on
     // this case they did until the viscous limit joined delta1), a state off by more than
@@ -240,12 +239,13 @@ TEST(CouplingRestart, ANewTimeStepIsRefusedUnlessAskedForAndThenKeepsTheClock) {
   // t = 1 forgets the two coarse steps before it. Against the whole run at dt 0.125, the drag
   // and uy_A are ten times closer than the whole run at dt 0.25 is (measured: 60 to 120 times).
   const Result fine = run(MPI_COMM_WORLD, np() + "-dt-fine", "iqn-ils", "1", "", "0", half_step);
-  for (std::size_t i : {1u, 2u}) {  // uy_A, drag; ux_A (5e-6 m) and lift (4e-3 N) are small here and remember the coarse steps
+  for (std::size_t i :
+       {1u, 2u}) {  // uy_A, drag; ux_A (5e-6 m) and lift (4e-3 N) are small here and remember the coarse steps
     const double off_resumed = std::abs(resumed.values[i] - fine.values[i]);
     const double off_coarse = std::abs(whole.values[i] - fine.values[i]);
     if (rank_of(MPI_COMM_WORLD) == 0)
-      std::printf("  %s at t = 1: dt 0.125 %.6e, resumed 0.25 -> 0.125 %.6e, dt 0.25 %.6e\n", names[i],
-                  fine.values[i], resumed.values[i], whole.values[i]);
+      std::printf("  %s at t = 1: dt 0.125 %.6e, resumed 0.25 -> 0.125 %.6e, dt 0.25 %.6e\n", names[i], fine.values[i],
+                  resumed.values[i], whole.values[i]);
     EXPECT_LT(off_resumed, 0.1 * off_coarse) << names[i];
   }
   MPI_Barrier(MPI_COMM_WORLD);

@@ -28,9 +28,7 @@ fixed_point::Vector vec(std::initializer_list<double> values) {
 
 /// x ↦ J x + b.
 FixedPointMap affine_map(const Eigen::MatrixXd& J, const Eigen::VectorXd& b) {
-  return [J, b](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) {
-    x_tilde.local() = J * x.local() + b;
-  };
+  return [J, b](const fixed_point::Vector& x, fixed_point::Vector& x_tilde) { x_tilde.local() = J * x.local() + b; };
 }
 
 /// A non-symmetric n × n matrix with eigenvalues `lambda`: S diag(λ) S⁻¹ with a fixed,
@@ -39,8 +37,7 @@ Eigen::MatrixXd with_eigenvalues(const Eigen::VectorXd& lambda) {
   const Eigen::Index n = lambda.size();
   Eigen::MatrixXd S = Eigen::MatrixXd::Identity(n, n);
   for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j)
-      S(i, j) += 0.3 * std::sin(1.0 + i + 2.0 * j) / std::sqrt(n);
+    for (Eigen::Index j = 0; j < n; ++j) S(i, j) += 0.3 * std::sin(1.0 + i + 2.0 * j) / std::sqrt(n);
   return S * lambda.asDiagonal() * S.inverse();
 }
 
@@ -191,8 +188,7 @@ TEST(CouplingIqnIls, FilterDropsADuplicatedAndAZeroColumnAndSaysSo) {
   EXPECT_EQ(info.columns, 1);
   EXPECT_EQ(iqn.columns(), 1);
   ASSERT_EQ(info.notes.size(), 1u);
-  EXPECT_NE(info.notes[0].find("QR2 filter dropped the column of step 0 iteration 1"),
-            std::string::npos)
+  EXPECT_NE(info.notes[0].find("QR2 filter dropped the column of step 0 iteration 1"), std::string::npos)
       << info.notes[0];
   EXPECT_NE(info.notes[0].find("dependent"), std::string::npos) << info.notes[0];
 
@@ -267,8 +263,7 @@ TEST(CouplingLoop, NonFiniteAndThrowingMapsAreResults) {
     EXPECT_EQ(report.residual_norms.size(), 1u) << name;
     report = scheme->solve_step(throwing, x, {});
     EXPECT_EQ(report.status, fixed_point::IterationStatus::diverged) << name;
-    EXPECT_NE(report.reason.find("inverted cell 17"), std::string::npos)
-        << name << ": " << report.reason;
+    EXPECT_NE(report.reason.find("inverted cell 17"), std::string::npos) << name << ": " << report.reason;
   }
 }
 
@@ -341,14 +336,11 @@ TEST(CouplingFactory, NamesKeysAndMessages) {
   EXPECT_EQ(message("aitken", {{"first_omega", "last"}}),
             "coupling scheme 'aitken': 'first_omega' must be one of \"initial\", \"previous\", "
             "got \"last\"");
-  EXPECT_EQ(message("explicit", {{"omega", 1}}),
-            "coupling scheme 'explicit': unknown key 'omega'; allowed: none");
-  EXPECT_EQ(
-      message("newton", {}),
-      "unknown coupling scheme 'newton'; known: explicit, constant, aitken, iqn-ils, anderson");
+  EXPECT_EQ(message("explicit", {{"omega", 1}}), "coupling scheme 'explicit': unknown key 'omega'; allowed: none");
+  EXPECT_EQ(message("newton", {}),
+            "unknown coupling scheme 'newton'; known: explicit, constant, aitken, iqn-ils, anderson");
   EXPECT_NE(message("constant", {{"omega", -1}}).find("omega must be > 0"), std::string::npos);
-  EXPECT_NE(message("anderson", {{"damping", 2}}).find("damping must be in (0, 1]"),
-            std::string::npos);
+  EXPECT_NE(message("anderson", {{"damping", 2}}).find("damping must be in (0, 1]"), std::string::npos);
 
   const auto c = criteria_from_json({{"relative_tolerance", 1e-5}, {"max_iterations", 30}});
   EXPECT_EQ(c.relative_tolerance, 1e-5);

@@ -57,7 +57,8 @@ TEST(Lagrange, NodalBasisIsKroneckerAndPartitionOfUnity) {
       if (degree == 2)
         for (int e = 0; e < (dim == 2 ? 3 : 6); ++e) {
           std::array<double, 3> m{};
-          for (int k = 0; k < 3; ++k) m[k] = 0.5 * (nodes[reference_edges(dim)[e][0]][k] + nodes[reference_edges(dim)[e][1]][k]);
+          for (int k = 0; k < 3; ++k)
+            m[k] = 0.5 * (nodes[reference_edges(dim)[e][0]][k] + nodes[reference_edges(dim)[e][1]][k]);
           nodes.push_back(m);
         }
       ASSERT_EQ(static_cast<int>(nodes.size()), n);

@@ -16,10 +16,9 @@ using namespace fsilab;
 
 TEST(FluidCfd1, DragAndLiftOnLevel2) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/cfd1";
-  const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/cfd1.yaml",
-                               {{"geometry.level", "2", "test"},
-                                {"output.fields", "false", "test"},
-                                {"output.directory", dir, "test"}});
+  const CaseFile c = load_case(
+      std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/cfd1.yaml",
+      {{"geometry.level", "2", "test"}, {"output.fields", "false", "test"}, {"output.directory", dir, "test"}});
   RunRecord record(MPI_COMM_WORLD, dir);
   fluid::run_fluid(c, record);
   const auto q = record.summary(RunStatus::completed, "")["quantities"];

@@ -51,8 +51,7 @@ struct RandomCell {
 
   void set(const ElementVector<N>& values) {
     w = values;
-    for (int i = 0; i <= D; ++i)
-    {
+    for (int i = 0; i <= D; ++i) {
       for (int a = 0; a < D; ++a) cell.w(i, a) = w[i * (D + 1) + a];
       cell.p[i] = w[i * (D + 1) + D];
     }

@@ -132,8 +132,10 @@ TEST(FluidKovasznay, ConvergesAtTheP1Rates) {
   if (rank == 0)
     for (int l = 0; l < kLevels; ++l)
       std::printf("  h/%d: u L2 %.3e  u H1 %.3e  p L2 %.3e%s\n", 1 << l, e[l].u_l2, e[l].u_h1, e[l].p_l2,
-                  l == 0 ? "" : ("  rates " + std::to_string(rate(&Errors::u_l2, l)) + " " +
-                                 std::to_string(rate(&Errors::u_h1, l)) + " " + std::to_string(rate(&Errors::p_l2, l))).c_str());
+                  l == 0 ? ""
+                         : ("  rates " + std::to_string(rate(&Errors::u_l2, l)) + " " +
+                            std::to_string(rate(&Errors::u_h1, l)) + " " + std::to_string(rate(&Errors::p_l2, l)))
+                               .c_str());
   // Finest pair (h/2, h/4). Measured: u L2 1.72 then 1.77, rising to 1.89 on h/8 (too slow
   // for a test): still pre-asymptotic towards 2, hence 1.7; H1 1.03 (asymptotic 1); p L2 1.65
   // (theory 1, superconvergent here). The paper's delta1 (kappa_nu = 0) gives about 0.6 in

@@ -67,7 +67,8 @@ struct Rates {
 Rates solve(Mesh& mesh, const FluidParameters& p, bool fix_tangential_ends) {
   NavierStokes ns(mesh, p, direct());
   ns.add_velocity_condition(no_slip_condition(mesh, p.no_slip));
-  for (const std::string& g : p.symmetry) ns.add_velocity_condition(no_slip_condition(mesh, {g}), {symmetry_axis(mesh, g)});
+  for (const std::string& g : p.symmetry)
+    ns.add_velocity_condition(no_slip_condition(mesh, {g}), {symmetry_axis(mesh, g)});
   if (fix_tangential_ends) ns.add_velocity_condition(no_slip_condition(mesh, {"left", "right"}), {1});
   ns.add_traction_condition(traction_condition(mesh, p.traction));
   const StepResult r = ns.solve_steady();
@@ -78,8 +79,8 @@ Rates solve(Mesh& mesh, const FluidParameters& p, bool fix_tangential_ends) {
 /// The relative error of the flow rate.
 double expect_flow_rate(const Rates& q, double exact, double tolerance, const std::string& what) {
   const double error = q.outlet / exact - 1.0;
-  std::printf("  %s: Q inlet %.6f, outlet %.6f, exact %.6f (error %.3f %%)\n", what.c_str(), -q.inlet, q.outlet,
-              exact, 100.0 * error);
+  std::printf("  %s: Q inlet %.6f, outlet %.6f, exact %.6f (error %.3f %%)\n", what.c_str(), -q.inlet, q.outlet, exact,
+              100.0 * error);
   EXPECT_NEAR(q.outlet, exact, tolerance * exact) << what;
   EXPECT_NEAR(-q.inlet, q.outlet, 1e-3 * exact) << what << ": mass is conserved";
   return error;
@@ -180,9 +181,10 @@ TEST(FluidPoiseuille, ReusedFactorizationReachesNewtonsStartUpFlow) {
   states[1].update(-1.0, states[0], 1.0);
   const double difference = states[1].normInf() / states[0].normInf();
   if (test::world_rank() == 0)
-    std::printf("  Newton: %d iterations, %d factorizations; reuse: %d iterations, %d factorizations; "
-                "difference %.2e\n",
-                iterations[0], factorizations[0], iterations[1], factorizations[1], difference);
+    std::printf(
+        "  Newton: %d iterations, %d factorizations; reuse: %d iterations, %d factorizations; "
+        "difference %.2e\n",
+        iterations[0], factorizations[0], iterations[1], factorizations[1], difference);
   EXPECT_EQ(factorizations[0], iterations[0]);
   EXPECT_LT(2 * factorizations[1], iterations[1]);
   EXPECT_LT(difference, 1e-8);

@@ -127,7 +127,7 @@ void check_smoothing(const std::function<GlobalMesh()>& make, int steps, double 
                 r.before.min_quality, r.after.min_quality, r.before.mean_quality, r.after.mean_quality,
                 r.objective_before, r.objective_after);
 
-  EXPECT_GT(r.before.min_volume, 0.0);  // the distortion itself is valid
+  EXPECT_GT(r.before.min_volume, 0.0);   // the distortion itself is valid
   EXPECT_LT(r.before.min_quality, 0.3);  // ... and bad
   EXPECT_EQ(r.steps, steps);
   EXPECT_GT(r.after.min_volume, 0.0);

@@ -13,4 +13,3 @@ TEST(InterruptResume, UnifiedSigintOneRank) {
 TEST(InterruptResume, UnifiedSigtermTwoRanks) {
   expect_resume_equals_whole_run({"unified", "0.1", "2.5", 2, SIGTERM}, "unified-np2");
 }
-

@@ -17,8 +17,8 @@
 namespace {
 
 using fsilab::LinearSolver;
-using fsilab::SolveStats;
 using fsilab::solver_parameters_from_json;
+using fsilab::SolveStats;
 namespace la = fsilab::la;
 using Teuchos::RCP;
 
@@ -28,8 +28,7 @@ constexpr int grid = 50;  // unknowns on a grid x grid lattice, row g = i + grid
 /// the convection part first-order upwind with cell Peclet numbers (px, py) >= 0.
 struct Stencil {
   double px = 0.0, py = 0.0, scale = 1.0;
-  void row(la::GlobalOrdinal g, std::vector<la::GlobalOrdinal>& cols,
-           std::vector<double>& vals) const {
+  void row(la::GlobalOrdinal g, std::vector<la::GlobalOrdinal>& cols, std::vector<double>& vals) const {
     const la::GlobalOrdinal i = g % grid, j = g / grid;
     cols.assign(1, g);
     vals.assign(1, scale * (4.0 + px + py));
@@ -57,8 +56,7 @@ RCP<la::CrsMatrix> build(const Stencil& stencil) {
   std::vector<double> vals;
   for (la::GlobalOrdinal g : map->getNodeElementList()) {
     stencil.row(g, cols, vals);
-    A->insertGlobalValues(g, Teuchos::ArrayView<const la::GlobalOrdinal>(cols),
-                          Teuchos::ArrayView<const double>(vals));
+    A->insertGlobalValues(g, Teuchos::ArrayView<const la::GlobalOrdinal>(cols), Teuchos::ArrayView<const double>(vals));
   }
   A->fillComplete();
   return A;
@@ -113,8 +111,8 @@ double laplacian_condition() {
   return 1.0 / std::pow(std::tan(t), 2);
 }
 
-SolveStats solve_with(const std::string& json, const RCP<const la::CrsMatrix>& A,
-                      const la::MultiVector& exact, la::MultiVector& x) {
+SolveStats solve_with(const std::string& json, const RCP<const la::CrsMatrix>& A, const la::MultiVector& exact,
+                      la::MultiVector& x) {
   LinearSolver solver(solver_parameters_from_json(nlohmann::json::parse(json)));
   solver.set_operator(A);
   x.putScalar(0.0);
@@ -160,25 +158,20 @@ INSTANTIATE_TEST_SUITE_P(
     Configurations, SymmetricLaplacian,
     ::testing::Values(
         Configuration{"KLU2", R"({"type":"direct"})", 0, 0},
-        Configuration{"CG_none",
-                      R"({"type":"krylov","method":"CG","preconditioner":"none","tolerance":1e-10})",
-                      130, 200},
+        Configuration{"CG_none", R"({"type":"krylov","method":"CG","preconditioner":"none","tolerance":1e-10})", 130,
+                      200},
         Configuration{"CG_SGS",
                       R"({"method":"cg","preconditioner":"relaxation","relaxation type":"SGS",
                           "tolerance":1e-10})",
                       40, 100},
-        Configuration{"GMRES_ILU0", R"({"method":"GMRES","preconditioner":"ILU","tolerance":1e-10})",
-                      35, 90},
-        Configuration{"GMRES_ILU1",
-                      R"({"method":"GMRES","preconditioner":"ILU","fill level":1,"tolerance":1e-10})",
-                      20, 70},
+        Configuration{"GMRES_ILU0", R"({"method":"GMRES","preconditioner":"ILU","tolerance":1e-10})", 35, 90},
+        Configuration{"GMRES_ILU1", R"({"method":"GMRES","preconditioner":"ILU","fill level":1,"tolerance":1e-10})", 20,
+                      70},
         Configuration{"BiCGStab_block_jacobi_ilu0",
-                      R"({"method":"BiCGStab","preconditioner":"block-jacobi-ilu0","tolerance":1e-10})",
-                      20, 70},
+                      R"({"method":"BiCGStab","preconditioner":"block-jacobi-ilu0","tolerance":1e-10})", 20, 70},
         Configuration{"CG_MueLu", muelu_json, 4, 16},
         // MueLu's own defaults: two levels here, and on 2 ranks the facade's coarse solver.
-        Configuration{"CG_MueLu_defaults",
-                      R"({"method":"CG","preconditioner":"MueLu","tolerance":1e-10})", 4, 20}),
+        Configuration{"CG_MueLu_defaults", R"({"method":"CG","preconditioner":"MueLu","tolerance":1e-10})", 4, 20}),
     [](const auto& info) { return info.param.name; });
 
 TEST(LinearSolver, PreconditionersCutIterationsInTheExpectedOrder) {
@@ -187,12 +180,11 @@ TEST(LinearSolver, PreconditionersCutIterationsInTheExpectedOrder) {
   la::MultiVector x(A->getRowMap(), 1);
   auto iterations = [&](const std::string& json) { return solve_with(json, A, exact, x).iterations; };
   const int cg = iterations(R"({"method":"CG","preconditioner":"none","tolerance":1e-10})");
-  const int sgs = iterations(
-      R"({"method":"CG","preconditioner":"relaxation","relaxation type":"SGS","tolerance":1e-10})");
+  const int sgs =
+      iterations(R"({"method":"CG","preconditioner":"relaxation","relaxation type":"SGS","tolerance":1e-10})");
   const int multigrid = iterations(muelu_json);
   const int ilu0 = iterations(R"({"method":"GMRES","preconditioner":"ILU","tolerance":1e-10})");
-  const int ilu1 =
-      iterations(R"({"method":"GMRES","preconditioner":"ILU","fill level":1,"tolerance":1e-10})");
+  const int ilu1 = iterations(R"({"method":"GMRES","preconditioner":"ILU","fill level":1,"tolerance":1e-10})");
   EXPECT_LT(sgs, cg);
   EXPECT_LT(4 * multigrid, cg);
   EXPECT_LE(ilu1, ilu0);
@@ -203,13 +195,12 @@ TEST(LinearSolver, NonsymmetricConvectionDiffusion) {
   auto A = build(Stencil{1.0, 0.5});
   const auto exact = exact_solution(A->getRowMap());
   la::MultiVector x(A->getRowMap(), 1);
-  for (const std::string json :
-       {R"({"method":"GMRES","preconditioner":"ILU","tolerance":1e-10})",
-        R"({"method":"GMRES","preconditioner":"none","restart":30,"tolerance":1e-10})",
-        R"({"method":"BiCGStab","preconditioner":"block-jacobi-ilu0","tolerance":1e-10})",
-        R"({"method":"BiCGStab","preconditioner":"block relaxation","fill level":1,
+  for (const std::string json : {R"({"method":"GMRES","preconditioner":"ILU","tolerance":1e-10})",
+                                 R"({"method":"GMRES","preconditioner":"none","restart":30,"tolerance":1e-10})",
+                                 R"({"method":"BiCGStab","preconditioner":"block-jacobi-ilu0","tolerance":1e-10})",
+                                 R"({"method":"BiCGStab","preconditioner":"block relaxation","fill level":1,
             "overlap":1,"tolerance":1e-10})",
-        R"({"type":"direct","direct package":"KLU2"})"}) {
+                                 R"({"type":"direct","direct package":"KLU2"})"}) {
     SCOPED_TRACE(json);
     const SolveStats stats = solve_with(json, A, exact, x);
     EXPECT_TRUE(stats.converged) << stats.message;
@@ -224,8 +215,7 @@ TEST(LinearSolver, LeftPreconditioningStillReportsTheTrueResidual) {
   const auto exact = exact_solution(A->getRowMap());
   la::MultiVector x(A->getRowMap(), 1);
   const SolveStats stats = solve_with(
-      R"({"method":"GMRES","preconditioner":"ILU","preconditioner side":"left","tolerance":1e-10})",
-      A, exact, x);
+      R"({"method":"GMRES","preconditioner":"ILU","preconditioner side":"left","tolerance":1e-10})", A, exact, x);
   EXPECT_TRUE(stats.converged) << stats.message;
   la::MultiVector r(apply(*A, exact), Teuchos::Copy);
   A->apply(x, r, Teuchos::NO_TRANS, -1.0, 1.0);
@@ -240,8 +230,8 @@ TEST(LinearSolver, SeveralRightHandSides) {
   auto A = build(Stencil{1.0, 0.0});
   const auto exact = exact_solution(A->getRowMap(), 2);
   la::MultiVector x(A->getRowMap(), 2);
-  for (const std::string json : {R"({"method":"GMRES","preconditioner":"ILU","tolerance":1e-10})",
-                                 R"({"type":"direct"})"}) {
+  for (const std::string json :
+       {R"({"method":"GMRES","preconditioner":"ILU","tolerance":1e-10})", R"({"type":"direct"})"}) {
     SCOPED_TRACE(json);
     const SolveStats stats = solve_with(json, A, exact, x);
     EXPECT_TRUE(stats.converged) << stats.message;
@@ -287,8 +277,7 @@ TEST(LinearSolver, SecondSetOperatorUsesTheNewValues) {
        {std::string(R"({"type":"direct"})"),
         std::string(R"({"method":"GMRES","preconditioner":"ILU","tolerance":1e-10})"),
         std::string(R"({"method":"CG","preconditioner":"relaxation","tolerance":1e-10})"),
-        std::string(R"({"method":"GMRES","preconditioner":"block-jacobi-ilu0","tolerance":1e-10})"),
-        muelu_json}) {
+        std::string(R"({"method":"GMRES","preconditioner":"block-jacobi-ilu0","tolerance":1e-10})"), muelu_json}) {
     SCOPED_TRACE(json);
     auto A = build(Stencil{});
     const auto exact = exact_solution(A->getRowMap());
@@ -340,8 +329,7 @@ TEST(LinearSolver, SingularMatrixThrowsOnEveryRank) {
   auto map = row_map();
   auto A = Teuchos::rcp(new la::CrsMatrix(map, 1));
   for (la::GlobalOrdinal g : map->getNodeElementList())
-    A->insertGlobalValues(g, Teuchos::tuple<la::GlobalOrdinal>(g),
-                          Teuchos::tuple<double>(g == grid ? 0.0 : 1.0));
+    A->insertGlobalValues(g, Teuchos::tuple<la::GlobalOrdinal>(g), Teuchos::tuple<double>(g == grid ? 0.0 : 1.0));
   A->fillComplete();
   LinearSolver solver(solver_parameters_from_json(nlohmann::json::parse(R"({"type":"direct"})")));
   EXPECT_THROW(solver.set_operator(A), std::runtime_error);
@@ -430,15 +418,12 @@ TEST(SolverParametersFromJson, MapsJsonTypesToParameterTypes) {
   EXPECT_TRUE(list.isSublist("empty"));
   EXPECT_EQ(list.get<Teuchos::Array<int>>("ints").toVector(), (std::vector<int>{1, 2}));
   EXPECT_EQ(list.get<Teuchos::Array<double>>("doubles").toVector(), (std::vector<double>{1.0, 2.5}));
-  EXPECT_EQ(list.get<Teuchos::Array<std::string>>("strings").toVector(),
-            (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(list.get<Teuchos::Array<std::string>>("strings").toVector(), (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(list.get<double>("big"), 1e10);
 
   EXPECT_THROW(solver_parameters_from_json(nlohmann::json::parse("[1,2]")), std::runtime_error);
-  EXPECT_THROW(solver_parameters_from_json(nlohmann::json::parse(R"({"x":null})")),
-               std::runtime_error);
-  EXPECT_THROW(solver_parameters_from_json(nlohmann::json::parse(R"({"x":[1,"a"]})")),
-               std::runtime_error);
+  EXPECT_THROW(solver_parameters_from_json(nlohmann::json::parse(R"({"x":null})")), std::runtime_error);
+  EXPECT_THROW(solver_parameters_from_json(nlohmann::json::parse(R"({"x":[1,"a"]})")), std::runtime_error);
 }
 
 }  // namespace

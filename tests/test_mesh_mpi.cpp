@@ -57,8 +57,7 @@ TEST(Mesh, DistributionCoversEveryEntityOnce) {
     for (int v = 1; v < m.num_owned_vertices; ++v) EXPECT_EQ(m.vertex_gid[v], m.vertex_gid[v - 1] + 1);
     for (int v = m.num_owned_vertices; v < m.num_vertices(); ++v) EXPECT_NE(m.vertex_owner[v], m.rank());
     // each side of the unit box has measure 1, counted once over all ranks
-    for (const auto& [name, tag] : m.names.facet_groups)
-      EXPECT_NEAR(boundary_measure(m, {tag}), 1.0, 1e-12) << name;
+    for (const auto& [name, tag] : m.names.facet_groups) EXPECT_NEAR(boundary_measure(m, {tag}), 1.0, 1e-12) << name;
     EXPECT_EQ(static_cast<int>(m.names.facet_groups.size()), 2 * dim);
   }
 }
@@ -87,7 +86,8 @@ TEST(Mesh, GeoAndMshFilesGiveTheSameMesh) {
            "Mesh.MeshSizeMax = h; Mesh.MeshSizeMin = h;\n";
     out.close();
     const auto from_geo = mesh_geo(geo.string(), 0, {{"h", 0.25}});
-    ASSERT_EQ(std::system(("gmsh -2 -setnumber h 0.25 " + geo.string() + " -o " + msh.string() + " > /dev/null").c_str()), 0);
+    ASSERT_EQ(
+        std::system(("gmsh -2 -setnumber h 0.25 " + geo.string() + " -o " + msh.string() + " > /dev/null").c_str()), 0);
     const auto from_msh = read_msh(msh.string(), 1);
     EXPECT_EQ(from_msh.num_cells(), 4 * from_geo.num_cells());
     EXPECT_EQ(from_geo.names.cell_tag("plate"), 7);
@@ -97,7 +97,8 @@ TEST(Mesh, GeoAndMshFilesGiveTheSameMesh) {
     EXPECT_LT(mesh_geo(geo.string(), 0, {{"h", 0.5}}).num_cells(), from_geo.num_cells());
   }
   // through the case-file path, distributed: area 2, perimeter 6
-  nlohmann::json geometry = {{"file", geo.string()}, {"dim", 2}, {"level", 1}, {"parameters", nlohmann::json::object({{"h", 0.25}})}};
+  nlohmann::json geometry = {
+      {"file", geo.string()}, {"dim", 2}, {"level", 1}, {"parameters", nlohmann::json::object({{"h", 0.25}})}};
   MPI_Barrier(MPI_COMM_WORLD);
   Mesh m = load_mesh(geometry, MPI_COMM_WORLD);
   double area = 0.0;

@@ -53,13 +53,14 @@ TEST(RunCases, LevelAndDegreeOverridesChangeTheErrorAtTheExpectedRate) {
 
 TEST(RunCases, TwoRanksGiveTheSameResult) {
   // This test process is itself an MPI singleton: mpirun must not inherit its environment.
-  const std::string mpirun = "env -i PATH=/usr/bin:/bin HOME=/root " + std::string(MPIEXEC) +
-                             " --allow-run-as-root --oversubscribe -np 2";
+  const std::string mpirun =
+      "env -i PATH=/usr/bin:/bin HOME=/root " + std::string(MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2";
   const json one = run("verification/elasticity-2d", "np1");
   const json two = run("verification/elasticity-2d", "np2", mpirun);
   EXPECT_EQ(two["mpi_ranks"], 2);
   EXPECT_NEAR(l2(one), l2(two), 1e-10 * l2(one));
-  EXPECT_NEAR(one["quantities"]["u_centre"]["value"].get<double>(), two["quantities"]["u_centre"]["value"].get<double>(), 1e-10);
+  EXPECT_NEAR(one["quantities"]["u_centre"]["value"].get<double>(),
+              two["quantities"]["u_centre"]["value"].get<double>(), 1e-10);
 }
 
 TEST(RunCases, FieldsReadBackWithH5py) {
@@ -76,6 +77,7 @@ TEST(RunCases, FieldsReadBackWithH5py) {
   const auto& u = step["attributes"]["u"]["values"];
   const auto& exact = step["attributes"]["u_exact"]["values"];
   double worst = 0.0;
-  for (std::size_t i = 0; i < u.size(); ++i) worst = std::max(worst, std::abs(u[i].get<double>() - exact[i].get<double>()));
+  for (std::size_t i = 0; i < u.size(); ++i)
+    worst = std::max(worst, std::abs(u[i].get<double>() - exact[i].get<double>()));
   EXPECT_LT(worst, 0.05);
 }

@@ -20,7 +20,8 @@ nlohmann::json run_case(const std::string& name, const std::vector<Override>& ex
   const std::string out = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + name;
   std::vector<Override> overrides = {{"output.fields", "false", "test"}, {"output.directory", out, "test"}};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/" + name + ".yaml", overrides);
+  const CaseFile c =
+      load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/" + name + ".yaml", overrides);
   RunRecord record(MPI_COMM_WORLD, out);
   record.set_case(name, "solid", c.settings);
   solid::run_solid(c, record);

@@ -56,7 +56,8 @@ History vibrate(Beam& b, const TimeScheme& scheme, double speed, double dt, int 
   NewtonSettings newton;
   newton.relative_tolerance = 1e-12;
   la::Vector u0(b.op->space().owned_map()), v0(b.op->space().owned_map());
-  b.op->space().interpolate(v0, [&](const std::array<double, 3>& X, int k) { return k == 1 ? speed * X[0] * X[0] : 0.0; });
+  b.op->space().interpolate(v0,
+                            [&](const std::array<double, 3>& X, int k) { return k == 1 ? speed * X[0] * X[0] : 0.0; });
   Dynamics dyn(*b.op, scheme, b.clamped, solver, newton);
   dyn.initialize(u0, v0);
   History h;
@@ -73,7 +74,10 @@ History vibrate(Beam& b, const TimeScheme& scheme, double speed, double dt, int 
     const double d = std::hypot(X[0] - 1.0, X[1] - 0.1);
     if (d < best) best = d, local = uv[n * 2 + 1];
   }
-  struct { double d; int rank; } in{best, b.mesh.rank()}, out{};
+  struct {
+    double d;
+    int rank;
+  } in{best, b.mesh.rank()}, out{};
   MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, MPI_COMM_WORLD);
   MPI_Bcast(&local, 1, MPI_DOUBLE, out.rank, MPI_COMM_WORLD);
   h.tip_uy = local;

@@ -51,7 +51,8 @@ double spring_error(double rtol) {
   s.relative_tolerance = rtol;
   s.absolute_tolerance = 1e-3 * rtol;
   const double K = inertia * omega * omega;
-  HingedLeaflet leaflet(s, [K](double, double theta, double) { return -K * theta; }, theta0);
+  HingedLeaflet leaflet(
+      s, [K](double, double theta, double) { return -K * theta; }, theta0);
   double error = 0.0;
   for (int i = 1; i <= 20; ++i) {
     const double t = i * 2.0 / 20.0 / 20.0;
@@ -93,8 +94,8 @@ std::string refusal(F make) {
 
 TEST(HingedLeaflet, TorsionalSpringMatchesTheCosineAndConvergesWithTheTolerance) {
   const double coarse = spring_error(1e-6), fine = spring_error(1e-9);
-  std::printf("spring: max |theta - theta0 cos(wt)| = %.3e (rtol 1e-6), %.3e (rtol 1e-9) of theta0 = 0.1\n",
-              coarse, fine);
+  std::printf("spring: max |theta - theta0 cos(wt)| = %.3e (rtol 1e-6), %.3e (rtol 1e-9) of theta0 = 0.1\n", coarse,
+              fine);
   // 4.7e-8 and 3.8e-11 measured: the error follows the tolerance across the 20 restarts.
   EXPECT_LT(coarse, 2e-7);
   EXPECT_LT(fine, 2e-10);
@@ -102,7 +103,8 @@ TEST(HingedLeaflet, TorsionalSpringMatchesTheCosineAndConvergesWithTheTolerance)
 }
 
 TEST(HingedLeafletStops, ConstantMomentOpensAtTheAnalyticTimeAndLocks) {
-  HingedLeaflet leaflet(valve_settings(), [](double, double, double) { return opening_moment; }, closed);
+  HingedLeaflet leaflet(
+      valve_settings(), [](double, double, double) { return opening_moment; }, closed);
   EXPECT_EQ(leaflet.stop(), Stop::closed);  // started on the stop
   const double t_star = travel_time(opening_moment);
 
@@ -116,8 +118,8 @@ TEST(HingedLeafletStops, ConstantMomentOpensAtTheAnalyticTimeAndLocks) {
   EXPECT_FALSE(leaflet.events()[1].locked);
   EXPECT_EQ(leaflet.events()[1].time, 0.0);
   const HingeEvent& opened = leaflet.events()[2];
-  std::printf("open stop reached at t = %.12f s, analytic t* = %.12f s (difference %.2e s)\n", opened.time,
-              t_star, opened.time - t_star);
+  std::printf("open stop reached at t = %.12f s, analytic t* = %.12f s (difference %.2e s)\n", opened.time, t_star,
+              opened.time - t_star);
   EXPECT_EQ(opened.stop, Stop::open);
   EXPECT_TRUE(opened.locked);
   EXPECT_NEAR(opened.time, t_star, 1e-12);  // 1.4e-16 s measured: θ is a quadratic
@@ -140,9 +142,10 @@ TEST(HingedLeafletStops, ReversedMomentReleasesAndClosesAtTheAnalyticTime) {
   ASSERT_EQ(leaflet.events().size(), 5u);
   const HingeEvent& released = leaflet.events()[3];
   const HingeEvent& shut = leaflet.events()[4];
-  std::printf("released from open at t = %.12f s (moment reversed at %.12f s); closed at t = %.12f s, "
-              "analytic %.12f s (difference %.2e s)\n",
-              released.time, t_reverse, shut.time, t_reverse + t_star, shut.time - (t_reverse + t_star));
+  std::printf(
+      "released from open at t = %.12f s (moment reversed at %.12f s); closed at t = %.12f s, "
+      "analytic %.12f s (difference %.2e s)\n",
+      released.time, t_reverse, shut.time, t_reverse + t_star, shut.time - (t_reverse + t_star));
   EXPECT_EQ(released.stop, Stop::open);
   EXPECT_FALSE(released.locked);
   EXPECT_NEAR(released.time, t_reverse, 1e-12);
@@ -173,9 +176,10 @@ TEST(HingedLeafletStops, ClosedStopHoldsUntilTheNextCycleStarts) {
     ASSERT_EQ(leaflet.events().size(), 7u);
     const HingeEvent& reopened = leaflet.events()[5];
     const double expected = s.cycle_period > 0.0 ? period : t_pull;
-    std::printf("cycle period %g s: released from closed at t = %.12f s (expected %.12f s), open again at "
-                "%.12f s (expected %.12f s)\n",
-                s.cycle_period, reopened.time, expected, leaflet.events()[6].time, expected + t_star);
+    std::printf(
+        "cycle period %g s: released from closed at t = %.12f s (expected %.12f s), open again at "
+        "%.12f s (expected %.12f s)\n",
+        s.cycle_period, reopened.time, expected, leaflet.events()[6].time, expected + t_star);
     EXPECT_EQ(reopened.stop, Stop::closed);
     EXPECT_FALSE(reopened.locked);
     EXPECT_NEAR(reopened.time, expected, 1e-12);
@@ -191,7 +195,8 @@ TEST(HingedLeafletStops, SwingIntoAStopLocksInelasticallyAndSpringsBack) {
   s.inertia = inertia;
   s.closed_angle = -1.0;
   s.open_angle = stop;
-  HingedLeaflet leaflet(s, [K](double, double theta, double) { return -K * theta; }, 0.0, 2.0 * stop * omega);
+  HingedLeaflet leaflet(
+      s, [K](double, double theta, double) { return -K * theta; }, 0.0, 2.0 * stop * omega);
   const double t_hit = (pi / 6.0) / omega;
   leaflet.advance_to(t_hit + 0.01);
   ASSERT_EQ(leaflet.events().size(), 2u);
@@ -225,8 +230,8 @@ TEST(HingedLeafletRestore, RedoneStepsGiveTheSameBits) {
     coupled.set_moment(right);
     coupled.step(dt);
     reference.step(dt);
-    ASSERT_TRUE(same_bits(coupled, reference)) << "step " << n << ": " << coupled.angle() << " vs "
-                                               << reference.angle();
+    ASSERT_TRUE(same_bits(coupled, reference))
+        << "step " << n << ": " << coupled.angle() << " vs " << reference.angle();
   }
   EXPECT_EQ(reference.stop(), Stop::open);  // the lock was among the redone steps
 }

@@ -102,9 +102,8 @@ std::vector<Errors> convergence(const std::string& law_name, int degree, int lev
     const Mesh mesh = distribute(global, MPI_COMM_WORLD);
     const Material material = make_material(law_name, mu, lambda);
     SolidOperator op(mesh, degree, material, 1.0);
-    op.set_body_force([&](const double* X, double* b) {
-      std::visit([&](const auto& law) { body_force(law, X, b); }, material);
-    });
+    op.set_body_force(
+        [&](const double* X, double* b) { std::visit([&](const auto& law) { body_force(law, X, b); }, material); });
     std::vector<int> markers;
     for (const auto& [name, tag] : mesh.names.facet_groups) markers.push_back(tag);
     DirichletBC bc;
@@ -120,12 +119,15 @@ std::vector<Errors> convergence(const std::string& law_name, int degree, int lev
     const auto steps = solve_static(op, u, bc, solver, settings);
     out.push_back(errors(op.space(), u));
     if (rank == 0)
-      std::printf("  %s P%d level %d: %d dofs, Newton %d+%d, L2 %.3e%s, H1 %.3e%s\n", law_name.c_str(), degree, level,
-                  static_cast<int>(op.space().num_global_dofs()), steps[0].newton.iterations,
-                  steps[1].newton.iterations, out.back().l2,
-                  level ? (" (rate " + std::to_string(std::log2(out[level - 1].l2 / out.back().l2)).substr(0, 4) + ")").c_str() : "",
-                  out.back().h1,
-                  level ? (" (rate " + std::to_string(std::log2(out[level - 1].h1 / out.back().h1)).substr(0, 4) + ")").c_str() : "");
+      std::printf(
+          "  %s P%d level %d: %d dofs, Newton %d+%d, L2 %.3e%s, H1 %.3e%s\n", law_name.c_str(), degree, level,
+          static_cast<int>(op.space().num_global_dofs()), steps[0].newton.iterations, steps[1].newton.iterations,
+          out.back().l2,
+          level ? (" (rate " + std::to_string(std::log2(out[level - 1].l2 / out.back().l2)).substr(0, 4) + ")").c_str()
+                : "",
+          out.back().h1,
+          level ? (" (rate " + std::to_string(std::log2(out[level - 1].h1 / out.back().h1)).substr(0, 4) + ")").c_str()
+                : "");
   }
   return out;
 }

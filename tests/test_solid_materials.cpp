@@ -41,17 +41,19 @@ Convergence check_stress(const Material& m, const Tensor2<D>& F) {
   std::vector<double> errors;
   for (double eps = 1e-3; eps > 3e-5; eps /= 2) {
     double error = 0.0;
-    std::visit([&](const auto& law) {
-      const Tensor2<D> P = law.template stress<D>(F);
-      for (int a = 0; a < D; ++a)
-        for (int J = 0; J < D; ++J) {
-          Tensor2<D> Fp = F, Fm = F;
-          Fp(a, J) += eps;
-          Fm(a, J) -= eps;
-          const double fd = (law.template energy<D>(Fp) - law.template energy<D>(Fm)) / (2 * eps);
-          error = std::max(error, std::abs(fd - P(a, J)) / (mu + lambda));
-        }
-    }, m);
+    std::visit(
+        [&](const auto& law) {
+          const Tensor2<D> P = law.template stress<D>(F);
+          for (int a = 0; a < D; ++a)
+            for (int J = 0; J < D; ++J) {
+              Tensor2<D> Fp = F, Fm = F;
+              Fp(a, J) += eps;
+              Fm(a, J) -= eps;
+              const double fd = (law.template energy<D>(Fp) - law.template energy<D>(Fm)) / (2 * eps);
+              error = std::max(error, std::abs(fd - P(a, J)) / (mu + lambda));
+            }
+        },
+        m);
     errors.push_back(error);
   }
   const std::size_t n = errors.size();
@@ -63,19 +65,21 @@ Convergence check_tangent(const Material& m, const Tensor2<D>& F) {
   std::vector<double> errors;
   for (double eps = 1e-3; eps > 3e-5; eps /= 2) {
     double error = 0.0;
-    std::visit([&](const auto& law) {
-      const Tangent<D> A = law.template tangent<D>(F);
-      for (int b = 0; b < D; ++b)
-        for (int L = 0; L < D; ++L) {
-          Tensor2<D> Fp = F, Fm = F;
-          Fp(b, L) += eps;
-          Fm(b, L) -= eps;
-          const Tensor2<D> dP = (law.template stress<D>(Fp) - law.template stress<D>(Fm)) / (2 * eps);
-          for (int a = 0; a < D; ++a)
-            for (int J = 0; J < D; ++J)
-              error = std::max(error, std::abs(dP(a, J) - A(flat<D>(a, J), flat<D>(b, L))) / (mu + lambda));
-        }
-    }, m);
+    std::visit(
+        [&](const auto& law) {
+          const Tangent<D> A = law.template tangent<D>(F);
+          for (int b = 0; b < D; ++b)
+            for (int L = 0; L < D; ++L) {
+              Tensor2<D> Fp = F, Fm = F;
+              Fp(b, L) += eps;
+              Fm(b, L) -= eps;
+              const Tensor2<D> dP = (law.template stress<D>(Fp) - law.template stress<D>(Fm)) / (2 * eps);
+              for (int a = 0; a < D; ++a)
+                for (int J = 0; J < D; ++J)
+                  error = std::max(error, std::abs(dP(a, J) - A(flat<D>(a, J), flat<D>(b, L))) / (mu + lambda));
+            }
+        },
+        m);
     errors.push_back(error);
   }
   const std::size_t n = errors.size();
@@ -85,21 +89,23 @@ Convergence check_tangent(const Material& m, const Tensor2<D>& F) {
 template <int D>
 void check_law(const Material& m) {
   SCOPED_TRACE(material_name(m) + " in " + std::to_string(D) + "D");
-  std::visit([&](const auto& law) {
-    const Tensor2<D> I = Tensor2<D>::Identity();
-    EXPECT_LT(law.template stress<D>(I).norm(), 1e-9 * mu);
-    EXPECT_NEAR(law.template energy<D>(I), 0.0, 1e-9 * mu);
-    // Linearisation at the reference state: Hooke's law with the same mu and lambda (the
-    // penalty law's lambda_eff = kappa - 2 mu / 3 is lambda by construction of make_material).
-    const Tangent<D> A = law.template tangent<D>(I);
-    for (int a = 0; a < D; ++a)
-      for (int J = 0; J < D; ++J)
-        for (int b = 0; b < D; ++b)
-          for (int L = 0; L < D; ++L) {
-            const double hooke = mu * ((a == b && J == L) + (a == L && J == b)) + lambda * (a == J && b == L);
-            EXPECT_NEAR(A(flat<D>(a, J), flat<D>(b, L)), hooke, 1e-9 * mu);
-          }
-  }, m);
+  std::visit(
+      [&](const auto& law) {
+        const Tensor2<D> I = Tensor2<D>::Identity();
+        EXPECT_LT(law.template stress<D>(I).norm(), 1e-9 * mu);
+        EXPECT_NEAR(law.template energy<D>(I), 0.0, 1e-9 * mu);
+        // Linearisation at the reference state: Hooke's law with the same mu and lambda (the
+        // penalty law's lambda_eff = kappa - 2 mu / 3 is lambda by construction of make_material).
+        const Tangent<D> A = law.template tangent<D>(I);
+        for (int a = 0; a < D; ++a)
+          for (int J = 0; J < D; ++J)
+            for (int b = 0; b < D; ++b)
+              for (int L = 0; L < D; ++L) {
+                const double hooke = mu * ((a == b && J == L) + (a == L && J == b)) + lambda * (a == J && b == L);
+                EXPECT_NEAR(A(flat<D>(a, J), flat<D>(b, L)), hooke, 1e-9 * mu);
+              }
+      },
+      m);
   for (unsigned seed : {1u, 2u, 3u}) {
     const Tensor2<D> F = sample_deformation<D>(seed);
     ASSERT_GT(F.determinant(), 0.2);

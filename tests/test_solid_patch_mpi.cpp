@@ -174,9 +174,7 @@ TEST(SolidOperator, TangentIsDerivativeOfInternalForce) {
       op.space().interpolate(u, [](const std::array<double, 3>& X, int k) {
         return 0.1 * std::sin(2.0 * X[0] + k) * std::cos(1.5 * X[1]);
       });
-      op.space().interpolate(du, [](const std::array<double, 3>& X, int k) {
-        return std::cos(3.0 * X[0] - k) * X[1];
-      });
+      op.space().interpolate(du, [](const std::array<double, 3>& X, int k) { return std::cos(3.0 * X[0] - k) * X[1]; });
       la::Vector Kdu(op.space().owned_map());
       op.tangent(u)->apply(du, Kdu);
       std::vector<double> errors;

@@ -21,8 +21,8 @@
 namespace {
 
 using fsilab::LinearSolver;
-using fsilab::SolveStats;
 using fsilab::solver_parameters_from_json;
+using fsilab::SolveStats;
 namespace la = fsilab::la;
 using Teuchos::RCP;
 
@@ -177,7 +177,8 @@ TEST(TekoPreconditioner, AnotherLibraryEntryIsChosenByName) {
                           "Explicit Velocity Inverse Type": "Diagonal", "Alpha": 0.8}}})");
   simple.set_operator(A);
   const Outcome o = solve(simple, A);
-  if (fsilab::test::world_rank() == 0) std::cout << "  " << simple.description() << ": " << o.stats.iterations << " iterations\n";
+  if (fsilab::test::world_rank() == 0)
+    std::cout << "  " << simple.description() << ": " << o.stats.iterations << " iterations\n";
   EXPECT_TRUE(o.stats.converged) << o.stats.message;
   EXPECT_LT(o.error, 1e-6);
   EXPECT_NE(simple.description().find("Teko SIMPLE (blocks 2+1)"), std::string::npos) << simple.description();
@@ -204,7 +205,8 @@ TEST(TekoPreconditioner, BadSettingsNameTheKey) {
   expect_rejected(R"({"preconditioner": "Teko", "teko inverse": "LSC"})",
                   "'teko inverse' \"LSC\" is not an entry of the Teko library; its entries are ILU, SIMPLEC");
   expect_rejected(R"({"preconditioner": "Teko", "block sizes": [3]})", "'block sizes' must list at least two blocks");
-  expect_rejected(R"({"preconditioner": "Teko", "teko": {"SIMPLEC": 1}})", "'teko' entry \"SIMPLEC\" must be a sublist");
+  expect_rejected(R"({"preconditioner": "Teko", "teko": {"SIMPLEC": 1}})",
+                  "'teko' entry \"SIMPLEC\" must be a sublist");
   expect_rejected(R"({"preconditioner": "Teko", "block sizes": "2,1"})", "'block sizes' must be a list of integers");
   // A layout that does not tile a rank's rows (4 + 3 per node; 4800 or 2400 rows).
   expect_rejected(R"({"preconditioner": "Teko", "block sizes": [4, 3]})", "unknowns per node");

@@ -27,7 +27,8 @@ void sample(double dt, int steps, F f, std::vector<double>& t, std::vector<doubl
 
 TEST(TimeSeries, LastPeriodOfASine) {
   std::vector<double> t, y;
-  sample(0.005, 600, [](double x) { return 3.0 + 2.0 * std::sin(2 * M_PI * 4.4 * x) + 5.0 * std::exp(-10 * x); }, t, y);
+  sample(
+      0.005, 600, [](double x) { return 3.0 + 2.0 * std::sin(2 * M_PI * 4.4 * x) + 5.0 * std::exp(-10 * x); }, t, y);
   const PeriodicStats s = last_period(t, y);
   ASSERT_TRUE(s.found);
   EXPECT_NEAR(s.frequency, 4.4, 1e-3 * 4.4);
@@ -39,7 +40,7 @@ TEST(TimeSeries, LastPeriodOfASine) {
   EXPECT_EQ(s.periods, 12);  // 13.2 periods in 3 s; the first crossing opens the count
   const Maximum m = maximum(t, y);
   EXPECT_GT(m.value, 5.0);  // the start is the largest
-  EXPECT_LT(m.time, 0.1);  // within the decaying start
+  EXPECT_LT(m.time, 0.1);   // within the decaying start
 }
 
 TEST(TimeSeries, NoPeriodInAMonotoneSignal) {
@@ -56,18 +57,21 @@ TEST(TimeSeries, NoPeriodInAFlatOrShortSignal) {
 // crosses the mid level several times per period; the hysteresis band must not count them.
 TEST(TimeSeries, RippleDoesNotCreatePeriods) {
   std::vector<double> t, y;
-  sample(1e-3, 4000, [](double x) { return -0.06 + 0.06 * std::cos(2 * M_PI * 1.1 * x) + 0.006 * std::sin(2 * M_PI * 37 * x); }, t, y);
+  sample(
+      1e-3, 4000,
+      [](double x) { return -0.06 + 0.06 * std::cos(2 * M_PI * 1.1 * x) + 0.006 * std::sin(2 * M_PI * 37 * x); }, t, y);
   const PeriodicStats s = last_period(t, y);
   ASSERT_TRUE(s.found);
   EXPECT_NEAR(s.frequency, 1.1, 0.05 * 1.1);  // the ripple moves each crossing a little
-  EXPECT_EQ(s.periods, 3);  // 4.4 periods in 4 s, starting at the maximum
+  EXPECT_EQ(s.periods, 3);                    // 4.4 periods in 4 s, starting at the maximum
 }
 
 // Three cycles of a start-up transient, then a slow decay: the crossings of the second
 // half's level all lie in the first half, which holds no period of a periodic state.
 TEST(TimeSeries, TransientAloneIsNotAPeriod) {
   std::vector<double> t, y;
-  sample(0.01, 1000, [](double x) { return x < 3 ? std::sin(2 * M_PI * x) : 0.01 * std::exp(-(x - 3)); }, t, y);
+  sample(
+      0.01, 1000, [](double x) { return x < 3 ? std::sin(2 * M_PI * x) : 0.01 * std::exp(-(x - 3)); }, t, y);
   EXPECT_FALSE(last_period(t, y).found);
 }
 
@@ -101,7 +105,9 @@ TEST(TimeSeries, SaturationAfterAnOvershootIsMeasured) {
     return x < 5.0 ? std::exp(x - 5.0) * 2.0 : 1.0 + std::exp(-4.0 * (x - 5.0));  // 2 at t = 5, then 1
   };
   const auto drift = [](double x) { return 120.0 * std::exp(-std::pow((x - 5.0) / 0.3, 2)); };  // the mean lifts too
-  sample(0.004, 2500, [&](double x) { return 20.0 + drift(x) + 150.0 * envelope(x) * std::sin(2 * M_PI * 5.3 * x); }, t, y);
+  sample(
+      0.004, 2500, [&](double x) { return 20.0 + drift(x) + 150.0 * envelope(x) * std::sin(2 * M_PI * 5.3 * x); }, t,
+      y);
   const PeriodicStats s = last_period(t, y);
   ASSERT_TRUE(s.found);
   EXPECT_NEAR(s.amplitude, 150.0, 0.01 * 150.0);

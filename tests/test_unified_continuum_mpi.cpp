@@ -43,13 +43,13 @@ TEST(UnifiedContinuum, AllFluidPhaseIsTheFluidSolver) {
   p.mu = 0.01;
   p.nonlinear.tolerance = 1e-11;
   // Channel flow: a ramped parabola in on the left, walls top and bottom, free outflow right.
-  const fluid::VelocityCondition inflow{{mesh_f.names.facet_tag("left")},
-                                        [](const std::array<double, 3>& x, double t) {
+  const fluid::VelocityCondition inflow{{mesh_f.names.facet_tag("left")}, [](const std::array<double, 3>& x, double t) {
                                           return std::array<double, 3>{4 * x[1] * (1 - x[1]) * std::min(1.0, t), 0, 0};
                                         }};
-  const fluid::VelocityCondition walls{
-      {mesh_f.names.facet_tag("bottom"), mesh_f.names.facet_tag("top")},
-      [](const std::array<double, 3>&, double) { return std::array<double, 3>{0, 0, 0}; }};
+  const fluid::VelocityCondition walls{{mesh_f.names.facet_tag("bottom"), mesh_f.names.facet_tag("top")},
+                                       [](const std::array<double, 3>&, double) {
+                                         return std::array<double, 3>{0, 0, 0};
+                                       }};
   fluid::NavierStokes ns(mesh_f, p, direct());
   ns.add_velocity_condition(inflow);
   ns.add_velocity_condition(walls);
@@ -91,17 +91,16 @@ TEST(UnifiedContinuum, SolidBlockUnderSimpleShearCarriesTheLawsStress) {
   A << 0.0, gamma, 0.0, 0.0;  // u = gamma X_2 e_1: simple shear, A^2 = 0
   // The boundary data are given by the current position x; the shear moves no point in x_2,
   // so the material point's X_2 (all the velocity A X needs) is the current x_2.
-  const fluid::VelocityCondition shear{
-      {mesh.names.facet_tag("left"), mesh.names.facet_tag("right"), mesh.names.facet_tag("bottom"),
-       mesh.names.facet_tag("top")},
-      [gamma](const std::array<double, 3>& x, double) {
-        return std::array<double, 3>{gamma * x[1], 0, 0};
-      }};
+  const fluid::VelocityCondition shear{{mesh.names.facet_tag("left"), mesh.names.facet_tag("right"),
+                                        mesh.names.facet_tag("bottom"), mesh.names.facet_tag("top")},
+                                       [gamma](const std::array<double, 3>& x, double) {
+                                         return std::array<double, 3>{gamma * x[1], 0, 0};
+                                       }};
   const solid::Material law = solid::make_material("neo-hookean", mu, lambda);
   unified::UnifiedSettings settings;
   settings.tolerance = 1e-12;
-  unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{},
-                               {law, rho, {}}, settings, {}, direct());
+  unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{}, {law, rho, {}},
+                               settings, {}, direct());
   uc.add_velocity_condition(shear);
   // Start from the exact velocity, so the step tests the balance rather than a start-up transient.
   {
@@ -131,8 +130,8 @@ TEST(UnifiedContinuum, SolidBlockUnderSimpleShearCarriesTheLawsStress) {
   }
   const double ef = max_abs(f_error, MPI_COMM_WORLD), es = max_abs(stress_error, MPI_COMM_WORLD),
                ev = max_abs(velocity_error, MPI_COMM_WORLD);
-  std::printf("  |F - (I + tA)| %.2e, |sigma(F) - tau_rate| / (mu gamma t) %.2e, velocity %.2e, drift %.2e\n", ef,
-              es, ev, uc.stress_state_drift());
+  std::printf("  |F - (I + tA)| %.2e, |sigma(F) - tau_rate| / (mu gamma t) %.2e, velocity %.2e, drift %.2e\n", ef, es,
+              ev, uc.stress_state_drift());
   EXPECT_LT(ef, 1e-10);
   EXPECT_LT(es, 1e-10);
   EXPECT_LT(ev, 1e-9);
@@ -148,11 +147,14 @@ TEST(UnifiedContinuum, SplitIterationReachesTheCoupledSolution) {
   std::vector<int> iterations;
   for (bool split : {false, true}) {
     Mesh mesh = square(0.1);
-    const fluid::VelocityCondition inflow{{mesh.names.facet_tag("left")}, [](const std::array<double, 3>& x, double t) {
-                                            return std::array<double, 3>{4 * x[1] * (1 - x[1]) * std::min(1.0, t), 0, 0};
-                                          }};
+    const fluid::VelocityCondition inflow{
+        {mesh.names.facet_tag("left")}, [](const std::array<double, 3>& x, double t) {
+          return std::array<double, 3>{4 * x[1] * (1 - x[1]) * std::min(1.0, t), 0, 0};
+        }};
     const fluid::VelocityCondition walls{{mesh.names.facet_tag("bottom"), mesh.names.facet_tag("top")},
-                                         [](const std::array<double, 3>&, double) { return std::array<double, 3>{0, 0, 0}; }};
+                                         [](const std::array<double, 3>&, double) {
+                                           return std::array<double, 3>{0, 0, 0};
+                                         }};
     unified::UnifiedSettings settings;
     settings.tolerance = 1e-10;
     settings.max_iterations = 200;
@@ -172,7 +174,8 @@ TEST(UnifiedContinuum, SplitIterationReachesTheCoupledSolution) {
   }
   results[1].update(-1.0, results[0], 1.0);
   const double difference = results[1].normInf() / results[0].normInf();
-  std::printf("  coupled %d iterations, split %d; relative difference %.2e\n", iterations[0], iterations[1], difference);
+  std::printf("  coupled %d iterations, split %d; relative difference %.2e\n", iterations[0], iterations[1],
+              difference);
   EXPECT_LT(difference, 1e-7);
   EXPECT_GT(iterations[1], iterations[0]);
 }

@@ -33,12 +33,10 @@ namespace {
 nlohmann::json run(const std::string& strategy, MPI_Comm comm, const std::string& tag,
                    const std::vector<Override>& extra = {{"time.end", "12", "test"}}) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/fsi1-" + strategy + "-" + tag;
-  std::vector<Override> overrides = {{"strategy", strategy, "test"},
-                                     {"time.dt", "0.25", "test"},
-                                     {"fem.degree", "1", "test"},
-                                     {"coupling.convergence.relative_tolerance", "1e-7", "test"},
-                                     {"output.fields", "false", "test"},
-                                     {"output.directory", dir, "test"}};
+  std::vector<Override> overrides = {
+      {"strategy", strategy, "test"},     {"time.dt", "0.25", "test"},
+      {"fem.degree", "1", "test"},        {"coupling.convergence.relative_tolerance", "1e-7", "test"},
+      {"output.fields", "false", "test"}, {"output.directory", dir, "test"}};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);
   RunRecord record(comm, dir);
@@ -59,7 +57,8 @@ TEST(UnifiedFsi1, SameSteadyStateAsThePartitionedCoupling) {
   const std::pair<const char*, double> tolerance[] = {{"drag", 1e-4}, {"lift", 2e-3}, {"uy_A", 1e-2}, {"ux_A", 1e-2}};
   for (const auto& [name, tol] : tolerance) {
     const double vu = u[name]["value"], vp = p[name]["value"];
-    std::printf("  %s: unified %.7e, aitken %.7e (relative difference %.1e)\n", name, vu, vp, std::abs(vu - vp) / std::abs(vp));
+    std::printf("  %s: unified %.7e, aitken %.7e (relative difference %.1e)\n", name, vu, vp,
+                std::abs(vu - vp) / std::abs(vp));
     EXPECT_NEAR(vu, vp, tol * std::abs(vp)) << name;
   }
   const double drag_error = u["drag"]["error"]["relative"];
@@ -92,10 +91,10 @@ TEST(UnifiedFsi1, KrylovSolvesReachTheDirectSolvesState) {
   // ILU(1) of the whole matrix, and Teko's SIMPLEC on the (u, p) blocks the continuum declares.
   for (const char* preconditioner : {"ILU", "Teko"}) {
     std::vector<Override> krylov = ramp;
-    for (const auto& [key, value] : {std::pair{"solver.type", "krylov"}, std::pair{"solver.fill_level", "1"},
-                                     std::pair{"solver.tolerance", "1e-9"}, std::pair{"solver.restart", "100"},
-                                     std::pair{"solver.max_iterations", "3000"},
-                                     std::pair{"solver.preconditioner", preconditioner}})
+    for (const auto& [key, value] :
+         {std::pair{"solver.type", "krylov"}, std::pair{"solver.fill_level", "1"},
+          std::pair{"solver.tolerance", "1e-9"}, std::pair{"solver.restart", "100"},
+          std::pair{"solver.max_iterations", "3000"}, std::pair{"solver.preconditioner", preconditioner}})
       krylov.push_back({key, value, "test"});
     const auto gmres = run("unified", MPI_COMM_WORLD, np + "-gmres-" + preconditioner, krylov);
     for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
@@ -105,7 +104,8 @@ TEST(UnifiedFsi1, KrylovSolvesReachTheDirectSolvesState) {
     }
     const int its_direct = direct["nonlinear_iterations"]["total"], its_gmres = gmres["nonlinear_iterations"]["total"];
     if (rank == 0)
-      std::printf("  Newton iterations over the ramp: direct %d, GMRES + %s %d\n", its_direct, preconditioner, its_gmres);
+      std::printf("  Newton iterations over the ramp: direct %d, GMRES + %s %d\n", its_direct, preconditioner,
+                  its_gmres);
     EXPECT_LE(its_gmres, its_direct + 8) << preconditioner;  // one more per step at most
   }
 }

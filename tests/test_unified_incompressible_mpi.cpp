@@ -55,7 +55,8 @@ double total_area(const Mesh& mesh) {
 
 double max_det_error(const unified::UnifiedContinuum& uc) {
   double e = 0.0;
-  for (const auto& F : uc.deformation_gradients()) e = std::max(e, std::abs(F.topLeftCorner<2, 2>().determinant() - 1.0));
+  for (const auto& F : uc.deformation_gradients())
+    e = std::max(e, std::abs(F.topLeftCorner<2, 2>().determinant() - 1.0));
   return max_over(e, uc.mesh().comm);
 }
 
@@ -107,10 +108,8 @@ void check_tangent_by_differences(bool rate_form) {
     Ae.setZero();
     be.setZero();
     ASSERT_GT(unified::solid_cell_F<D>(c, k).determinant(), 0.0);
-    if (rate_form)
-      unified::add_solid_cell<D>(c, unified::rate_form_response<D>(c, tau_old, mu, k), rho, k, g, Ae, be);
-    else
-      unified::add_solid_cell<D>(c, unified::hyperelastic_response<D>(c, law, k), rho, k, g, Ae, be);
+    if (rate_form) unified::add_solid_cell<D>(c, unified::rate_form_response<D>(c, tau_old, mu, k), rho, k, g, Ae, be);
+    else unified::add_solid_cell<D>(c, unified::hyperelastic_response<D>(c, law, k), rho, k, g, Ae, be);
     unified::add_solid_pressure<D>(c, p, p_old, k, delta1, Ae, be);
   };
   ElementMatrix<N> A, A_dummy;
@@ -135,12 +134,12 @@ void check_tangent_by_differences(bool rate_form) {
 // --- the loaded block --------------------------------------------------------------------
 
 struct BlockResult {
-  double volume_change = 0.0;  ///< |V^n - V^0| / V^0, largest over the steps
-  double det_error = 0.0;      ///< max over cells and steps of |det F - 1|
-  double det_median = 0.0;     ///< median over the cells of |det F - 1|, largest over the steps
+  double volume_change = 0.0;             ///< |V^n - V^0| / V^0, largest over the steps
+  double det_error = 0.0;                 ///< max over cells and steps of |det F - 1|
+  double det_median = 0.0;                ///< median over the cells of |det F - 1|, largest over the steps
   std::array<double, 3> corner{0, 0, 0};  ///< displacement of the top-right corner
-  double pressure = 0.0;       ///< max |P|
-  double rate_drift = 0.0;     ///< rate form: max |tau - mu (B - I)| / mu at the end
+  double pressure = 0.0;                  ///< max |P|
+  double rate_drift = 0.0;                ///< rate form: max |tau - mu (B - I)| / mu at the end
   std::vector<int> iterations;
 };
 
@@ -156,8 +155,9 @@ BlockResult loaded_block(MPI_Comm comm, bool incompressible, bool rate_form = fa
   unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{},
                                {solid::make_material("neo-hookean", mu, lambda), rho, {1.0, -4.0}}, settings, {},
                                test::direct_solver());
-  uc.add_velocity_condition({{mesh.names.facet_tag("bottom")},
-                             [](const std::array<double, 3>&, double) { return std::array<double, 3>{0, 0, 0}; }});
+  uc.add_velocity_condition({{mesh.names.facet_tag("bottom")}, [](const std::array<double, 3>&, double) {
+                               return std::array<double, 3>{0, 0, 0};
+                             }});
   const double V0 = total_area(mesh);
   BlockResult r;
   for (int n = 1; n <= 12; ++n) {
@@ -165,7 +165,8 @@ BlockResult loaded_block(MPI_Comm comm, bool incompressible, bool rate_form = fa
     r.volume_change = std::max(r.volume_change, std::abs(total_area(mesh) - V0) / V0);
     r.det_error = std::max(r.det_error, max_det_error(uc));
     std::vector<double> local;
-    for (const auto& F : uc.deformation_gradients()) local.push_back(std::abs(F.topLeftCorner<2, 2>().determinant() - 1.0));
+    for (const auto& F : uc.deformation_gradients())
+      local.push_back(std::abs(F.topLeftCorner<2, 2>().determinant() - 1.0));
     r.det_median = std::max(r.det_median, median(local, comm));
   }
   r.corner = uc.displacement_at({1.0, 1.0, 0.0});
@@ -241,8 +242,8 @@ StretchResult pure_shear(bool incompressible, bool rate_form = false, double k =
   settings.rate_form = rate_form;
   // Incompressible: only mu is used. Off: a compressible neo-Hookean, nu = 0.3.
   const solid::Material law = solid::make_material("neo-hookean", mu, 1.5);
-  unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{},
-                               {law, rho, {}}, settings, {}, test::direct_solver());
+  unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{}, {law, rho, {}},
+                               settings, {}, test::direct_solver());
   auto constant = [](double ux, double uy) {
     return [ux, uy](const std::array<double, 3>&, double) { return std::array<double, 3>{ux, uy, 0}; };
   };
@@ -272,7 +273,8 @@ StretchResult pure_shear(bool incompressible, bool rate_form = false, double k =
   F_exact(0, 0) = 1.0 / s, F_exact(1, 1) = s;
   const solid::NearlyIncompressibleNeoHookean deviatoric{mu, 0.0};
   auto w = uc.solution().getData(0);
-  for (int n = 0; n < uc.space().num_owned_nodes(); ++n) r.p_error = std::max(r.p_error, std::abs(w[n * 3 + 2] - r.p_step));
+  for (int n = 0; n < uc.space().num_owned_nodes(); ++n)
+    r.p_error = std::max(r.p_error, std::abs(w[n * 3 + 2] - r.p_step));
   for (int cell = 0; cell < mesh.num_cells(); ++cell) {
     const Eigen::Matrix2d F = uc.deformation_gradients()[cell].topLeftCorner<2, 2>();
     r.f_error = std::max(r.f_error, (F - F_exact).cwiseAbs().maxCoeff());
@@ -282,13 +284,15 @@ StretchResult pure_shear(bool incompressible, bool rate_form = false, double k =
     const Eigen::Matrix2d B = F * F.transpose();
     const Eigen::Matrix2d tau = rate_form ? Eigen::Matrix2d(uc.solid_stresses()[cell].topLeftCorner<2, 2>())
                                           : Eigen::Matrix2d(deviatoric.stress<2>(F) * F.transpose() / J);
-    const Eigen::Matrix2d dev_B =
-        rate_form ? Eigen::Matrix2d(mu * (B - Eigen::Matrix2d::Identity()))
-                  : Eigen::Matrix2d(mu * std::pow(J, -5.0 / 3.0) * (B - (B.trace() + 1.0) / 3.0 * Eigen::Matrix2d::Identity()));
+    const Eigen::Matrix2d dev_B = rate_form
+                                      ? Eigen::Matrix2d(mu * (B - Eigen::Matrix2d::Identity()))
+                                      : Eigen::Matrix2d(mu * std::pow(J, -5.0 / 3.0) *
+                                                        (B - (B.trace() + 1.0) / 3.0 * Eigen::Matrix2d::Identity()));
     r.dev_error = std::max(r.dev_error, (tau - dev_B).cwiseAbs().maxCoeff());
     // The total stress with the exact pressure: no traction on the right, sigma_yy as exact.
     const Eigen::Matrix2d sigma = tau - r.p_end * Eigen::Matrix2d::Identity();
-    r.sigma_error = std::max({r.sigma_error, std::abs(sigma(0, 0)), std::abs(sigma(0, 1)), std::abs(sigma(1, 1) - syy_exact)});
+    r.sigma_error =
+        std::max({r.sigma_error, std::abs(sigma(0, 0)), std::abs(sigma(0, 1)), std::abs(sigma(1, 1) - syy_exact)});
   }
   for (double* e : {&r.f_error, &r.dev_error, &r.sigma_error, &r.p_error}) *e = max_over(*e, MPI_COMM_WORLD);
   r.det_error = max_det_error(uc);
@@ -300,10 +304,11 @@ StretchResult pure_shear(bool incompressible, bool rate_form = false, double k =
 TEST(UnifiedIncompressible, PureShearGivesTheDeviatoricStressAndItsPressure) {
   const StretchResult on = pure_shear(true), off = pure_shear(false);
   if (world_rank() == 0) {
-    std::printf("  s = %.3f: |det F - 1| %.2e (option off, nu = 0.3: %.2e), |F - diag(1/s, s)| %.2e, |tau - mu dev B| "
-                "%.2e, |sigma - exact| / mu %.2e, |P - p(t - k/2)| / mu %.2e (p(t - k/2) %.4f, p(t) %.4f), Newton %s\n",
-                on.s, on.det_error, off.det_error, on.f_error, on.dev_error, on.sigma_error, on.p_error, on.p_step,
-                on.p_end, joined(on.iterations).c_str());
+    std::printf(
+        "  s = %.3f: |det F - 1| %.2e (option off, nu = 0.3: %.2e), |F - diag(1/s, s)| %.2e, |tau - mu dev B| "
+        "%.2e, |sigma - exact| / mu %.2e, |P - p(t - k/2)| / mu %.2e (p(t - k/2) %.4f, p(t) %.4f), Newton %s\n",
+        on.s, on.det_error, off.det_error, on.f_error, on.dev_error, on.sigma_error, on.p_error, on.p_step, on.p_end,
+        joined(on.iterations).c_str());
   }
   EXPECT_LT(on.det_error, 1e-5);
   EXPECT_GT(off.det_error, 1e-2);
@@ -317,10 +322,11 @@ TEST(UnifiedIncompressible, PureShearGivesTheDeviatoricStressAndItsPressure) {
 TEST(UnifiedIncompressible, RateFormCarriesTheNeoHookeanStressToSecondOrder) {
   const StretchResult coarse = pure_shear(true, true, 0.05), fine = pure_shear(true, true, 0.025);
   if (world_rank() == 0)
-    std::printf("  rate form, s = %.3f: |tau - mu (B - I)| / mu %.3e (k = 0.05), %.3e (k = 0.025), ratio %.2f; |F - "
-                "diag(1/s, s)| %.2e, |sigma - exact| / mu %.2e, |P - p(t - k/2)| / mu %.2e, Newton %s\n",
-                fine.s, coarse.dev_error, fine.dev_error, coarse.dev_error / fine.dev_error, fine.f_error,
-                fine.sigma_error, fine.p_error, joined(fine.iterations).c_str());
+    std::printf(
+        "  rate form, s = %.3f: |tau - mu (B - I)| / mu %.3e (k = 0.05), %.3e (k = 0.025), ratio %.2f; |F - "
+        "diag(1/s, s)| %.2e, |sigma - exact| / mu %.2e, |P - p(t - k/2)| / mu %.2e, Newton %s\n",
+        fine.s, coarse.dev_error, fine.dev_error, coarse.dev_error / fine.dev_error, fine.f_error, fine.sigma_error,
+        fine.p_error, joined(fine.iterations).c_str());
   // The same motion as the law at F; the carried stress drifts from mu (B - I) at second order.
   EXPECT_LT(fine.det_error, 1e-5);
   EXPECT_LT(fine.f_error, 1e-5);

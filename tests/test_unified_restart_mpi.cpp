@@ -24,10 +24,10 @@ namespace {
 const char* names[] = {"ux_A", "uy_A", "drag", "lift"};
 
 const std::vector<Override> rate_form = {{"unified.solid_incompressible", "true", "test"},
-                                          {"unified.solid_stress", "rate", "test"}};
+                                         {"unified.solid_stress", "rate", "test"}};
 
-std::vector<double> run(const std::string& tag, const std::string& end, MPI_Comm comm,
-                        const std::string& restart = "", const std::vector<Override>& extra = {}) {
+std::vector<double> run(const std::string& tag, const std::string& end, MPI_Comm comm, const std::string& restart = "",
+                        const std::vector<Override>& extra = {}) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag;
   std::vector<Override> overrides = {{"strategy", "unified", "test"},
                                      {"time.dt", "0.25", "test"},

@@ -35,14 +35,15 @@ nlohmann::json quantities(const CaseFile& c, const std::string& dir) {
 }  // namespace
 
 TEST(UnifiedStepControl, AStepThatNeedsMoreIterationsIsCutBackAndCompletes) {
-  const std::string base = std::string(FSILAB_TEST_OUTPUT_DIR) + "/plain", cut = std::string(FSILAB_TEST_OUTPUT_DIR) + "/cut";
+  const std::string base = std::string(FSILAB_TEST_OUTPUT_DIR) + "/plain",
+                    cut = std::string(FSILAB_TEST_OUTPUT_DIR) + "/cut";
   const auto plain = quantities(fsi1(base, {{"output.fields", "false", "test"}}), base);
   const int needed = plain["nonlinear_iterations"]["max"];
   ASSERT_GE(needed, 3) << "the test needs steps that take at least 3 iterations";
   // Allow one iteration fewer than the hardest step took: that step must be cut back.
-  const auto q = quantities(fsi1(cut, {{"output.fields", "false", "test"},
-                                       {"unified.max_iterations", std::to_string(needed - 1), "test"}}),
-                            cut);
+  const auto q = quantities(
+      fsi1(cut, {{"output.fields", "false", "test"}, {"unified.max_iterations", std::to_string(needed - 1), "test"}}),
+      cut);
   const long cut_backs = q["cut_backs"]["total"];
   std::printf("  hardest step: %d iterations; with a cap of %d: %ld cut-back(s), uy_A %.6e vs %.6e\n", needed,
               needed - 1, cut_backs, q["uy_A"]["value"].get<double>(), plain["uy_A"]["value"].get<double>());

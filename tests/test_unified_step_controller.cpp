@@ -56,8 +56,8 @@ TEST(UnifiedStepController, AFailedStepIsRedoneAsHalfStepsFromItsStart) {
   // 1.0 fails, both halves of 0.5 fail, the four quarters succeed.
   EXPECT_EQ(o.sub_steps, 4);
   EXPECT_EQ(o.cut_backs, 2);
-  const std::vector<std::pair<double, double>> expected = {{2.0, 1.0},  {1.5, 0.5},  {1.25, 0.25}, {1.5, 0.25},
-                                                           {2.0, 0.5},  {1.75, 0.25}, {2.0, 0.25}};
+  const std::vector<std::pair<double, double>> expected = {{2.0, 1.0}, {1.5, 0.5},   {1.25, 0.25}, {1.5, 0.25},
+                                                           {2.0, 0.5}, {1.75, 0.25}, {2.0, 0.25}};
   EXPECT_EQ(counter.tried, expected);
   // The causes in the order the failed attempts were tried: the whole step, then its halves.
   ASSERT_EQ(o.causes.size(), 3u);

@@ -28,7 +28,9 @@ namespace {
 
 // The functions written, evaluated wherever the file says a row is.
 double scalar_p1(const double* x, double t) { return x[0] + 2 * x[1] + 3 * x[2] + t; }
-double vector_p1(const double* x, double t, int k) { return k == 0 ? 1 + x[0] * x[1] : k == 1 ? x[1] - t : x[2] * x[0]; }
+double vector_p1(const double* x, double t, int k) {
+  return k == 0 ? 1 + x[0] * x[1] : k == 1 ? x[1] - t : x[2] * x[0];
+}
 double scalar_p2(const double* x, double t) { return x[0] * x[0] + x[1] * x[2] - x[1] + t; }
 
 void fill(const FunctionSpace& V, la::Vector& u, const std::function<double(const double*, int)>& f) {
@@ -50,8 +52,8 @@ void move(Mesh& mesh) {
 /// Rank 0: the file as read_xdmf.py sees it (nullopt and a test failure if it cannot).
 std::optional<nlohmann::json> read_back(const std::string& xdmf) {
   const std::string json_path = xdmf + ".json";
-  const std::string command = "/usr/bin/python3 " FSILAB_SOURCE_DIR "/tests/support/read_xdmf.py '" + xdmf +
-                              "' > '" + json_path + "'";
+  const std::string command =
+      "/usr/bin/python3 " FSILAB_SOURCE_DIR "/tests/support/read_xdmf.py '" + xdmf + "' > '" + json_path + "'";
   const int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << command;
   if (status != 0) return std::nullopt;
@@ -149,8 +151,8 @@ TEST_P(XdmfTimeSeries, MovingMeshReadsBackAsWritten) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   Mesh mesh = distribute(rank == 0 ? unit_box(dim, dim == 2 ? 4 : 2) : GlobalMesh{}, MPI_COMM_WORLD);
-  const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/np" + std::to_string(size) + "/dim" +
-                          std::to_string(dim);
+  const std::string dir =
+      std::string(FSILAB_TEST_OUTPUT_DIR) + "/np" + std::to_string(size) + "/dim" + std::to_string(dim);
 
   FunctionSpace S(mesh, 1, 1), V(mesh, 1, dim), Q(mesh, 2, 1);
   la::Vector f(S.owned_map()), u(V.owned_map()), g(Q.owned_map());
@@ -162,9 +164,8 @@ TEST_P(XdmfTimeSeries, MovingMeshReadsBackAsWritten) {
     for (int c = 0; c < mesh.num_cells(); ++c)
       for (int i = 0; i <= dim; ++i) centroid_x[c] += mesh.vertex(mesh.cell_vertices(c)[i])[0] / (dim + 1);
     return std::vector<XdmfWriter::Field>{
-        XdmfWriter::Field::nodal("f", S, f), XdmfWriter::Field::nodal("u", V, u),
-        XdmfWriter::Field::nodal("g", Q, g), XdmfWriter::Field::cell("centroid_x", centroid_x),
-        XdmfWriter::rank_field(mesh)};
+        XdmfWriter::Field::nodal("f", S, f), XdmfWriter::Field::nodal("u", V, u), XdmfWriter::Field::nodal("g", Q, g),
+        XdmfWriter::Field::cell("centroid_x", centroid_x), XdmfWriter::rank_field(mesh)};
   };
 
   const double times[3] = {0.0, 0.5, 1.0};
@@ -234,8 +235,7 @@ TEST(XdmfOutput, BadFieldIsRejectedOnEveryRankAndLeavesTheFileValid) {
     EXPECT_THROW(writer.write(1.0, {XdmfWriter::Field::nodal("f", S, f), XdmfWriter::Field::nodal("f", S, f)}),
                  std::runtime_error);
     EXPECT_THROW(writer.write(1.0, {XdmfWriter::Field::nodal("a/b", S, f)}), std::runtime_error);
-    EXPECT_THROW(writer.write(1.0, {XdmfWriter::Field::cell("short", std::vector<double>(1), 2)}),
-                 std::runtime_error);
+    EXPECT_THROW(writer.write(1.0, {XdmfWriter::Field::cell("short", std::vector<double>(1), 2)}), std::runtime_error);
     EXPECT_EQ(writer.num_steps(), 1);
     writer.write(2.0, {XdmfWriter::Field::nodal("f", S, f)});  // and it goes on
   }

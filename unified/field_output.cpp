@@ -2,10 +2,15 @@
 
 namespace fsilab::unified {
 
-FieldOutput::FieldOutput(const UnifiedContinuum& uc, const std::vector<double>& reference,
-                         const std::string& directory)
-    : uc_(&uc), reference_(reference), V_(uc.mesh(), 1, uc.dim()), Q_(uc.mesh(), 1, 1), u_(V_.owned_map()),
-      p_(Q_.owned_map()), d_(V_.owned_map()), writer_(uc.mesh(), directory) {
+FieldOutput::FieldOutput(const UnifiedContinuum& uc, const std::vector<double>& reference, const std::string& directory)
+    : uc_(&uc),
+      reference_(reference),
+      V_(uc.mesh(), 1, uc.dim()),
+      Q_(uc.mesh(), 1, 1),
+      u_(V_.owned_map()),
+      p_(Q_.owned_map()),
+      d_(V_.owned_map()),
+      writer_(uc.mesh(), directory) {
   for (int c = 0; c < uc.mesh().num_cells(); ++c) phase_.push_back(uc.theta(c));
 }
 

@@ -32,7 +32,10 @@ double fluid_min_quality(const Mesh& mesh, const std::vector<Phase>& phase) {
 
 std::string worst_fluid_cell(const Mesh& mesh, const std::vector<Phase>& phase, const std::vector<char>& solid_vertex) {
   const auto [quality, worst] = local_worst_fluid_cell(mesh, phase);
-  struct { double q; int rank; } local{worst >= 0 ? quality : 2.0, mesh.rank()}, global{};
+  struct {
+    double q;
+    int rank;
+  } local{worst >= 0 ? quality : 2.0, mesh.rank()}, global{};
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, mesh.comm);
   if (global.q > 1.0) return "no fluid cells";
   const int d = mesh.dim;
@@ -47,8 +50,8 @@ std::string worst_fluid_cell(const Mesh& mesh, const std::vector<Phase>& phase, 
   MPI_Bcast(info, 4, MPI_DOUBLE, global.rank, mesh.comm);
   std::string at = fmt::format("({:.4g}", info[0]);
   for (int a = 1; a < d; ++a) at += fmt::format(", {:.4g}", info[a]);
-  return fmt::format("worst fluid cell: quality {:.3g} at {}), {} of its {} vertices moving with the solid",
-                     global.q, at, static_cast<int>(info[3]), d + 1);
+  return fmt::format("worst fluid cell: quality {:.3g} at {}), {} of its {} vertices moving with the solid", global.q,
+                     at, static_cast<int>(info[3]), d + 1);
 }
 
 }  // namespace fsilab::unified

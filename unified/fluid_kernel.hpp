@@ -19,8 +19,8 @@ class FluidKernel final : public PhaseKernel<D> {
   static constexpr int N = PhaseKernel<D>::N;
   /// `tangent`: whether the assembly wants the tangent; without it only the residual counts,
   /// and there the Newton terms of the convection cancel exactly, so they are left out.
-  FluidKernel(const Mesh& mesh, const fluid::FluidParameters& fluid, const std::vector<double>& mesh_velocity,
-              double k, bool tangent)
+  FluidKernel(const Mesh& mesh, const fluid::FluidParameters& fluid, const std::vector<double>& mesh_velocity, double k,
+              bool tangent)
       : mesh_(mesh), co_(fluid::gls_coefficients(fluid, k, false)), tab_(D, 1, 2), mesh_velocity_(mesh_velocity) {
     if (!tangent) co_.newton = false;
   }
@@ -28,8 +28,8 @@ class FluidKernel final : public PhaseKernel<D> {
   bool add_cell(const CellIterate& cell, ElementMatrix<N>& Ae, ElementVector<N>& minus_r) const override {
     const int* v = cell.vertices;
     const AffineMap<D> map([&](int i) { return mesh_.vertex(v[i]); });
-    const fluid::FluidCellData<D> data = fluid::fluid_cell_data<D>(map, mesh_.cell_diameter(cell.cell), v, cell.dofs,
-                                                                   cell.w, cell.old, mesh_velocity_);
+    const fluid::FluidCellData<D> data =
+        fluid::fluid_cell_data<D>(map, mesh_.cell_diameter(cell.cell), v, cell.dofs, cell.w, cell.old, mesh_velocity_);
     ElementVector<N> be = ElementVector<N>::Zero();
     fluid::add_gls_cell<D>(data, co_, tab_, Ae, be);
     // The GLS cell gives A(w) and b(w), with A(w) w - b(w) its residual.

@@ -53,8 +53,13 @@ class UnifiedStepper final : public TimeStepper {
   UnifiedStepper(UnifiedContinuum& uc, RunRecord& record, const UnifiedSettings& settings,
                  const std::vector<double>& probe, std::vector<int> body, std::unique_ptr<FieldOutput> output,
                  int output_interval)
-      : uc_(uc), record_(record), settings_(settings), has_probe_(!probe.empty()), body_(std::move(body)),
-        output_(std::move(output)), output_interval_(output_interval) {
+      : uc_(uc),
+        record_(record),
+        settings_(settings),
+        has_probe_(!probe.empty()),
+        body_(std::move(body)),
+        output_(std::move(output)),
+        output_interval_(output_interval) {
     for (std::size_t a = 0; a < probe.size() && a < 3; ++a) probe_[a] = probe[a];
     if (output_) output_->write(0.0);
   }
@@ -99,8 +104,10 @@ class UnifiedStepper final : public TimeStepper {
   }
 
   json totals() const override {
-    return {{"total_nonlinear", total_nonlinear_}, {"max_nonlinear", max_nonlinear_},
-            {"total_cut_backs", total_cut_backs_}, {"total_factorizations", total_factorizations_}};
+    return {{"total_nonlinear", total_nonlinear_},
+            {"max_nonlinear", max_nonlinear_},
+            {"total_cut_backs", total_cut_backs_},
+            {"total_factorizations", total_factorizations_}};
   }
   void restore_totals(const json& m) override {
     total_nonlinear_ = m.at("total_nonlinear");
@@ -123,9 +130,10 @@ class UnifiedStepper final : public TimeStepper {
     const double written_dt = r.run.at("dt").get<double>();
     r.new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
     if (r.new_dt && !new_dt_allowed)
-      throw std::runtime_error(fmt::format("unified.restart: {} was written with dt = {}, the case has dt = {} "
-                                           "(set unified.restart_new_dt: true to go on with the new step)",
-                                           path, written_dt, dt));
+      throw std::runtime_error(
+          fmt::format("unified.restart: {} was written with dt = {}, the case has dt = {} "
+                      "(set unified.restart_new_dt: true to go on with the new step)",
+                      path, written_dt, dt));
     if (r.new_dt) r.note = fmt::format(", dt {} -> {}", written_dt, dt);
     return r;
   }
@@ -188,7 +196,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   const std::vector<int> fixed = fluid::facet_tags(mesh, cs.at("fixed").get<std::vector<std::string>>());
   const std::vector<double> reference_x = mesh.x;
   const UnifiedSettings continuum_settings = unified_settings(settings.at("unified"));
-  UnifiedContinuum uc(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings, fixed, solver_list);
+  UnifiedContinuum uc(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings, fixed,
+                      solver_list);
   uc.add_velocity_condition(fluid::inflow_condition(mesh, fp.inflow));
   // The solid's clamped edge is a no-slip wall of the continuum.
   std::vector<std::string> walls = fp.no_slip;

@@ -31,9 +31,9 @@ namespace fsilab::unified {
 
 template <int D>
 struct SolidCellData {
-  Eigen::Matrix<double, D + 1, D> G0;  ///< P1 gradients on the reference (undeformed) cell
-  double volume0 = 0.0;                ///< |K_0|
-  Eigen::Matrix<double, D, D> F_old;   ///< F^{n-1}
+  Eigen::Matrix<double, D + 1, D> G0;        ///< P1 gradients on the reference (undeformed) cell
+  double volume0 = 0.0;                      ///< |K_0|
+  Eigen::Matrix<double, D, D> F_old;         ///< F^{n-1}
   Eigen::Matrix<double, D + 1, D> w, u_old;  ///< Ū and U^{n-1} at the vertices
 };
 

@@ -86,19 +86,19 @@ void add_solid_pressure(const SolidCellData<D>& cell, const Eigen::Matrix<double
   constexpr int Nodes = D + 1, C = D + 1;
   using Tensor = Eigen::Matrix<double, D, D>;
   const auto& G0 = cell.G0;
-  const double V0 = cell.volume0, h = 0.5 * k;  // dF̄/d(grad_X Ū) = k/2
+  const double V0 = cell.volume0, h = 0.5 * k;    // dF̄/d(grad_X Ū) = k/2
   const Tensor grad_w = cell.w.transpose() * G0;  // grad_X Ū
   const MidpointGeometry<D> g(cell.F_old + h * grad_w);
   const Tensor metric = g.J * g.C_inv;
   const double p_mean = p.mean();
   const Eigen::Matrix<double, D, 1> grad_dp = G0.transpose() * (p - p_old);  // grad_X (P^n - P^{n-1})
-  const Eigen::Matrix<double, Nodes, D> cof_G = G0 * g.cof.transpose();     // row i: cof grad_X phi_i
-  const double divergence = g.cof.cwiseProduct(grad_w).sum();               // J tr(F̄^{-1} grad_X Ū)
+  const Eigen::Matrix<double, Nodes, D> cof_G = G0 * g.cof.transpose();      // row i: cof grad_X phi_i
+  const double divergence = g.cof.cwiseProduct(grad_w).sum();                // J tr(F̄^{-1} grad_X Ū)
 
   // The continuity row's derivatives through F̄, per (b, L): of cof : grad_X Ū, and of the
   // stabilization's metric against grad_X dp (for each test vertex i).
   Tensor d_divergence = Tensor::Zero();
-  Eigen::Matrix<double, Nodes, D * D> d_stab = Eigen::Matrix<double, Nodes, D * D>::Zero();
+  Eigen::Matrix<double, Nodes, D* D> d_stab = Eigen::Matrix<double, Nodes, D * D>::Zero();
   for (int b = 0; b < D; ++b)
     for (int L = 0; L < D; ++L)
       for (int I = 0; I < D; ++I)

@@ -74,8 +74,7 @@ void SolidState::accept(const Assembler& assembler, const la::Vector& w_ghosted,
       tau_[c].topLeftCorner<2, 2>() = advance_rate_stress<2>(
           tau_[c].topLeftCorner<2, 2>(),
           step_velocity_gradient<2>(F_old.topLeftCorner<2, 2>(), F_[c].topLeftCorner<2, 2>(), k), mu_, k);
-    else
-      tau_[c] = advance_rate_stress<3>(tau_[c], step_velocity_gradient<3>(F_old, F_[c], k), mu_, k);
+    else tau_[c] = advance_rate_stress<3>(tau_[c], step_velocity_gradient<3>(F_old, F_[c], k), mu_, k);
   }
 }
 

@@ -22,9 +22,7 @@ SplitIteration::SplitIteration(const FunctionSpace& mixed, const Teuchos::Parame
   pressure_map_ = Teuchos::rcp(new la::Map(nodes, owned, 0, comm));
 }
 
-int SplitIteration::sub_dof(int i, bool pressure) const {
-  return pressure ? i / nc_ : (i / nc_) * d_ + i % nc_;
-}
+int SplitIteration::sub_dof(int i, bool pressure) const { return pressure ? i / nc_ : (i / nc_) * d_ + i % nc_; }
 
 Teuchos::RCP<la::CrsMatrix> SplitIteration::block(const la::CrsMatrix& J, bool pressure,
                                                   const std::vector<char>& anchored) const {

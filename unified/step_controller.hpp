@@ -35,8 +35,7 @@ class StepController {
   Outcome step(const Stepped& stepped, double t, double k) const;
 
  private:
-  void advance(const Stepped& stepped, double t_end, double dt, int depth, const Rewind& start,
-               Outcome& outcome) const;
+  void advance(const Stepped& stepped, double t_end, double dt, int depth, const Rewind& start, Outcome& outcome) const;
   int max_cut_backs_;
 };
 

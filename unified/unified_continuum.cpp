@@ -176,7 +176,7 @@ bool UnifiedContinuum::assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::
 }
 
 nonlinear::Linearization UnifiedContinuum::linearize(const la::Vector& w_ghosted, const la::Vector& old_ghosted,
-                                                    double t, double k, int iteration, bool jacobian) {
+                                                     double t, double k, int iteration, bool jacobian) {
   Teuchos::RCP<la::FECrsMatrix> J = jacobian ? assembler_.new_matrix() : Teuchos::null;
   auto rhs_fe = assembler_.new_rhs();
   auto r_fe = assembler_.new_rhs();

@@ -30,8 +30,8 @@
 /// them together: the step's nonlinear iteration, its Dirichlet conditions, the acceptance.
 ///
 /// Forces on a body: minus the residual of the cells whose kernel carries the fluid's load
-/// (the fluid cells), summed over the velocity rows of the body's vertices — the same residual form as the fluid solver's and the partitioned
-/// coupling's interface forces, so that every strategy measures drag and lift alike.
+/// (the fluid cells), summed over the velocity rows of the body's vertices — the same residual form as the fluid
+/// solver's and the partitioned coupling's interface forces, so that every strategy measures drag and lift alike.
 
 #include "core/assembler.hpp"
 #include "core/checkpoint.hpp"
@@ -64,7 +64,7 @@ namespace fsilab::unified {
 struct UnifiedSettings {
   double tolerance = 1e-6;  ///< relative increments of velocity and pressure
   int max_iterations = 25;
-  int max_cut_backs = 3;    ///< halvings of a failed step before the run stops
+  int max_cut_backs = 3;  ///< halvings of a failed step before the run stops
   /// The nonlinear quality smoother (paper §3.5.2) runs `quality_steps` pseudo-steps after the
   /// linear one whenever the fluid cells' minimum quality has fallen below this fraction of
   /// its initial value (Unicorn: 0.75, with 2 steps); 0 leaves it off.
@@ -102,9 +102,9 @@ struct SolidMaterial {
 struct UnifiedStepResult {
   int iterations = 0;  ///< nonlinear iterations
   long linear_iterations = 0;
-  int sub_steps = 1;   ///< 2^cuts when the step was cut back
+  int sub_steps = 1;  ///< 2^cuts when the step was cut back
   int cut_backs = 0;
-  int factorizations = 0;  ///< of the coupled Jacobian (Newton: one per iteration)
+  int factorizations = 0;                    ///< of the coupled Jacobian (Newton: one per iteration)
   std::vector<std::string> cut_back_causes;  ///< why each failed attempt failed, in order
   double velocity_increment = 0.0, pressure_increment = 0.0, residual_norm = 0.0;
   double assembly_seconds = 0.0, solve_seconds = 0.0, mesh_seconds = 0.0;
@@ -114,9 +114,8 @@ class UnifiedContinuum {
  public:
   /// `solid_cell`: per local cell, 1 for solid (theta = 0). `fixed`: facet tags the mesh does
   /// not move (the channel's walls, the cylinder). The current coordinates are the reference.
-  UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, const fluid::FluidParameters& fluid,
-                   SolidMaterial solid, UnifiedSettings settings, const std::vector<int>& fixed,
-                   const Teuchos::ParameterList& solver);
+  UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, const fluid::FluidParameters& fluid, SolidMaterial solid,
+                   UnifiedSettings settings, const std::vector<int>& fixed, const Teuchos::ParameterList& solver);
   ~UnifiedContinuum();
 
   const FunctionSpace& space() const { return space_; }  ///< P1, (u, p) per vertex
@@ -213,9 +212,9 @@ class UnifiedContinuum {
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
   std::vector<int> outflow_pressure_dofs_;
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
-  std::unique_ptr<SplitIteration> split_;  ///< when settings_.split
+  std::unique_ptr<SplitIteration> split_;              ///< when settings_.split
   std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split
-  mutable std::unique_ptr<MaterialProbe> probe_;  ///< of the last point asked for
+  mutable std::unique_ptr<MaterialProbe> probe_;       ///< of the last point asked for
   double initial_fluid_quality_ = 1.0;
   long quality_smoothings_ = 0;
 };

@@ -53,8 +53,8 @@ void assemble_and_solve(const Mesh& mesh, const EllipticSettings& s, EllipticRes
           for (int j = 0; j < Nodes; ++j)
             for (int a = 0; a < D; ++a)
               for (int bb = 0; bb < D; ++bb)
-                Ae(i * D + a, j * D + bb) += w * (mu * ((a == bb ? GG(i, j) : 0.0) + G(i, bb) * G(j, a)) +
-                                                  lambda * G(i, a) * G(j, bb));
+                Ae(i * D + a, j * D + bb) +=
+                    w * (mu * ((a == bb ? GG(i, j) : 0.0) + G(i, bb) * G(j, a)) + lambda * G(i, a) * G(j, bb));
       }
     });
   }
@@ -71,8 +71,7 @@ void assemble_and_solve(const Mesh& mesh, const EllipticSettings& s, EllipticRes
   };
   if (elasticity)
     assembler.add_cells<Nodes * D>(*b_assembly, [&](int c, ElementVector<Nodes * D>& be) { add_load(be, c); });
-  else
-    assembler.add_cells<Nodes>(*b_assembly, [&](int c, ElementVector<Nodes>& be) { add_load(be, c); });
+  else assembler.add_cells<Nodes>(*b_assembly, [&](int c, ElementVector<Nodes>& be) { add_load(be, c); });
   Assembler::finish(*A);
   auto b = Assembler::finish(*b_assembly);
 
@@ -155,7 +154,8 @@ EllipticResult solve_manufactured(const Mesh& mesh, const EllipticSettings& s) {
   return r;
 }
 
-void manufactured_errors(const FunctionSpace& V, const la::Vector& u, double& l2, double& h1, double& l2n, double& h1n) {
+void manufactured_errors(const FunctionSpace& V, const la::Vector& u, double& l2, double& h1, double& l2n,
+                         double& h1n) {
   const int d = V.mesh().dim, p = V.degree();
   if (d == 2 && p == 1) errors_impl<2, 1>(V, u, l2, h1, l2n, h1n);
   else if (d == 2) errors_impl<2, 2>(V, u, l2, h1, l2n, h1n);

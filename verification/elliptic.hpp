@@ -32,7 +32,7 @@ struct EllipticSettings {
 
 struct EllipticResult {
   std::unique_ptr<FunctionSpace> space;
-  Teuchos::RCP<la::Vector> solution;  ///< on space->owned_map()
+  Teuchos::RCP<la::Vector> solution;      ///< on space->owned_map()
   double l2_error = 0.0, h1_error = 0.0;  ///< ||u - u_h||, |u - u_h|_1
   double l2_norm = 0.0, h1_norm = 0.0;    ///< of the exact solution, for relative errors
   SolveStats solve;
@@ -43,7 +43,7 @@ struct EllipticResult {
 EllipticResult solve_manufactured(const Mesh& mesh, const EllipticSettings& settings);
 
 /// Errors of a discrete field against the manufactured solution (collective).
-void manufactured_errors(const FunctionSpace& space, const la::Vector& solution, double& l2_error,
-                         double& h1_error, double& l2_norm, double& h1_norm);
+void manufactured_errors(const FunctionSpace& space, const la::Vector& solution, double& l2_error, double& h1_error,
+                         double& l2_norm, double& h1_norm);
 
 }  // namespace fsilab::verification

@@ -16,22 +16,22 @@
 namespace fsilab::verification {
 
 class TrigProduct {
-public:
+ public:
   /// `components` fields in `dim` dimensions; phases and slopes fixed, different per component.
   TrigProduct(int dim, int components);
 
   int dim() const { return dim_; }
   int components() const { return components_; }
   double value(int k, const double* x) const;
-  void gradient(int k, const double* x, double* g) const;         ///< g[j] = d_j u_k
-  void hessian(int k, const double* x, double* H) const;          ///< H[i*dim+j] = d_i d_j u_k
+  void gradient(int k, const double* x, double* g) const;  ///< g[j] = d_j u_k
+  void hessian(int k, const double* x, double* H) const;   ///< H[i*dim+j] = d_i d_j u_k
 
   /// -Laplace u_0 (scalar Poisson source).
   double poisson_source(const double* x) const;
   /// -div sigma(u) component i for Lame parameters mu, lambda.
   double elasticity_source(int i, const double* x, double mu, double lambda) const;
 
-private:
+ private:
   int dim_, components_;
   std::vector<std::array<double, 3>> phase_, slope_;
 };

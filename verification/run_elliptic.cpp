@@ -73,9 +73,9 @@ void run(const CaseFile& case_file, RunRecord& record, EllipticProblem problem) 
     const double flux = boundary_integral(V, ghosted, {mesh.names.facet_tag("right")})[0];
     record.set_quantity("u_integral_right", {{"value", flux}});
   }
-  record.set_quantity("linear_solver", {{"value", r.solve.relative_residual},
-                                        {"method", r.solver_description},
-                                        {"iterations", r.solve.iterations}});
+  record.set_quantity(
+      "linear_solver",
+      {{"value", r.solve.relative_residual}, {"method", r.solver_description}, {"iterations", r.solve.iterations}});
   step.values = {{"l2_error", r.l2_error}, {"h1_error", r.h1_error}, {"u_centre", u_centre[0]}};
   record.end_step(step);
 
@@ -89,18 +89,16 @@ void run(const CaseFile& case_file, RunRecord& record, EllipticProblem problem) 
   }
 
   if (mesh.rank() == 0)
-    std::cout << fmt::format("  {} P{} on {} cells, {} dofs: L2 error {:.3e} (relative {:.3e}), H1 error {:.3e}, "
-                             "u(centre) = {:.6f} (exact {:.6f}), {} in {} iterations\n",
-                             field, s.degree, mesh.num_global_cells, V.num_global_dofs(), r.l2_error,
-                             r.l2_error / r.l2_norm, r.h1_error, u_centre[0], exact.value(0, centre.data()),
-                             r.solver_description, r.solve.iterations);
+    std::cout << fmt::format(
+        "  {} P{} on {} cells, {} dofs: L2 error {:.3e} (relative {:.3e}), H1 error {:.3e}, "
+        "u(centre) = {:.6f} (exact {:.6f}), {} in {} iterations\n",
+        field, s.degree, mesh.num_global_cells, V.num_global_dofs(), r.l2_error, r.l2_error / r.l2_norm, r.h1_error,
+        u_centre[0], exact.value(0, centre.data()), r.solver_description, r.solve.iterations);
 }
 
 }  // namespace
 
-void run_poisson(const CaseFile& case_file, RunRecord& record) {
-  run(case_file, record, EllipticProblem::poisson);
-}
+void run_poisson(const CaseFile& case_file, RunRecord& record) { run(case_file, record, EllipticProblem::poisson); }
 
 void run_linear_elasticity(const CaseFile& case_file, RunRecord& record) {
   run(case_file, record, EllipticProblem::linear_elasticity);

@@ -22,7 +22,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-
 namespace fsilab::test {
 
 namespace fs = std::filesystem;
@@ -68,7 +67,8 @@ inline std::vector<std::string> untimed(const fs::path& history) {
     std::stringstream cells(line);
     std::string cell, row;
     for (std::size_t k = 0; std::getline(cells, cell, ','); ++k) {
-      if (keep.size() <= k) keep.push_back(cell.find("seconds") == std::string::npos && cell.find("wall") == std::string::npos);
+      if (keep.size() <= k)
+        keep.push_back(cell.find("seconds") == std::string::npos && cell.find("wall") == std::string::npos);
       if (keep[k]) row += cell + ",";
     }
     out.push_back(row);
@@ -79,8 +79,8 @@ inline std::vector<std::string> untimed(const fs::path& history) {
 /// Starts the run, signals it (every rank, as a terminal or a batch system does) once it has
 /// finished `after` steps, and returns the launcher's exit status.
 inline int interrupted_run(const Setup& s, const fs::path& dir, long after) {
-  const std::string command = launcher(s.ranks) + FSILAB_BINARY + " " + arguments(s, dir) + " > " +
-                              (dir.string() + ".log") + " 2>&1";
+  const std::string command =
+      launcher(s.ranks) + FSILAB_BINARY + " " + arguments(s, dir) + " > " + (dir.string() + ".log") + " 2>&1";
   const pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
@@ -93,8 +93,7 @@ inline int interrupted_run(const Setup& s, const fs::path& dir, long after) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   if (s.ranks > 1)  // the ranks themselves, not mpirun (which would kill them after a grace period)
     std::system(fmt::format("pkill -{} -P {} -f fsilab", s.signal, pid).c_str());
-  else
-    kill(pid, s.signal);
+  else kill(pid, s.signal);
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
@@ -102,10 +101,10 @@ inline int interrupted_run(const Setup& s, const fs::path& dir, long after) {
 
 inline void expect_resume_equals_whole_run(const Setup& s, const std::string& tag) {
   const fs::path whole = scratch(tag + "-whole"), cut = scratch(tag + "-cut");
-  ASSERT_EQ(std::system((launcher(s.ranks) + FSILAB_BINARY + " " + arguments(s, whole) + " > " + whole.string() +
-                         ".log 2>&1")
-                            .c_str()),
-            0);
+  ASSERT_EQ(
+      std::system((launcher(s.ranks) + FSILAB_BINARY + " " + arguments(s, whole) + " > " + whole.string() + ".log 2>&1")
+                      .c_str()),
+      0);
   const long total = rows(whole / "history.csv");
   const int status = interrupted_run(s, cut, 3);
   EXPECT_EQ(status, 128 + s.signal) << "see " << cut << ".log";
