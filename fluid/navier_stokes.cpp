@@ -193,15 +193,7 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
   result.residual_norm = report.residual();
   result.assembly_seconds = report.assembly_seconds;
   result.solve_seconds = report.solve_seconds;
-  if (report.outcome == nonlinear::Outcome::linear_solve_failed)
-    throw Diverged(fmt::format("fluid: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
-                               report.last_solve.relative_residual, report.last_solve.message));
-  if (!report.converged())
-    throw Diverged(
-        fmt::format("fluid: the nonlinear iteration at t = {} did not converge in {} iterations (relative increments "
-                    "velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
-                    t, report.iterations, result.velocity_increment, result.pressure_increment, nl.tolerance,
-                    result.residual_norm));
+  throw_unless_converged(report, "fluid", t, fmt::format("t = {}", t), nl.tolerance);
 
   // Accept: U^n = 2 Ū - U^{n-1} for the velocity, P^n as solved.
   if (steady) {

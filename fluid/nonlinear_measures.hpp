@@ -4,11 +4,16 @@
 /// both stop by the same rule.
 
 #include "core/linalg.hpp"
+#include "core/nonlinear_solver.hpp"
+#include "core/run_record.hpp"
+
+#include <fmt/format.h>
 
 #include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace fsilab::fluid {
@@ -36,6 +41,23 @@ inline RelativeIncrements relative_increments(const la::Vector& increment, const
   const double dynamic = rho * global[1] / (dim * global_nodes);  // rho U_rms^2
   return {std::sqrt(global[0] / std::max(global[1], 1e-300)),
           std::sqrt(global[2] / std::max({global[3], dynamic * dynamic * global_nodes, 1e-300}))};
+}
+
+/// Throws Diverged, in the words of `solver` ("fluid", "unified") at `when` ("t = 0.5"), unless
+/// the (u, p) iteration of `report` converged: the linear solve that failed, or the last
+/// relative increments against `tolerance` and the residual.
+inline void throw_unless_converged(const nonlinear::Report& report, const std::string& solver, double t,
+                                   const std::string& when, double tolerance) {
+  if (report.outcome == nonlinear::Outcome::linear_solve_failed)
+    throw Diverged(fmt::format("{}: linear solve at t = {} did not converge (relative residual {:.3e}) {}", solver, t,
+                               report.last_solve.relative_residual, report.last_solve.message));
+  if (report.converged()) return;
+  const double velocity = report.increments.empty() ? 0.0 : report.increments[0];
+  const double pressure = report.increments.empty() ? 0.0 : report.increments[1];
+  throw Diverged(fmt::format(
+      "{}: the nonlinear iteration at {} did not converge in {} iterations (relative increments velocity {:.3e}, "
+      "pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
+      solver, when, report.iterations, velocity, pressure, tolerance, report.residual()));
 }
 
 }  // namespace fsilab::fluid

@@ -254,15 +254,7 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   result.mesh_seconds = report.prepare_seconds;
   result.assembly_seconds = report.assembly_seconds;
   result.solve_seconds = report.solve_seconds;
-  if (report.outcome == nonlinear::Outcome::linear_solve_failed)
-    throw Diverged(fmt::format("unified: linear solve at t = {} did not converge (relative residual {:.3e}) {}", t,
-                               report.last_solve.relative_residual, report.last_solve.message));
-  if (!report.converged())
-    throw Diverged(fmt::format(
-        "unified: the nonlinear iteration at t = {} (step {:.3e}) did not converge in {} iterations (relative "
-        "increments velocity {:.3e}, pressure {:.3e}; tolerance {:.1e}; residual {:.3e})",
-        t, k, report.iterations, result.velocity_increment, result.pressure_increment, settings_.tolerance,
-        result.residual_norm));
+  fluid::throw_unless_converged(report, "unified", t, fmt::format("t = {} (step {:.3e})", t, k), settings_.tolerance);
   accept(w, k);
   return result;
 }
