@@ -182,17 +182,7 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
   nonlinear::NonlinearSolver newton(solver_, test, {nl.max_iterations, nonlinear::DirichletPolicy::held}, &reuse_);
   const nonlinear::Report report = newton.solve(problem, bc, w);
 
-  StepResult result;
-  result.iterations = report.iterations;
-  result.factorizations = report.factorizations;
-  result.linear_iterations = report.linear_iterations;
-  if (!report.increments.empty()) {
-    result.velocity_increment = report.increments[0];
-    result.pressure_increment = report.increments[1];
-  }
-  result.residual_norm = report.residual();
-  result.assembly_seconds = report.assembly_seconds;
-  result.solve_seconds = report.solve_seconds;
+  const StepResult result = step_result_of<StepResult>(report);
   throw_unless_converged(report, "fluid", t, fmt::format("t = {}", t), nl.tolerance);
 
   // Accept: U^n = 2 Ū - U^{n-1} for the velocity, P^n as solved.

@@ -43,6 +43,24 @@ inline RelativeIncrements relative_increments(const la::Vector& increment, const
           std::sqrt(global[2] / std::max({global[3], dynamic * dynamic * global_nodes, 1e-300}))};
 }
 
+/// A (u, p) solver's step result from the iteration's report: counts, the last relative
+/// increments, the residual and the seconds (any result type with these fields).
+template <class StepResult>
+StepResult step_result_of(const nonlinear::Report& report) {
+  StepResult result;
+  result.iterations = report.iterations;
+  result.factorizations = report.factorizations;
+  result.linear_iterations = report.linear_iterations;
+  if (!report.increments.empty()) {
+    result.velocity_increment = report.increments[0];
+    result.pressure_increment = report.increments[1];
+  }
+  result.residual_norm = report.residual();
+  result.assembly_seconds = report.assembly_seconds;
+  result.solve_seconds = report.solve_seconds;
+  return result;
+}
+
 /// Throws Diverged, in the words of `solver` ("fluid", "unified") at `when` ("t = 0.5"), unless
 /// the (u, p) iteration of `report` converged: the linear solve that failed, or the last
 /// relative increments against `tolerance` and the residual.

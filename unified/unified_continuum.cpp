@@ -242,18 +242,8 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
                                     split_ ? nullptr : &reuse_);
   const nonlinear::Report report = newton.solve(step_problem(w_ghosted, old_ghosted, x_old, bc, t, k), bc, w);
 
-  UnifiedStepResult result;
-  result.iterations = report.iterations;
-  result.linear_iterations = report.linear_iterations;
-  result.factorizations = report.factorizations;
-  if (!report.increments.empty()) {
-    result.velocity_increment = report.increments[0];
-    result.pressure_increment = report.increments[1];
-  }
-  result.residual_norm = report.residual();
+  UnifiedStepResult result = fluid::step_result_of<UnifiedStepResult>(report);
   result.mesh_seconds = report.prepare_seconds;
-  result.assembly_seconds = report.assembly_seconds;
-  result.solve_seconds = report.solve_seconds;
   fluid::throw_unless_converged(report, "unified", t, fmt::format("t = {} (step {:.3e})", t, k), settings_.tolerance);
   accept(w, k);
   return result;
