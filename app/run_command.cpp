@@ -2,6 +2,7 @@
 // (without a case: the quick comparison of quick_command.cpp).
 // Every way a run can end leaves a summary.json: completed, diverged, or failed with a reason
 // (bad input included, so that a sweep over many runs sees every one of them).
+#include "app/child_process.hpp"
 #include "app/commands.hpp"
 #include "app/problems.hpp"
 
@@ -65,16 +66,6 @@ bool all_ranks_failed(MPI_Comm failure_comm, double seconds) {
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   return done != 0;
-}
-
-std::string shell_word(const std::string& word) {
-  if (!word.empty() &&
-      word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=:,+") ==
-          std::string::npos)
-    return word;
-  std::string quoted = "'";
-  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
 }
 
 // The command that goes on from the checkpoint of an interrupted run: this one's, with the

@@ -249,14 +249,6 @@ void InterfaceMap::fill_solid(const FunctionSpace& space, const Eigen::VectorXd&
   }
 }
 
-void InterfaceMap::scatter_to_fluid(const InterfaceVector& x, Eigen::Ref<Eigen::VectorXd> out) const {
-  const std::vector<double> all = allgather(x.local(), entry_counts_);
-  for (std::size_t i = 0; i < fluid_vertices_.size(); ++i) {
-    const auto slot = static_cast<std::size_t>(slot_of_number_[static_cast<std::size_t>(fluid_number_[i])]);
-    for (int a = 0; a < dim_; ++a) out[static_cast<Eigen::Index>(i) * dim_ + a] = all[slot * dim_ + a];
-  }
-}
-
 void InterfaceMap::scatter_to_fluid_vertices(const InterfaceVector& x, std::vector<double>& by_vertex) const {
   const std::vector<double> all = allgather(x.local(), entry_counts_);
   for (std::size_t i = 0; i < fluid_vertices_.size(); ++i) {

@@ -64,10 +64,8 @@ class InterfaceMap {
   /// The inverse: this rank's entries into the interface vertex nodes of a solid nodal vector
   /// (owned map); its other dofs are left as they are. Local: an entry's vertex is owned here.
   void fill_solid(const FunctionSpace& space, const Eigen::VectorXd& entries, la::Vector& u) const;
-  /// The values of `x` at fluid_vertices() (vertex-major, dim per vertex). Collective.
-  void scatter_to_fluid(const InterfaceVector& x, Eigen::Ref<Eigen::VectorXd> out) const;
-  /// The same values by fluid vertex: entry v * dim() + a of `by_vertex` (Mesh::x layout, sized
-  /// to the fluid mesh) for each v of fluid_vertices(); the others are left as they are. Collective.
+  /// The values of `x` at each v of fluid_vertices(), into entry v * dim() + a of `by_vertex`
+  /// (Mesh::x layout, sized to the fluid mesh); the others are left as they are. Collective.
   void scatter_to_fluid_vertices(const InterfaceVector& x, std::vector<double>& by_vertex) const;
   /// Nodal forces at fluid_owned_vertices() (vertex-major, dim per vertex) into a traction
   /// field of the solid's space (owned map, zero off the interface). Collective.

@@ -12,11 +12,11 @@
 ///    this rank (InterfaceMap::fluid_owned_vertices order, dim per vertex) — the rows whose sum
 ///    is the fluid's force on the body, so that a structure feels the force the fluid reports.
 
+#include "core/stopwatch.hpp"
 #include "coupling/interface_vector.hpp"
 
 #include <Eigen/Core>
 
-#include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,17 +40,15 @@ struct ParticipantReport {
   class Timer {
    public:
     Timer(ParticipantReport& report, std::string phase)
-        : report_(&report), phase_(std::move(phase)), start_(std::chrono::steady_clock::now()) {}
+        : report_(&report), phase_(std::move(phase)), start_(SteadyClock::now()) {}
     Timer(const Timer&) = delete;
     Timer& operator=(const Timer&) = delete;
-    ~Timer() {
-      report_->add_seconds(phase_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
-    }
+    ~Timer() { report_->add_seconds(phase_, seconds_since(start_)); }
 
    private:
     ParticipantReport* report_;
     std::string phase_;
-    std::chrono::steady_clock::time_point start_;
+    SteadyClock::time_point start_;
   };
   [[nodiscard]] Timer time(std::string phase) { return Timer(*this, std::move(phase)); }
 };

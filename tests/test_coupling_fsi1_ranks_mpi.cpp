@@ -105,12 +105,11 @@ TEST(InterfaceMapRanks, DisplacementReachesEveryFluidVertexOfTheInterface) {
   imap.gather_solid(V, u, x.local());
   EXPECT_EQ(x.global_size(), 2 * imap.global_size());
 
-  Eigen::VectorXd at_fluid(static_cast<Eigen::Index>(imap.fluid_vertices().size()) * 2);
-  imap.scatter_to_fluid(x, at_fluid);
-  for (std::size_t i = 0; i < imap.fluid_vertices().size(); ++i)
+  std::vector<double> at_fluid(r.fluid.x.size(), 0.0);
+  imap.scatter_to_fluid_vertices(x, at_fluid);
+  for (const int v : imap.fluid_vertices())
     for (int k = 0; k < 2; ++k)
-      EXPECT_NEAR(at_fluid[static_cast<Eigen::Index>(i) * 2 + k], field(r.fluid.vertex(imap.fluid_vertices()[i]), k),
-                  1e-11);
+      EXPECT_NEAR(at_fluid[static_cast<std::size_t>(v) * 2 + k], field(r.fluid.vertex(v), k), 1e-11);
 
   // Every fluid vertex on a local interface facet is served (ghosts included), and each
   // interface vertex is owned by exactly one fluid rank.
