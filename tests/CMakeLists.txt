@@ -72,3 +72,7 @@ set_tests_properties(code_sizes code_sizes_scanner PROPERTIES LABELS unit)
 add_test(NAME module_dependencies COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_dependencies.py
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(module_dependencies PROPERTIES LABELS unit)
+# The valve pictures (benchmarks/charts/valve_history.py, valve_snapshots.py) on synthetic runs,
+# under the interpreter the charts are drawn with (Debian's, which has matplotlib and h5py).
+add_test(NAME valve_charts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_valve_charts.py)
+set_tests_properties(valve_charts PROPERTIES LABELS unit)

@@ -10,9 +10,7 @@ FieldOutput::FieldOutput(const UnifiedContinuum& uc, const std::vector<double>& 
       u_(V_.owned_map()),
       p_(Q_.owned_map()),
       d_(V_.owned_map()),
-      writer_(uc.mesh(), directory) {
-  for (int c = 0; c < uc.mesh().num_cells(); ++c) phase_.push_back(uc.theta(c));
-}
+      writer_(uc.mesh(), directory) {}
 
 void FieldOutput::write(double t) {
   const int d = uc_->dim(), nc = d + 1;
@@ -30,6 +28,9 @@ void FieldOutput::write(double t) {
     }
     p[n] = x[m * nc + d];
   }
+  // The phase is read at every output: contact switches cells between fluid and solid.
+  phase_.resize(static_cast<std::size_t>(mesh.num_cells()));
+  for (int c = 0; c < mesh.num_cells(); ++c) phase_[static_cast<std::size_t>(c)] = uc_->theta(c);
   writer_.write(t, {XdmfWriter::Field::nodal("velocity", V_, u_), XdmfWriter::Field::nodal("pressure", Q_, p_),
                     XdmfWriter::Field::nodal("displacement", V_, d_), XdmfWriter::Field::cell("phase", phase_)});
 }

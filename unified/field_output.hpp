@@ -1,6 +1,7 @@
 #pragma once
 /// Velocity, pressure, displacement and phase of the unified continuum for ParaView
-/// (core/xdmf_writer.hpp), on the moving mesh: the displacement is the mesh's, x - X.
+/// (core/xdmf_writer.hpp), on the moving mesh: the displacement is the mesh's, x - X. The
+/// phase (theta per cell: 1 fluid, 0 solid) is written at every output, as it stands then.
 
 #include "core/function_space.hpp"
 #include "core/xdmf_writer.hpp"
