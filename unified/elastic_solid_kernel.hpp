@@ -33,6 +33,7 @@ class ElasticSolidKernel final : public PhaseKernel<D> {
         p_.rate_form ? rate_form_response<D>(data, state_.tau(c).template topLeftCorner<D, D>(), p_.shear_modulus, k_)
                      : hyperelastic_response<D>(data, p_.law, k_);
     add_solid_cell<D>(data, response, p_.rho, k_, gravity_, Ae, minus_r);
+    if (p_.prestress) add_prestress(data, (*p_.prestress)[c].template topLeftCorner<D, D>(), minus_r);
     if (p_.incompressible)
       add_solid_pressure<D>(data, pressures(cell.w, cell.dofs), pressures(cell.old, cell.dofs), k_,
                             solid_delta1(p_.kappa1, p_.rho, p_.shear_modulus, state_.reference_diameter(c), k_), Ae,
@@ -56,6 +57,13 @@ class ElasticSolidKernel final : public PhaseKernel<D> {
         data.u_old(i, a) = cell.old[cell.dofs[i * C + a]];
       }
     return data;
+  }
+  /// The residual of a constant stress P0 on the reference cell: |K_0| P0 grad_X phi_i.
+  static void add_prestress(const SolidCellData<D>& data, const Eigen::Matrix<double, D, D>& P0,
+                            ElementVector<N>& minus_r) {
+    const Eigen::Matrix<double, D + 1, D> force = data.volume0 * data.G0 * P0.transpose();
+    for (int i = 0; i <= D; ++i)
+      for (int a = 0; a < D; ++a) minus_r[i * (D + 1) + a] -= force(i, a);
   }
   /// The pressures of the cell's vertices.
   static Eigen::Matrix<double, D + 1, 1> pressures(const double* values, const int* dofs) {

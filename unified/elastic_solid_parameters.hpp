@@ -4,6 +4,8 @@
 
 #include "solid/material.hpp"
 
+#include <Eigen/Dense>
+
 #include <vector>
 
 namespace fsilab::unified {
@@ -17,6 +19,9 @@ struct ElasticSolidParameters {
   bool incompressible = false;
   bool rate_form = false;
   std::vector<double> gravity;  ///< per unit mass; empty: none
+  /// A first Piola–Kirchhoff stress per cell added to the law's (a valve's starting stress,
+  /// starting_configuration.hpp); null: none.
+  const std::vector<Eigen::Matrix3d>* prestress = nullptr;
 };
 
 }  // namespace fsilab::unified

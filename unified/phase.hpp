@@ -9,9 +9,11 @@
 
 namespace fsilab::unified {
 
-/// One value per kernel: a new phase (contact-closed, rigid) is a new value and a new kernel.
-enum class Phase : char { fluid = 0, elastic_solid = 1 };
-inline constexpr int num_phases = 2;
+/// One value per kernel: a new phase is a new value and a new kernel. contact_closed: fluid
+/// cells under a valve's closing surface, solid while the leaflets are in contact (paper §3.6,
+/// contact.hpp).
+enum class Phase : char { fluid = 0, elastic_solid = 1, contact_closed = 2 };
+inline constexpr int num_phases = 3;
 
 inline double theta(Phase p) { return p == Phase::fluid ? 1.0 : 0.0; }
 inline bool is_solid(Phase p) { return p != Phase::fluid; }

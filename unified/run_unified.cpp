@@ -8,7 +8,9 @@
 #include "fluid/mesh_quality.hpp"
 #include "solid/solid_case.hpp"
 #include "unified/field_output.hpp"
+#include "unified/starting_configuration.hpp"
 #include "unified/unified_continuum.hpp"
+#include "unified/valve_monitor.hpp"
 
 #include <fmt/format.h>
 
@@ -52,14 +54,15 @@ class UnifiedStepper final : public TimeStepper {
  public:
   UnifiedStepper(UnifiedContinuum& uc, RunRecord& record, const UnifiedSettings& settings,
                  const std::vector<double>& probe, std::vector<int> body, std::unique_ptr<FieldOutput> output,
-                 int output_interval)
+                 int output_interval, std::unique_ptr<ValveMonitor> valve)
       : uc_(uc),
         record_(record),
         settings_(settings),
         has_probe_(!probe.empty()),
         body_(std::move(body)),
         output_(std::move(output)),
-        output_interval_(output_interval) {
+        output_interval_(output_interval),
+        valve_(std::move(valve)) {
     for (std::size_t a = 0; a < probe.size() && a < 3; ++a) probe_[a] = probe[a];
     if (output_) output_->write(0.0);
   }
@@ -87,6 +90,7 @@ class UnifiedStepper final : public TimeStepper {
     const auto f = uc_.force_on(body_);
     quantities.push_back({"drag", f[0]});
     quantities.push_back({"lift", f[1]});
+    if (valve_) valve_->after_step(uc_, t, quantities);
     row.values.push_back({"residual", r.residual_norm});
     row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
     row.values.push_back({"min_quality", fluid_quality});
@@ -121,12 +125,14 @@ class UnifiedStepper final : public TimeStepper {
     state.time = time;
     state.step = step;
     state.metadata = {{"run", run}};
+    if (valve_) state.metadata["valve"] = {{"state", valve_->state()}, {"events", valve_->events()}};
     uc_.write_checkpoint(path, state);
   }
   ResumedState read_checkpoint(const std::string& path, double dt, bool new_dt_allowed) override {
     ResumedState r;
     r.state = uc_.read_checkpoint(path);
     r.run = r.state.metadata.at("run");
+    if (valve_) valve_->restore(r.state.metadata.at("valve").at("state"), r.state.metadata.at("valve").at("events"));
     const double written_dt = r.run.at("dt").get<double>();
     r.new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
     if (r.new_dt && !new_dt_allowed)
@@ -145,6 +151,7 @@ class UnifiedStepper final : public TimeStepper {
     if (settings_.refactor_contraction > 0.0)  // Newton's equals the nonlinear iterations
       record.set_quantity("factorizations", {{"total", total_factorizations_}});
     record.set_quantity("quality_smoothings", {{"total", uc_.quality_smoothings()}});
+    if (valve_) record.set_quantity("valve_contact", {{"events", valve_->events()}});
     record.set_quantity("stress_state_drift", {{"value", uc_.stress_state_drift()}});
     if (settings_.rate_form) record.set_quantity("rate_stress_drift", {{"value", uc_.rate_stress_drift()}});
     if (settings_.solid_incompressible) {
@@ -164,6 +171,7 @@ class UnifiedStepper final : public TimeStepper {
   std::vector<int> body_;
   std::unique_ptr<FieldOutput> output_;
   int output_interval_;
+  std::unique_ptr<ValveMonitor> valve_;
   long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
 };
 
@@ -194,8 +202,24 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
                              sc.degree);
   const Teuchos::ParameterList solver_list = solver_parameters_from_json(settings.value("solver", json::object()));
   const std::vector<int> fixed = fluid::facet_tags(mesh, cs.at("fixed").get<std::vector<std::string>>());
-  const std::vector<double> reference_x = mesh.x;
   const UnifiedSettings continuum_settings = unified_settings(settings.at("unified"));
+  if (settings.contains("valve") && settings.at("valve").at("start_stress").get<double>() > 0.0) {
+    auto timer = record.phase("starting_configuration");
+    const json& valve = settings.at("valve");
+    StartingStress start;
+    start.leaflets = fluid::facet_tags(mesh, valve.at("leaflets").get<std::vector<std::string>>());
+    const auto axis = valve.at("axis").get<std::vector<double>>();
+    start.axis_point = {axis.at(0), axis.at(1)};
+    start.sigma0 = valve.at("start_stress");
+    start.duration = valve.at("start_duration");
+    start.dt = settings.at("time").at("dt");
+    std::vector<std::string> held = fp.no_slip;
+    for (const auto& c : sc.clamped) held.push_back(c);
+    for (const auto& b : fp.inflow.boundaries) held.push_back(b);
+    bend_to_starting_configuration(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings,
+                                   fixed, solver_list, held, start);
+  }
+  const std::vector<double> reference_x = mesh.x;
   UnifiedContinuum uc(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings, fixed,
                       solver_list);
   uc.add_velocity_condition(fluid::inflow_condition(mesh, fp.inflow));
@@ -217,8 +241,13 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   std::unique_ptr<FieldOutput> output;
   if (settings.at("output").at("fields").get<bool>())
     output = std::make_unique<FieldOutput>(uc, reference_x, record.directory().string());
+  std::unique_ptr<ValveMonitor> valve;
+  if (settings.contains("valve")) {
+    valve = std::make_unique<ValveMonitor>(uc, settings.at("valve"), fp.inflow.boundaries);
+    uc.set_closed_material({sc.material, fp.rho, {}});
+  }
   UnifiedStepper stepper(uc, record, continuum_settings, sc.probe, body, std::move(output),
-                         settings.at("output").at("interval"));
+                         settings.at("output").at("interval"), std::move(valve));
   run_time_loop(stepper, time_loop_settings(settings, "unified"), record);
 }
 

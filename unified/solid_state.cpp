@@ -61,6 +61,20 @@ SolidState::SolidState(const Mesh& mesh, std::vector<char> solid, bool rate_form
   }
 }
 
+void SolidState::begin_state(int c) {
+  solid_[c] = 1;
+  G0_inv_[c] = cell_jacobian(*mesh_, c).inverse();
+  h0_[c] = mesh_->cell_diameter(c);
+  F_[c] = Eigen::Matrix3d::Identity();
+  tau_[c] = Eigen::Matrix3d::Zero();
+}
+
+void SolidState::end_state(int c) {
+  solid_[c] = 0;
+  F_[c] = Eigen::Matrix3d::Identity();
+  tau_[c] = Eigen::Matrix3d::Zero();
+}
+
 void SolidState::accept(const Assembler& assembler, const la::Vector& w_ghosted, double k) {
   const int d = mesh_->dim;
   auto w = w_ghosted.getData(0);
@@ -133,6 +147,26 @@ void SolidState::from_arrays(const std::vector<double>& F, const std::vector<dou
       F_[c](i / 3, i % 3) = F[static_cast<std::size_t>(c) * 9 + i];
       tau_[c](i / 3, i % 3) = tau[static_cast<std::size_t>(c) * 9 + i];
     }
+}
+
+void SolidState::references_to_arrays(std::vector<double>& G0_inv, std::vector<double>& h0,
+                                      std::vector<double>& carries) const {
+  G0_inv.clear();
+  h0 = h0_;
+  carries.clear();
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    for (int i = 0; i < 9; ++i) G0_inv.push_back(G0_inv_[c](i / 3, i % 3));
+    carries.push_back(solid_[c]);
+  }
+}
+
+void SolidState::references_from_arrays(const std::vector<double>& G0_inv, const std::vector<double>& h0,
+                                        const std::vector<double>& carries) {
+  h0_ = h0;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    for (int i = 0; i < 9; ++i) G0_inv_[c](i / 3, i % 3) = G0_inv[static_cast<std::size_t>(c) * 9 + i];
+    solid_[c] = carries[c] != 0.0;
+  }
 }
 
 }  // namespace fsilab::unified

@@ -45,6 +45,14 @@ class SolidState {
   /// space, D + 1 components per vertex).
   void accept(const Assembler& assembler, const la::Vector& w_ghosted, double k);
 
+  /// Cell c begins to carry a state in its present configuration: its reference becomes the
+  /// current cell, F = I, tau = 0, so that it joins stress-free (a contact-closed cell, or a
+  /// leaflet whose starting stress is reset).
+  void begin_state(int c);
+  /// Cell c carries no state any more (a contact-closed cell released to the fluid).
+  void end_state(int c);
+  bool carries_state(int c) const { return solid_[c] != 0; }
+
   /// Largest |F^n - F(geometry)| over the solid cells (collective).
   double geometry_drift() const;
   /// Largest |tau - mu (F F^T - I)| / mu over the solid cells (collective).
@@ -57,6 +65,11 @@ class SolidState {
     std::vector<Eigen::Matrix3d> F, tau;
   };
   Saved save() const { return {F_, tau_}; }
+  /// The reference inverses, diameters and flags as checkpoint cell arrays (9, 1 and 1 values
+  /// a cell), and back: a cell that began its state during the run has its own reference.
+  void references_to_arrays(std::vector<double>& G0_inv, std::vector<double>& h0, std::vector<double>& carries) const;
+  void references_from_arrays(const std::vector<double>& G0_inv, const std::vector<double>& h0,
+                              const std::vector<double>& carries);
   void restore(const Saved& s);
 
   /// F and tau as checkpoint cell arrays (9 values a cell, row-major), and back.

@@ -72,7 +72,9 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
       assembler_(space_),
       solver_(solver, {mesh.dim, 1}),  // (u, p) interleaved per vertex
       reuse_(settings.refactor_contraction),
-      motion_(mesh, solid_vertex_, fixed, solver),
+      fixed_(fixed),
+      solver_list_(solver),
+      motion_(std::make_unique<ContinuumMeshMotion>(mesh, solid_vertex_, fixed, solver)),
       solid_state_(mesh, solid_cell, settings.rate_form, solid_.shear_modulus),
       controller_(settings.max_cut_backs),
       solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
@@ -83,22 +85,62 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
   if (settings_.rate_form && !settings_.solid_incompressible)
     throw std::invalid_argument("unified: the rate form (7) of the solid stress needs the incompressible solid");
   const int d = mesh.dim;
-  // The pressure is the fluid's, zero where no fluid cell reaches, unless the solid is
-  // incompressible and its cells carry the pressure's equation too.
-  const std::vector<char> fluid_vertex = vertices_of_cells(mesh, solid_cells(phase_, false));
-  for (int n = 0; n < space_.num_owned_nodes() && !settings_.solid_incompressible; ++n)
-    if (!fluid_vertex[space_.node_vertex(n)]) solid_pressure_dofs_.push_back(n * (d + 1) + d);
+  closed_ = solid_;
+  closed_.rho = fluid.rho;
+  set_pressure_dofs();
   initial_fluid_quality_ = fluid_min_quality();
   if (settings_.split) {
     split_ = std::make_unique<SplitIteration>(space_, solver);
     split_relaxation_ = std::make_unique<SplitRelaxation>(settings_.split_relaxation, d, fluid.rho, mesh.comm);
   }
-  if (settings_.quality_threshold > 0.0) {
-    std::vector<int> held;
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-      if (solid_vertex_[v]) held.push_back(v);
-    quality_smoother_ = std::make_unique<fluid::QualitySmoother>(mesh, fixed, held);
+  make_quality_smoother();
+}
+
+void UnifiedContinuum::set_pressure_dofs() {
+  // The pressure is the fluid's, zero where no fluid cell reaches, unless the solid is
+  // incompressible and its cells carry the pressure's equation too.
+  solid_pressure_dofs_.clear();
+  if (settings_.solid_incompressible) return;
+  const int d = dim();
+  const std::vector<char> fluid_vertex = vertices_of_cells(*mesh_, solid_cells(phase_, false));
+  for (int n = 0; n < space_.num_owned_nodes(); ++n)
+    if (!fluid_vertex[space_.node_vertex(n)]) solid_pressure_dofs_.push_back(n * (d + 1) + d);
+}
+
+void UnifiedContinuum::make_quality_smoother() {
+  if (settings_.quality_threshold <= 0.0) return;
+  std::vector<int> held;
+  for (int v = 0; v < mesh_->num_vertices(); ++v)
+    if (solid_vertex_[v]) held.push_back(v);
+  quality_smoother_ = std::make_unique<fluid::QualitySmoother>(*mesh_, fixed_, held);
+}
+
+void UnifiedContinuum::set_closed_material(SolidMaterial closed) {
+  closed_ = solid_parameters(std::move(closed), settings_, fluid_.stabilization.kappa1);
+}
+
+void UnifiedContinuum::set_prestress(std::vector<Eigen::Matrix3d> prestress) {
+  prestress_ = std::move(prestress);
+  solid_.prestress = prestress_.empty() ? nullptr : &prestress_;
+}
+
+void UnifiedContinuum::switch_phase(const std::vector<int>& cells, Phase to) {
+  for (int c : cells) {
+    const bool was_solid = is_solid(phase_[c]);
+    phase_[c] = to;
+    if (is_solid(to)) solid_state_.begin_state(c);
+    else if (was_solid) solid_state_.end_state(c);
   }
+  follow_phases();
+}
+
+void UnifiedContinuum::follow_phases() {
+  solid_vertex_ = vertices_of_cells(*mesh_, solid_cells(phase_));
+  motion_ = std::make_unique<ContinuumMeshMotion>(*mesh_, solid_vertex_, fixed_, solver_list_);
+  make_quality_smoother();
+  set_pressure_dofs();
+  reuse_ = FactorizationReuse(settings_.refactor_contraction);  // the Jacobian is another
+  probe_.reset();                                               // its reference is the motion's
 }
 
 UnifiedContinuum::~UnifiedContinuum() = default;
@@ -140,8 +182,8 @@ void UnifiedContinuum::move_mesh(const la::Vector& w_ghosted, const std::vector<
   // solid) the smoother's few pseudo-steps would have to repair it anew each time. Without the
   // smoother the map starts from the reference mesh, so that a step's mesh depends on the
   // interface alone and not on the round-off of the steps before (the two starts agree to it).
-  if (quality_smoother_) motion_.smooth_from(x_old);
-  else motion_.smooth();
+  if (quality_smoother_) motion_->smooth_from(x_old);
+  else motion_->smooth();
   if (quality_smoother_ && fluid_min_quality() < settings_.quality_threshold * initial_fluid_quality_) {
     quality_smoother_->smooth(settings_.quality_steps);
     ++quality_smoothings_;
@@ -155,7 +197,8 @@ bool UnifiedContinuum::assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::
   constexpr int N = PhaseKernel<D>::N;
   const FluidKernel<D> fluid(*mesh_, fluid_, mesh_velocity_, k, J != nullptr);
   const ElasticSolidKernel<D> solid(solid_, solid_state_, k);
-  const std::array<const PhaseKernel<D>*, num_phases> kernel_of{&fluid, &solid};  // indexed by Phase
+  const ElasticSolidKernel<D> closed(closed_, solid_state_, k);                            // contact.hpp
+  const std::array<const PhaseKernel<D>*, num_phases> kernel_of{&fluid, &solid, &closed};  // indexed by Phase
   const auto w_values = w_ghosted.getData(0);
   const auto old_values = old_ghosted.getData(0);
   auto rhs_values = rhs.getDataNonConst(0);
@@ -285,33 +328,57 @@ UnifiedStepResult UnifiedContinuum::step(double t, double k) {
   return result;
 }
 
+la::Vector UnifiedContinuum::ghosted_solution() const {
+  la::Vector ghosted(space_.overlap_map());
+  space_.to_ghosted(*solution_, ghosted);
+  return ghosted;
+}
+
 std::array<double, 3> UnifiedContinuum::force_on(const std::vector<int>& markers) const {
   return fluid::residual_force(assembler_, *fluid_residual_, markers, dim(), mesh_->comm);
 }
 
 std::array<double, 3> UnifiedContinuum::displacement_at(const std::array<double, 3>& X) const {
-  if (!probe_ || probe_->point() != X) probe_ = std::make_unique<MaterialProbe>(*mesh_, motion_.reference(), X);
+  if (!probe_ || probe_->point() != X) probe_ = std::make_unique<MaterialProbe>(*mesh_, motion_->reference(), X);
   return probe_->displacement();
 }
 
 void UnifiedContinuum::write_checkpoint(const std::string& path, const CheckpointState& state) const {
-  std::vector<double> F, tau, phase;
+  std::vector<double> F, tau, phase, G0_inv, h0, carries;
   solid_state_.to_arrays(F, tau);
-  for (int c = 0; c < mesh_->num_cells(); ++c) phase.push_back(theta(c));
+  solid_state_.references_to_arrays(G0_inv, h0, carries);
+  for (int c = 0; c < mesh_->num_cells(); ++c) phase.push_back(static_cast<double>(phase_[c]));
   fsilab::write_checkpoint(path, *mesh_, state, {{"solution", &space_, solution_.get()}},
-                           {{"deformation_gradient", &F, 9}, {"solid_stress", &tau, 9}, {"phase", &phase, 1}});
+                           {{"deformation_gradient", &F, 9},
+                            {"solid_stress", &tau, 9},
+                            {"phase", &phase, 1},
+                            {"reference_inverse", &G0_inv, 9},
+                            {"reference_diameter", &h0, 1},
+                            {"carries_state", &carries, 1}});
 }
 
 CheckpointState UnifiedContinuum::read_checkpoint(const std::string& path) {
-  std::vector<double> F, tau, phase;
-  const CheckpointState state =
-      fsilab::read_checkpoint(path, *mesh_, {{"solution", &space_, solution_.get()}},
-                              {{"deformation_gradient", &F, 9}, {"solid_stress", &tau, 9}, {"phase", &phase, 1}});
-  bool same_phase = true;
-  for (int c = 0; c < mesh_->num_cells(); ++c) same_phase = same_phase && phase[c] == theta(c);
-  solid_state_.from_arrays(F, tau);
-  if (any_rank(!same_phase, mesh_->comm))
+  std::vector<double> F, tau, phase, G0_inv, h0, carries;
+  const CheckpointState state = fsilab::read_checkpoint(path, *mesh_, {{"solution", &space_, solution_.get()}},
+                                                        {{"deformation_gradient", &F, 9},
+                                                         {"solid_stress", &tau, 9},
+                                                         {"phase", &phase, 1},
+                                                         {"reference_inverse", &G0_inv, 9},
+                                                         {"reference_diameter", &h0, 1},
+                                                         {"carries_state", &carries, 1}});
+  // The leaflets must be this case's; only contact may have closed fluid cells since.
+  bool same_solid = true, changed = false;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    const Phase written = static_cast<Phase>(static_cast<int>(phase[c]));
+    same_solid = same_solid && (written == Phase::elastic_solid) == (phase_[c] == Phase::elastic_solid);
+    changed = changed || written != phase_[c];
+    phase_[c] = written;
+  }
+  if (any_rank(!same_solid, mesh_->comm))
     throw std::runtime_error(path + ": the checkpoint's phase (fluid/solid cells) is not this case's");
+  solid_state_.from_arrays(F, tau);
+  solid_state_.references_from_arrays(G0_inv, h0, carries);
+  if (any_rank(changed, mesh_->comm)) follow_phases();
   std::fill(mesh_velocity_.begin(), mesh_velocity_.end(), 0.0);  // recomputed by the next step's first move
   return state;
 }

@@ -119,6 +119,11 @@ class UnifiedContinuum {
   ~UnifiedContinuum();
 
   const FunctionSpace& space() const { return space_; }  ///< P1, (u, p) per vertex
+  const Assembler& assembler() const { return assembler_; }
+  /// U, P at the last accepted step with this rank's ghosts.
+  la::Vector ghosted_solution() const;
+  /// The shear modulus of the solid's law (the incompressible stress's mu).
+  double solid_shear_modulus() const { return solid_.shear_modulus; }
   const Mesh& mesh() const { return *mesh_; }
   int dim() const { return mesh_->dim; }
   double theta(int cell) const { return unified::theta(phase_[cell]); }
@@ -134,6 +139,20 @@ class UnifiedContinuum {
 
   /// Advances from t - k to t, cutting the step back if it must. Throws Diverged.
   UnifiedStepResult step(double t, double k);
+
+  /// The cells (local indices) become `to` in their present configuration, between steps:
+  /// a cell that turns solid starts stress-free with the material of its phase, a released one
+  /// is fluid again, and the mesh motion and the quality smoother hold the new solid vertices.
+  /// Collective (every rank calls it, with its own cells, possibly none).
+  void switch_phase(const std::vector<int>& cells, Phase to);
+  /// The contact-closed cells' material (contact.hpp): the leaflets' law with the fluid's
+  /// density, so that closing a cell keeps its mass.
+  void set_closed_material(SolidMaterial closed);
+  /// A first Piola–Kirchhoff stress per local cell added to the elastic solid's (empty: none).
+  void set_prestress(std::vector<Eigen::Matrix3d> prestress);
+  Phase phase(int cell) const { return phase_[cell]; }
+  /// The reference configuration of the mesh motion (the mesh as built or as last switched).
+  const std::vector<double>& motion_reference() const { return motion_->reference(); }
 
   /// Force of the fluid on the facets of `markers` (collective).
   std::array<double, 3> force_on(const std::vector<int>& markers) const;
@@ -190,6 +209,11 @@ class UnifiedContinuum {
   void move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k);
   /// The converged iterate becomes the state at t^n: U^n = 2 Ū - U^{n-1}, P^n, F^n and tau^n.
   void accept(const la::Vector& w, double k);
+  /// The vertex sets that follow the phases: the solid vertices, the mesh motion and the
+  /// quality smoother that hold them, the pressure dofs with no fluid cell.
+  void follow_phases();
+  void set_pressure_dofs();
+  void make_quality_smoother();
   /// The state a failed attempt is rewound to, saved now.
   StepController::Rewind save();
 
@@ -197,13 +221,16 @@ class UnifiedContinuum {
   std::vector<Phase> phase_;
   std::vector<char> solid_vertex_;
   fluid::FluidParameters fluid_;
-  ElasticSolidParameters solid_;
+  ElasticSolidParameters solid_, closed_;
+  std::vector<Eigen::Matrix3d> prestress_;
   UnifiedSettings settings_;
   FunctionSpace space_;
   Assembler assembler_;
   LinearSolver solver_;
   FactorizationReuse reuse_;  ///< of the coupled Jacobian's factorization in solver_
-  ContinuumMeshMotion motion_;
+  std::vector<int> fixed_;
+  Teuchos::ParameterList solver_list_;
+  std::unique_ptr<ContinuumMeshMotion> motion_;
   SolidState solid_state_;
   StepController controller_;
   Teuchos::RCP<la::Vector> solution_, fluid_residual_;

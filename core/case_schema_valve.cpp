@@ -1,0 +1,55 @@
+// The case-file keys of a valve (benchmarks/cases/valves): its leaflets, the contact that
+// closes it in the unified continuum (unified/contact.hpp, paper §3.6), the starting
+// configuration (paper §4.1.3) and what a valve run reports.
+#include "core/case_schema.hpp"
+
+namespace fsilab {
+
+void add_valve_keys(Schema& s) {
+  using nlohmann::json;
+  s.section("valve").only_when("problem", {"fsi"}).optional().describe("a heart valve's leaflets, contact and outputs");
+  s.string_list("valve.leaflets").require().describe("facet groups of the leaflets, one group per leaflet");
+  s.string_list("valve.closing")
+      .default_to(json::array({"closing"}))
+      .describe("facet groups of the closing surface across the orifice (its length/area is the opening)");
+  s.boolean("valve.contact")
+      .default_to(true)
+      .describe("unified: close the cells under the closing surface when the leaflets touch (paper §3.6)");
+  s.number("valve.contact_threshold")
+      .default_to(5e-4)
+      .greater_than(0)
+      .in_unit("m")
+      .describe("d_min, the leaflets' smallest distance, below which the valve closes");
+  s.number("valve.cycle")
+      .default_to(1.124)
+      .greater_than(0)
+      .in_unit("s")
+      .describe("the heart cycle: the closed cells are released at the start of the next one");
+  s.number_list("valve.under")
+      .default_to(json::array({-1.0, 0.0}))
+      .describe("direction from the closing surface to the cells that close (upstream, towards the ventricle)");
+  s.number_list("valve.axis")
+      .default_to(json::array({0.0, 0.0}))
+      .describe("a point on the valve's axis (the axis runs along x): the leaflets' inner side faces it");
+  s.number("valve.start_stress")
+      .default_to(0.0)
+      .at_least(0)
+      .in_unit("Pa")
+      .describe(
+          "the starting configuration (paper §4.1.3): a stress along each leaflet, tension in its half towards "
+          "the axis and compression in the other, bends the open leaflets inwards at rest, then is reset (the bent "
+          "leaflet becomes stress-free); 0: start from the geometry as built");
+  s.number("valve.start_duration")
+      .default_to(0.05)
+      .greater_than(0)
+      .in_unit("s")
+      .describe("how long the starting stress acts (the fluid at rest)");
+  s.string_list("valve.upstream")
+      .default_to(json::array({"inlet"}))
+      .describe("facet groups whose mean pressure is the upstream one of the transvalvular pressure drop");
+  s.string_list("valve.downstream")
+      .default_to(json::array({"outlet"}))
+      .describe("facet groups whose mean pressure is the downstream one");
+}
+
+}  // namespace fsilab

@@ -1,0 +1,164 @@
+// Contact in the unified continuum (unified/contact.hpp, the valve paper §3.6) on a coarse
+// native-2d valve (benchmarks/geometry/native_valve_2d.geo), on 1 and 2 ranks:
+// * the cells under the closing segment: every fluid cell touching it, on its upstream side;
+// * switched to the contact-closed phase they are incompressible solid: they, and the leaflets,
+//   keep their area (so every phase its mass) while the closed valve is loaded;
+// * the closed valve holds a pressure difference: under the same backflow through the inlet
+//   the transvalvular pressure difference is far larger than the open valve's, because no
+//   fluid passes the orifice (the closed bridge only deflects);
+// * releasing the cells restores the phases and the solid vertices of the valve as built.
+#include "core/gmsh_io.hpp"
+#include "core/partition.hpp"
+#include "fluid/boundary_conditions.hpp"
+#include "unified/boundary_measures.hpp"
+#include "unified/contact.hpp"
+#include "unified/unified_continuum.hpp"
+
+#include "support/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fsilab;
+using test::sum_over;
+
+namespace {
+
+const std::string valve_geo = std::string(FSILAB_SOURCE_DIR) + "/benchmarks/geometry/native_valve_2d.geo";
+
+Mesh coarse_valve() {
+  GlobalMesh global;
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    global = mesh_geo(valve_geo, 0,
+                      {{"h", 0.005}, {"h_valve", 0.002}, {"h_leaflet", 0.0005}, {"L_in", 0.02}, {"L_ao", 0.03}});
+  return distribute(global, MPI_COMM_WORLD);
+}
+
+struct Valve {
+  Mesh mesh = coarse_valve();
+  std::vector<char> solid;
+  std::unique_ptr<unified::UnifiedContinuum> uc;
+  std::unique_ptr<unified::ValveContact> contact;
+
+  /// The valve with a backflow of `u_back` m/s pulled out through the inlet (ramped over 5 ms).
+  /// The leaflets (and the closed cells) have the paper's shear modulus, 3.3e3 MPa: a closed
+  /// valve of soft tissue gives way to a few pascals in 2D, a stiff one holds.
+  explicit Valve(double u_back) {
+    const int solid_tag = mesh.names.cell_tag("solid");
+    for (int c = 0; c < mesh.num_cells(); ++c) solid.push_back(mesh.cell_marker[c] == solid_tag);
+    fluid::FluidParameters fp;
+    fp.rho = 1060.0;
+    fp.mu = 0.0027;
+    fp.inflow.boundaries = {"inlet"};
+    fp.inflow.profile = fluid::InflowProfile::plug;
+    fp.inflow.mean_velocity = -u_back;
+    fp.inflow.waveform = fluid::Waveform::cosine_ramp;
+    fp.inflow.period = 0.005;
+    unified::UnifiedSettings settings;
+    settings.solid_incompressible = true;
+    settings.tolerance = 1e-8;
+    const unified::SolidMaterial leaflet{solid::NearlyIncompressibleNeoHookean{3.3e9, 0.0}, 1060.0, {}};
+    Teuchos::ParameterList solver;
+    solver.set("type", "direct");
+    uc = std::make_unique<unified::UnifiedContinuum>(
+        mesh, solid, fp, leaflet, settings, fluid::facet_tags(mesh, {"inlet", "outlet", "wall", "annulus"}), solver);
+    uc->add_velocity_condition(fluid::inflow_condition(mesh, fp.inflow));
+    uc->add_velocity_condition(fluid::no_slip_condition(mesh, {"wall", "annulus"}));
+    unified::ContactSettings cs;
+    cs.leaflets = {fluid::facet_tags(mesh, {"leaflet_1"}), fluid::facet_tags(mesh, {"leaflet_2"})};
+    cs.closing = fluid::facet_tags(mesh, {"closing"});
+    cs.threshold = 1e-3;
+    cs.cycle_period = 1.0;
+    cs.solid_cell = solid;
+    contact = std::make_unique<unified::ValveContact>(mesh, cs);
+  }
+
+  /// The area of the leaflets and the closed cells: with the walls fixed and every phase
+  /// incompressible, its constancy is the fluid's and the solid's mass conservation at once.
+  double solid_area() const {
+    double a = 0.0;
+    for (int c = 0; c < mesh.num_cells(); ++c)
+      if (unified::is_solid(uc->phase(c))) a += mesh.cell_volume(c);
+    return sum_over(a, mesh.comm);
+  }
+  double closed_area() const {
+    double a = 0.0;
+    for (int c : contact->closing_cells()) a += mesh.cell_volume(c);
+    return sum_over(a, mesh.comm);
+  }
+  double pressure_difference() const {
+    const la::Vector w = uc->ghosted_solution();
+    return unified::facet_mean_pressure(uc->assembler(), w, fluid::facet_tags(mesh, {"inlet"})) -
+           unified::facet_mean_pressure(uc->assembler(), w, fluid::facet_tags(mesh, {"outlet"}));
+  }
+  void march(int steps, double k, int first = 1) {
+    for (int n = first; n < first + steps; ++n) uc->step(n * k, k);
+  }
+};
+
+long long closing_facets(const Mesh& mesh) {
+  const std::vector<int> closing = fluid::facet_tags(mesh, {"closing"});
+  long long n = 0;
+  for (int f = 0; f < mesh.num_facets(); ++f) n += mesh.facet_marker[f] == closing[0];
+  return static_cast<long long>(sum_over(static_cast<double>(n), mesh.comm));
+}
+
+}  // namespace
+
+TEST(UnifiedContact, TheCellsTouchingTheClosingSegmentUpstream) {
+  Valve v(0.0);
+  // At least the one under each facet, and the ones that touch it at a vertex.
+  EXPECT_GT(v.contact->num_closing_cells(), closing_facets(v.mesh));
+  // The closing segment joins the leaflets' tips at x_tip = sqrt(h_l^2 - (R_S - R_A)^2).
+  const double x_tip = std::sqrt(0.024 * 0.024 - 0.002 * 0.002);
+  for (int c : v.contact->closing_cells()) {
+    double cx = 0.0;
+    for (int i = 0; i < 3; ++i) cx += v.mesh.vertex(v.mesh.cell_vertices(c)[i])[0] / 3.0;
+    EXPECT_LT(cx, x_tip);
+    EXPECT_EQ(v.uc->phase(c), unified::Phase::fluid);
+  }
+}
+
+TEST(UnifiedContact, ClosedValveKeepsMassAndHoldsThePressure) {
+  const double k = 1e-3, u_back = 0.02;
+  Valve open(u_back), closed(u_back);
+  closed.uc->switch_phase(closed.contact->closing_cells(), unified::Phase::contact_closed);
+  const double area_at_switch = closed.closed_area(), solid_at_switch = closed.solid_area();
+  open.march(10, k);
+  closed.march(10, k);
+  // Incompressible: the closed cells, and with them all solid, keep their area, so the switch
+  // and the closed steps keep every phase's mass — to the weak P1–P1 constraint, which the
+  // interface vertices share with the fluid (measured: 9e-5 of the closed area over these 10
+  // steps under the closed valve's load; 5e-4 is the guard).
+  EXPECT_NEAR(closed.closed_area(), area_at_switch, 5e-4 * area_at_switch);
+  EXPECT_NEAR(closed.solid_area(), solid_at_switch, 5e-4 * solid_at_switch);
+  for (int c : closed.contact->closing_cells()) EXPECT_EQ(closed.uc->phase(c), unified::Phase::contact_closed);
+  // The open valve lets the backflow through with a small pressure difference; the closed one
+  // only deflects, so the ventricle side is sucked down far below the aorta's.
+  const double dp_open = std::abs(open.pressure_difference()), dp_closed = std::abs(closed.pressure_difference());
+  EXPECT_GT(dp_closed, 50.0 * dp_open) << "open " << dp_open << " Pa, closed " << dp_closed << " Pa";
+  EXPECT_LT(closed.pressure_difference(), 0.0);
+  if (test::world_rank() == 0) std::cout << "  dp open " << dp_open << " Pa, closed " << dp_closed << " Pa\n";
+}
+
+TEST(UnifiedContact, ReleaseRestoresTheFluidCells) {
+  const double k = 1e-3;
+  Valve v(0.02);
+  std::vector<unified::Phase> built;
+  for (int c = 0; c < v.mesh.num_cells(); ++c) built.push_back(v.uc->phase(c));
+  v.uc->switch_phase(v.contact->closing_cells(), unified::Phase::contact_closed);
+  v.march(3, k);
+  v.uc->switch_phase(v.contact->closing_cells(), unified::Phase::fluid);
+  int differ = 0;
+  for (int c = 0; c < v.mesh.num_cells(); ++c) differ += v.uc->phase(c) != built[c];
+  EXPECT_EQ(sum_over(differ, v.mesh.comm), 0);
+  // Fluid again: the backflow passes the orifice, and the pressure difference falls back to
+  // the open valve's order within a few steps.
+  Valve open(0.02);
+  open.march(8, k);
+  v.march(5, k, 4);
+  EXPECT_LT(std::abs(v.pressure_difference()), 3.0 * std::abs(open.pressure_difference()) + 1.0);
+}

@@ -1,0 +1,76 @@
+#pragma once
+/// Contact of a valve's leaflets in the unified continuum (paper §3.6): the leaflets' minimal
+/// distance d_min from an Eikonal equation on the mesh (eikonal_distance.hpp); when it falls
+/// below a threshold, every cell directly attached under the closing surface (a facet group
+/// across the orifice, embedded in the fluid) switches to the contact-closed phase — solid,
+/// stress-free in its configuration at the switch, with the fluid's density, so that the
+/// switch keeps the mass — which seals the orifice at once: the closing moment of a healthy
+/// valve is short, so the whole opening closes in one step, as the paper argues. The closed
+/// cells are released to the fluid at the start of the next cycle (systole).
+///
+/// After a release the leaflets still touch, so the contact is armed again only once d_min has
+/// grown past twice the threshold: the valve must open before it can close again.
+///
+/// "Under" is the side of the closing surface that `under` points to (upstream, towards the
+/// ventricle), decided once on the mesh as built. A cell is attached to the surface when it
+/// has a vertex on it, not only a facet: a fluid cell that touched the surface at one vertex
+/// would carry the whole pressure jump of the closed valve across it, and the pressure
+/// stabilization of the fluid (delta1 ~ k/rho) would let the flow leak through it at a rate
+/// delta1 |grad p| — a closed valve held only a few pascals so. With every touching cell
+/// closed, the jump lies inside the closed cells, whose delta1 is the stiff solid's.
+
+#include "core/mesh.hpp"
+
+#include <array>
+#include <vector>
+
+namespace fsilab::unified {
+
+class UnifiedContinuum;
+
+struct ContactSettings {
+  std::vector<std::vector<int>> leaflets;  ///< facet tags of each leaflet; d_min is over pairs
+  std::vector<int> closing;                ///< facet tags of the closing surface
+  double threshold = 0.0;                  ///< d_min [m] below which the valve closes
+  double cycle_period = 0.0;               ///< release at t = k T (0: never)
+  std::array<double, 3> under{-1.0, 0.0, 0.0};
+  std::vector<char> solid_cell;  ///< per local cell: the leaflets' (never closed or released)
+};
+
+class ValveContact {
+ public:
+  /// Finds the cells under the closing surface (collective).
+  ValveContact(const Mesh& mesh, ContactSettings settings);
+
+  enum class Event { none, closed, released };
+  /// After the step that ended at t was accepted: measures d_min and closes or releases the
+  /// cells of `uc` (collective).
+  Event after_step(UnifiedContinuum& uc, double t);
+
+  double minimal_distance() const { return d_min_; }
+  bool closed() const { return closed_; }
+  /// The open measure of the closing surface (2D: its length, 3D: its area) on the current
+  /// mesh; 0 while closed (collective).
+  double opening(const Mesh& mesh) const;
+  /// This rank's cells under the closing surface, and how many there are on all ranks.
+  const std::vector<int>& closing_cells() const { return cells_; }
+  long long num_closing_cells() const { return num_cells_; }
+
+  /// The switch's state for a checkpoint, and back: closed, armed, the cycle it closed in.
+  std::vector<double> state() const;
+  void restore(const std::vector<double>& state);
+
+ private:
+  const Mesh* mesh_;
+  ContactSettings settings_;
+  std::vector<int> cells_;
+  long long num_cells_ = 0;
+  bool closed_ = false, armed_ = true;
+  long closed_cycle_ = -1;
+  double d_min_ = 0.0;
+};
+
+/// The total measure of the facets of `markers` on the current mesh (collective).
+double facet_group_measure(const Mesh& mesh, const std::vector<int>& markers);
+
+}  // namespace fsilab::unified
