@@ -1,6 +1,7 @@
 // The registry of problems: one line per problem, naming the module's entry point.
 #include "app/problems.hpp"
 
+#include "coupling/hinged_stepper.hpp"
 #include "coupling/partitioned_fsi.hpp"
 #include "coupling/run_added_mass_model.hpp"
 #include "fluid/run_fluid.hpp"
@@ -22,6 +23,7 @@ const std::map<std::string, ProblemFunction>& problems() {
       {"fsi",
        [](const CaseFile& c, RunRecord& r) {
          if (c.settings.at("strategy") == "unified") unified::run_unified(c, r);
+         else if (c.settings.contains("hinges")) coupling::run_hinged_fsi(c, r);  // rigid leaflets
          else coupling::run_fsi(c, r);
        }},
   };

@@ -113,6 +113,7 @@ void add_solid_keys(Schema& schema);
 void add_coupling_keys(Schema& schema);
 void add_unified_keys(Schema& schema);
 void add_model_keys(Schema& schema);
+void add_hinge_keys(Schema& schema);
 
 /// The schema of fsilab case files: the case's own sections (core/case_schema_keys.cpp)
 /// and every module's keys.

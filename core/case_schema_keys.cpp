@@ -123,6 +123,7 @@ Schema build_case_schema() {
   add_coupling_keys(s);
   add_unified_keys(s);
   add_model_keys(s);
+  add_hinge_keys(s);
   add_output_keys(s);
   return s;
 }

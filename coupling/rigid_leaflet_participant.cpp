@@ -52,7 +52,14 @@ void RigidLeafletParticipant::set_interface_load(const InterfaceLoad& load) {
   leaflet_.set_moment([this](double, double angle, double) { return moment_at(angle); });
 }
 
+void RigidLeafletParticipant::set_load_points(std::vector<double> points) {
+  if (points.size() != geometry_.load_points.size())
+    throw std::invalid_argument("rigid leaflet: the load points changed in number");
+  geometry_.load_points = std::move(points);
+}
+
 double RigidLeafletParticipant::moment_at(double angle) const {
+  if (geometry_.follower_load) return geometry_.opening_sense * torque_;
   const double phi = turn(angle);
   return geometry_.opening_sense * (std::cos(phi) * torque_ - std::sin(phi) * radial_);
 }

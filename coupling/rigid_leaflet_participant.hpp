@@ -32,6 +32,11 @@ struct RigidLeafletGeometry {
   /// Reference positions (x, y per vertex) of this rank's interface motion entries, and of its
   /// interface load entries, each in the order of its vector.
   std::vector<double> motion_points, load_points;
+  /// A follower load (pressure and shear on the plate turn with it): load_points are where the
+  /// flow computed the load (set_load_points, before each load), and its moment about the hinge
+  /// is the same at every angle of the step, s Σ r_j × F_j. Off: the forces stay fixed in space
+  /// while the lever turns (above).
+  bool follower_load = false;
 };
 
 class RigidLeafletParticipant final : public Participant {
@@ -51,8 +56,12 @@ class RigidLeafletParticipant final : public Participant {
   const ParticipantReport& report() const override { return report_; }
 
   const solid::HingedLeaflet& leaflet() const { return leaflet_; }
-  /// s (cos φ Σ r×F − sin φ Σ r·F) for the load last set: the ODE's moment at angle θ.
+  const RigidLeafletGeometry& geometry() const { return geometry_; }
+  /// s (cos φ Σ r×F − sin φ Σ r·F) for the load last set (s Σ r×F for a follower load): the
+  /// ODE's moment at angle θ.
   double moment_at(double angle) const;
+  /// A follower load's points (x, y per load entry), where the flow stands now.
+  void set_load_points(std::vector<double> points);
 
  private:
   double turn(double angle) const { return geometry_.opening_sense * (angle - geometry_.reference_angle); }
