@@ -124,6 +124,7 @@ Schema build_case_schema() {
   add_unified_keys(s);
   add_model_keys(s);
   add_valve_keys(s);
+  add_hinge_keys(s);
   add_output_keys(s);
   return s;
 }
