@@ -1,12 +1,12 @@
 #include "unified/contact.hpp"
 
-#include "unified/leaflet_distance.hpp"
 #include "unified/unified_continuum.hpp"
 
 #include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -54,7 +54,8 @@ double facet_group_measure(const Mesh& mesh, const std::vector<int>& markers) {
   return global;
 }
 
-ValveContact::ValveContact(const Mesh& mesh, ContactSettings settings) : mesh_(&mesh), settings_(std::move(settings)) {
+ValveContact::ValveContact(const Mesh& mesh, ContactSettings settings)
+    : mesh_(&mesh), settings_(std::move(settings)), eikonal_(mesh, settings_.exact_layers) {
   if (settings_.leaflets.size() < 2) throw std::invalid_argument("contact: needs at least two leaflets");
   if (!(settings_.threshold > 0.0)) throw std::invalid_argument("contact: the threshold must be positive");
   std::set<long long> on_surface;  // the closing surface's vertices, by global number
@@ -84,7 +85,10 @@ ValveContact::ValveContact(const Mesh& mesh, ContactSettings settings) : mesh_(&
 }
 
 ValveContact::Event ValveContact::after_step(UnifiedContinuum& uc, double t) {
-  d_min_ = leaflets_minimal_distance(*mesh_, settings_.leaflets);
+  d_min_ = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < settings_.leaflets.size(); ++i)
+    for (std::size_t j = i + 1; j < settings_.leaflets.size(); ++j)
+      d_min_ = std::min(d_min_, eikonal_.minimal_distance(settings_.leaflets[i], settings_.leaflets[j]).distance);
   const double T = settings_.cycle_period;
   const long cycle = T > 0.0 ? static_cast<long>(std::floor(t / T + 1e-9)) : 0;
   if (closed_ && T > 0.0 && cycle > closed_cycle_) {

@@ -1,6 +1,7 @@
 #pragma once
 /// Contact of a valve's leaflets in the unified continuum (paper §3.6): the leaflets' minimal
-/// distance d_min from an Eikonal equation on the mesh (eikonal_distance.hpp); when it falls
+/// distance d_min from an Eikonal equation on the mesh (eikonal_distance.hpp: fast marching,
+/// from each leaflet to the others, on the moved mesh every step); when it falls
 /// below a threshold, every cell directly attached under the closing surface (a facet group
 /// across the orifice, embedded in the fluid) switches to the contact-closed phase — solid,
 /// stress-free in its configuration at the switch, with the fluid's density, so that the
@@ -20,6 +21,7 @@
 /// closed, the jump lies inside the closed cells, whose delta1 is the stiff solid's.
 
 #include "core/mesh.hpp"
+#include "unified/eikonal_distance.hpp"
 
 #include <array>
 #include <vector>
@@ -35,6 +37,9 @@ struct ContactSettings {
   double cycle_period = 0.0;               ///< release at t = k T (0: never)
   std::array<double, 3> under{-1.0, 0.0, 0.0};
   std::vector<char> solid_cell;  ///< per local cell: the leaflets' (never closed or released)
+  /// Cell layers around a leaflet whose distance to it is exact (eikonal_distance.hpp): the
+  /// threshold is a few cells, and within the band d_min carries no marching error.
+  int exact_layers = 2;
 };
 
 class ValveContact {
@@ -68,6 +73,7 @@ class ValveContact {
   bool closed_ = false, armed_ = true;
   long closed_cycle_ = -1;
   double d_min_ = 0.0;
+  EikonalDistance eikonal_;
 };
 
 /// The total measure of the facets of `markers` on the current mesh (collective).
