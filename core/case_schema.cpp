@@ -98,6 +98,11 @@ KeySpec& KeySpec::with_extensions(std::vector<std::string> e) {
   return *this;
 }
 
+KeySpec& KeySpec::check(KeyCheck f) {
+  checks.push_back(std::move(f));
+  return *this;
+}
+
 KeySpec& KeySpec::in_unit(std::string u) {
   unit = std::move(u);
   return *this;
@@ -145,6 +150,9 @@ std::string KeySpec::expectation() const {
     case KeyType::StringList:
       e = "a list of strings" + (allowed.empty() ? "" : " from: " + join(allowed, ", "));
       break;
+    case KeyType::NumberTable:
+      e = "a list of [" + join(columns, ", ") + "] rows of numbers";
+      break;
     case KeyType::Path:
       e = "the name of an existing file" + (extensions.empty() ? "" : " ending in " + join(extensions, " or "));
       break;
@@ -171,6 +179,12 @@ KeySpec& Schema::add(const std::string& path, KeyType type) {
 
 KeySpec& Schema::section(const std::string& path) {
   return add(path, KeyType::Section).default_to(nlohmann::json::object());
+}
+
+KeySpec& Schema::number_table(const std::string& path, std::vector<std::string> columns) {
+  KeySpec& spec = add(path, KeyType::NumberTable);
+  spec.columns = std::move(columns);
+  return spec;
 }
 
 KeySpec& Schema::free_section(const std::string& path) {

@@ -19,7 +19,7 @@
 
 namespace fsilab {
 
-enum class KeyType { String, Number, Integer, Boolean, NumberList, StringList, Path, Section };
+enum class KeyType { String, Number, Integer, Boolean, NumberList, StringList, NumberTable, Path, Section };
 
 /// Holds when `key` is present and, if `values` is not empty, equal to one of them.
 struct Condition {
@@ -32,6 +32,16 @@ struct Condition {
 /// `name`); called with the settings resolved so far.
 using ComputedDefault =
     std::function<nlohmann::json(const nlohmann::json& settings, const std::filesystem::path& file)>;
+
+/// What a value is wrong by: what was expected of it and what was found.
+struct Violation {
+  std::string expected, found;
+};
+
+/// A check beyond a key's type and range — a relation to other keys (peak_time < systole), the
+/// order of a table's rows — run once the defaults are filled in, with the key's value and the
+/// whole settings; it returns what is wrong, or nothing.
+using KeyCheck = std::function<std::optional<Violation>(const nlohmann::json& value, const nlohmann::json& settings)>;
 
 struct KeySpec {
   std::string path;
@@ -46,6 +56,8 @@ struct KeySpec {
   std::optional<double> min, max;       ///< range of a Number/Integer
   bool min_exclusive = false, max_exclusive = false;
   std::vector<std::string> extensions;  ///< Path: accepted file endings (".msh")
+  std::vector<std::string> columns;     ///< NumberTable: what each row's numbers are ("time", "value")
+  std::vector<KeyCheck> checks;
   std::string unit;
   std::string doc;
 
@@ -62,6 +74,7 @@ struct KeySpec {
   KeySpec& below(double v);
   KeySpec& at_most(double v);
   KeySpec& with_extensions(std::vector<std::string> e);
+  KeySpec& check(KeyCheck f);
   KeySpec& in_unit(std::string u);
   KeySpec& describe(std::string d);
 
@@ -84,6 +97,8 @@ class Schema {
   KeySpec& boolean(const std::string& path) { return add(path, KeyType::Boolean); }
   KeySpec& number_list(const std::string& path) { return add(path, KeyType::NumberList); }
   KeySpec& string_list(const std::string& path) { return add(path, KeyType::StringList); }
+  /// A list of rows of numbers, each row one number per column ([[0, 0], [0.1, 1.2]]).
+  KeySpec& number_table(const std::string& path, std::vector<std::string> columns);
   /// A file name, resolved against the case file's directory and required to exist.
   KeySpec& path(const std::string& path) { return add(path, KeyType::Path); }
   /// A section, present with its defaults unless `.optional()` is called.

@@ -2,10 +2,144 @@
 // Read by fluid/fluid_parameters.cpp; the method is DESIGN §3.1 (the paper's eq. (13)-(14)).
 #include "core/case_schema.hpp"
 
+#include "core/key_path.hpp"
+#include "core/value_text.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
 namespace fsilab {
 
+namespace {
+
+using nlohmann::json;
+using value_text::text_of;
+
+const json& at(const json& settings, const std::string& path) {
+  static const json null;
+  const json* v = key_path::lookup(settings, path);
+  return v != nullptr ? *v : null;
+}
+
+/// 2 s (the benchmarks' ramp), the valve paper's 1.124 s cycle for cardiac, the table's span.
+json inflow_period_default(const json& settings, const std::filesystem::path&) {
+  const json& waveform = at(settings, "fluid.inflow.waveform");
+  if (waveform == "cardiac") return 1.124;
+  const json& table = at(settings, "fluid.inflow.table");
+  if (waveform == "table" && table.is_array() && table.size() >= 2)
+    return table.back().at(0).get<double>() - table.front().at(0).get<double>();
+  return 2.0;
+}
+
+/// At least two rows, strictly increasing times; a periodic table one period long at most.
+std::optional<Violation> check_table(const json& rows, const json& settings) {
+  if (rows.size() < 2)
+    return Violation{"at least two [time, value] rows",
+                     fmt::format("{} row{}", rows.size(), rows.size() == 1 ? "" : "s")};
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (!(rows[i].at(0).get<double>() > rows[i - 1].at(0).get<double>()))
+      return Violation{"strictly increasing times", fmt::format("row {} (time {}) after row {} (time {})", i + 1,
+                                                                text_of(rows[i].at(0)), i, text_of(rows[i - 1].at(0)))};
+  const double span = rows.back().at(0).get<double>() - rows.front().at(0).get<double>();
+  const double period = at(settings, "fluid.inflow.period").get<double>();
+  if (at(settings, "fluid.inflow.periodic") == true && span > period)
+    return Violation{fmt::format("times spanning at most fluid.inflow.period = {} s (a periodic table is one period)",
+                                 text_of(period)),
+                     fmt::format("rows 1 to {} spanning {} s", rows.size(), text_of(span))};
+  return std::nullopt;
+}
+
+/// The waveform's cycle: the cardiac one's parameters, or the table.
+void add_inflow_cycle_keys(Schema& s) {
+  s.section("fluid.inflow.cardiac")
+      .only_when("fluid.inflow.waveform", {"cardiac"})
+      .describe(
+          "one heart cycle: sin(pi/2 t/peak_time) up to the peak, cos(pi/2 (t-peak_time)/(systole-peak_time)) down to "
+          "0 at systole, -backflow_amplitude sin(pi (t-systole)/backflow_duration), then 0 (diastole)");
+  s.number("fluid.inflow.cardiac.peak_time")
+      .greater_than(0)
+      .default_to(0.1)
+      .in_unit("s")
+      .describe("time of the systolic peak from the start of the cycle");
+  s.number("fluid.inflow.cardiac.systole")
+      .greater_than(0)
+      .default_to(0.33)
+      .in_unit("s")
+      .describe("length of the forward ejection: the flow is 0 again at this time")
+      .check([](const json& systole, const json& settings) -> std::optional<Violation> {
+        const json& peak = at(settings, "fluid.inflow.cardiac.peak_time");
+        if (systole.get<double>() > peak.get<double>()) return std::nullopt;
+        return Violation{fmt::format("a systole longer than fluid.inflow.cardiac.peak_time = {} s", text_of(peak)),
+                         text_of(systole)};
+      });
+  s.number("fluid.inflow.cardiac.backflow_amplitude")
+      .at_least(0)
+      .default_to(0.1)
+      .describe("the end-systolic reversed flow's peak, a fraction of the systolic peak (it closes the valve)");
+  s.number("fluid.inflow.cardiac.backflow_duration")
+      .at_least(0)
+      .default_to(0.04)
+      .in_unit("s")
+      .describe("length of the backflow after systole")
+      .check([](const json& backflow, const json& settings) -> std::optional<Violation> {
+        const double systole = at(settings, "fluid.inflow.cardiac.systole").get<double>();
+        const double period = at(settings, "fluid.inflow.period").get<double>();
+        if (systole + backflow.get<double>() < period) return std::nullopt;
+        return Violation{fmt::format("systole + backflow_duration below fluid.inflow.period = {} s", text_of(period)),
+                         fmt::format("{} + {} s", text_of(systole), text_of(backflow))};
+      });
+  s.number_table("fluid.inflow.table", {"time", "value"})
+      .only_when("fluid.inflow.waveform", {"table"})
+      .require_when("fluid.inflow.waveform", {"table"})
+      .check(check_table)
+      .describe(
+          "rows [time (s), value], strictly increasing times, interpolated linearly; the value scales mean_velocity");
+  s.boolean("fluid.inflow.periodic")
+      .only_when("fluid.inflow.waveform", {"table"})
+      .default_to(true)
+      .describe(
+          "true: the table repeats with fluid.inflow.period, its last value joining the first one period on; false: "
+          "the first value holds before the table, the last after it");
+}
+
+/// The outlet's three-element Windkessel.
+void add_windkessel_keys(Schema& s) {
+  s.section("fluid.windkessel")
+      .optional()
+      .only_when("fluid.steady", {false})
+      .describe(
+          "three-element Windkessel outlet: traction -p_out n with p_out = p_c + R_p Q, C dp_c/dt = Q - (p_c - "
+          "p_distal)/R_d, Q the outward flow rate; p_out comes from the previous step's Q (explicit, one step "
+          "lagged). In 2D Q is per unit depth (m^2/s): R in Pa s/m^2, C in m^2/Pa");
+  s.string_list("fluid.windkessel.boundaries")
+      .require()
+      .describe("facet groups of the outlet the Windkessel closes")
+      .check([](const json& groups, const json& settings) -> std::optional<Violation> {
+        const json& traction = at(settings, "fluid.traction.boundaries");
+        for (const json& g : groups)
+          if (traction.is_array() && std::find(traction.begin(), traction.end(), g) != traction.end())
+            return Violation{"groups without a fluid.traction pressure", fmt::format("'{}' in both", text_of(g))};
+        return std::nullopt;
+      });
+  s.number("fluid.windkessel.R_p")
+      .require()
+      .at_least(0)
+      .in_unit("Pa s/m^3 (2D: Pa s/m^2)")
+      .describe("proximal (characteristic) resistance");
+  s.number("fluid.windkessel.C").require().greater_than(0).in_unit("m^3/Pa (2D: m^2/Pa)").describe("compliance");
+  s.number("fluid.windkessel.R_d")
+      .require()
+      .greater_than(0)
+      .in_unit("Pa s/m^3 (2D: Pa s/m^2)")
+      .describe("distal (peripheral) resistance");
+  s.number("fluid.windkessel.p_distal").default_to(0.0).in_unit("Pa").describe("pressure downstream of R_d");
+  s.number("fluid.windkessel.p0").default_to(0.0).in_unit("Pa").describe("the capacitor's pressure p_c at t = 0");
+}
+
+}  // namespace
+
 void add_fluid_keys(Schema& s) {
-  using nlohmann::json;
   s.section("fluid")
       .only_when("problem", {"fluid", "fsi"})
       .describe("incompressible Navier-Stokes, P1-P1 GLS, cG(1)cG(0), ALE");
@@ -72,9 +206,19 @@ void add_fluid_keys(Schema& s) {
   s.number("fluid.inflow.mean_velocity").require().in_unit("m/s").describe("mean inflow velocity Ubar");
   s.string("fluid.inflow.waveform")
       .default_to("constant")
-      .one_of({"constant", "cosine-ramp", "sine"})
-      .describe("cosine-ramp: (1 - cos(pi t/T))/2 for t < T, then 1; sine: sin(pi t/T)");
-  s.number("fluid.inflow.period").greater_than(0).default_to(2.0).in_unit("s").describe("T of the waveform");
+      .one_of({"constant", "cosine-ramp", "sine", "cardiac", "table"})
+      .describe(
+          "cosine-ramp: (1 - cos(pi t/T))/2 for t < T, then 1; sine: sin(pi t/T); cardiac: one heart cycle of "
+          "period T (fluid.inflow.cardiac), repeated, peak 1, so that mean_velocity is the peak plug velocity; "
+          "table: the rows of fluid.inflow.table, interpolated linearly");
+  s.number("fluid.inflow.period")
+      .greater_than(0)
+      .default_from(inflow_period_default)
+      .in_unit("s")
+      .describe(
+          "T of the waveform: 2 (the benchmarks' ramp), 1.124 for cardiac (the valve paper's cycle), the table's "
+          "span for table");
+  add_inflow_cycle_keys(s);
 
   s.section("fluid.traction")
       .optional()
@@ -97,6 +241,8 @@ void add_fluid_keys(Schema& s) {
       .default_to(0.0)
       .in_unit("s")
       .describe("step: duration of the linear ramp down after it (0: a jump)");
+
+  add_windkessel_keys(s);
 
   s.string_list("fluid.no_slip").require().describe("facet groups with u = 0 (walls, body)");
   s.string_list("fluid.symmetry")

@@ -82,6 +82,16 @@ class Checker {
     }
   }
 
+  /// The keys' own checks (KeySpec::check), on the settings with their defaults.
+  void check_relations(const json& settings) const {
+    for (const KeySpec& spec : schema_.keys()) {
+      const json* v = lookup(settings, spec.path);
+      if (v == nullptr || v->is_null()) continue;
+      for (const KeyCheck& check : spec.checks)
+        if (const std::optional<Violation> wrong = check(*v, settings)) fail(spec.path, wrong->expected, wrong->found);
+    }
+  }
+
   void check_choices(const json& settings) const {
     for (const ExclusiveChoice& choice : schema_.choices()) {
       const json* section = lookup(settings, choice.section);
@@ -160,6 +170,9 @@ class Checker {
           check_allowed(spec, path, x);
         }
         break;
+      case KeyType::NumberTable:
+        check_table(spec, v);
+        break;
       case KeyType::Path:
         if (!v.is_string()) wrong();
         check_path(spec, v);
@@ -168,6 +181,19 @@ class Checker {
         if (v.is_null()) v = json::object();  // "output:" with nothing under it
         if (!v.is_object()) wrong();
         break;
+    }
+  }
+
+  /// Every row a list of one finite number per column; a bad row is named by its number.
+  void check_table(const KeySpec& spec, json& v) const {
+    if (!v.is_array()) fail(spec.path, spec.expectation(), describe_found(v));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      json& row = v[i];
+      bool good = row.is_array() && row.size() == spec.columns.size();
+      for (std::size_t j = 0; good && j < row.size(); ++j)
+        good = row[j].is_number() && std::isfinite(row[j].get<double>());
+      if (!good) fail(spec.path, spec.expectation(), fmt::format("row {}: {}", i + 1, describe_found(row)));
+      for (json& x : row) x = x.get<double>();
     }
   }
 
@@ -200,6 +226,7 @@ void validate_case(const Schema& schema, nlohmann::json& settings, const fs::pat
   checker.check_choices(settings);
   checker.fill_defaults(settings);
   checker.check_choices(settings);  // sections created by defaults too
+  checker.check_relations(settings);
 }
 
 }  // namespace fsilab

@@ -90,6 +90,8 @@ void add_case_conditions(NavierStokes& ns) {
     ns.add_velocity_condition(no_slip_condition(ns.mesh(), {group}), {symmetry_axis(ns.mesh(), group)});
   ns.add_velocity_condition(no_slip_condition(ns.mesh(), p.no_slip));
   if (!p.traction.boundaries.empty()) ns.add_traction_condition(traction_condition(ns.mesh(), p.traction));
+  if (!p.windkessel.boundaries.empty())
+    ns.add_windkessel_outlet(facet_tags(ns.mesh(), p.windkessel.boundaries), p.windkessel);
   facet_tags(ns.mesh(), p.outflow);  // only checks that the groups exist
   facet_tags(ns.mesh(), p.flow_rate);
 }

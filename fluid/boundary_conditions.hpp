@@ -1,7 +1,7 @@
 #pragma once
 /// The boundary conditions of a case from its facet groups: the benchmark inflow (parabolic
 /// or plug, with a time waveform), symmetry lines, no-slip walls and a pressure-driven
-/// (traction) boundary.
+/// (traction) boundary, and a Windkessel outlet.
 
 #include "fluid/navier_stokes.hpp"
 
@@ -26,7 +26,7 @@ int symmetry_axis(const Mesh& mesh, const std::string& group);
 TractionCondition traction_condition(const Mesh& mesh, const TractionSettings& traction);
 
 /// The conditions of FluidParameters: inflow, symmetry, then no-slip (which wins at shared
-/// corners), and the traction.
+/// corners), the traction and the Windkessel outlet.
 void add_case_conditions(NavierStokes& ns);
 
 }  // namespace fsilab::fluid

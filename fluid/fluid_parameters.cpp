@@ -14,6 +14,10 @@ double InflowSettings::value(double t) const {
       return t < period ? 0.5 * (1.0 - std::cos(M_PI * t / period)) : 1.0;
     case Waveform::sine:
       return std::sin(M_PI * t / period);
+    case Waveform::cardiac:
+      return cardiac.value(t - period * std::floor(t / period));
+    case Waveform::table:
+      return table.value(t, period);
   }
   return 1.0;
 }
@@ -23,6 +27,47 @@ double TractionSettings::value(double t) const {
   if (t >= duration + ramp) return 0.0;
   return pressure * (1.0 - (t - duration) / ramp);
 }
+
+namespace {
+
+Waveform waveform_of(const std::string& w) {
+  if (w == "cosine-ramp") return Waveform::cosine_ramp;
+  if (w == "sine") return Waveform::sine;
+  if (w == "cardiac") return Waveform::cardiac;
+  if (w == "table") return Waveform::table;
+  return Waveform::constant;
+}
+
+InflowSettings inflow_from_json(const nlohmann::json& in) {
+  InflowSettings s;
+  s.boundaries = in.at("boundaries").get<std::vector<std::string>>();
+  s.profile = in.at("profile") == "plug" ? InflowProfile::plug : InflowProfile::parabolic;
+  s.mean_velocity = in.at("mean_velocity");
+  s.waveform = waveform_of(in.at("waveform"));
+  s.period = in.at("period");
+  if (in.contains("cardiac")) {
+    const auto& c = in.at("cardiac");
+    s.cardiac = {c.at("peak_time"), c.at("systole"), c.at("backflow_amplitude"), c.at("backflow_duration")};
+  }
+  if (in.contains("table")) {
+    for (const auto& row : in.at("table")) s.table.rows.push_back({row.at(0).get<double>(), row.at(1).get<double>()});
+    s.table.periodic = in.at("periodic");
+  }
+  return s;
+}
+
+WindkesselSettings windkessel_from_json(const nlohmann::json& w) {
+  WindkesselSettings s;
+  s.boundaries = w.at("boundaries").get<std::vector<std::string>>();
+  s.R_p = w.at("R_p");
+  s.C = w.at("C");
+  s.R_d = w.at("R_d");
+  s.p_distal = w.at("p_distal");
+  s.p0 = w.at("p0");
+  return s;
+}
+
+}  // namespace
 
 FluidParameters fluid_parameters_from_json(const nlohmann::json& f) {
   FluidParameters p;
@@ -39,15 +84,8 @@ FluidParameters fluid_parameters_from_json(const nlohmann::json& f) {
   p.nonlinear.tolerance = n.at("tolerance");
   p.nonlinear.max_iterations = n.at("max_iterations");
   p.nonlinear.refactor_contraction = n.at("refactor_contraction");
-  if (f.contains("inflow")) {
-    const auto& in = f.at("inflow");
-    p.inflow.boundaries = in.at("boundaries").get<std::vector<std::string>>();
-    p.inflow.profile = in.at("profile") == "plug" ? InflowProfile::plug : InflowProfile::parabolic;
-    p.inflow.mean_velocity = in.at("mean_velocity");
-    const std::string w = in.at("waveform");
-    p.inflow.waveform = w == "cosine-ramp" ? Waveform::cosine_ramp : w == "sine" ? Waveform::sine : Waveform::constant;
-    p.inflow.period = in.at("period");
-  }
+  if (f.contains("inflow")) p.inflow = inflow_from_json(f.at("inflow"));
+  if (f.contains("windkessel")) p.windkessel = windkessel_from_json(f.at("windkessel"));
   if (f.contains("traction")) {
     const auto& tr = f.at("traction");
     p.traction.boundaries = tr.at("boundaries").get<std::vector<std::string>>();

@@ -2,6 +2,8 @@
 /// The fluid's physical and numerical parameters, read once from the case's `fluid:` section
 /// (core/case_schema_fluid.cpp documents every key) and passed `const&` to the solver.
 
+#include "fluid/inflow_waveform.hpp"
+
 #include <nlohmann/json_fwd.hpp>
 
 #include <string>
@@ -14,6 +16,8 @@ enum class Waveform {
   constant,     ///< 1
   cosine_ramp,  ///< (1 - cos(pi t / T)) / 2 for t < T, then 1 (Turek–Hron: T = 2 s)
   sine,         ///< sin(pi t / T) (Schäfer–Turek 2D-3: T = 8 s)
+  cardiac,      ///< one heart cycle of period T, repeated (CardiacWaveform)
+  table,        ///< (time, value) rows, linearly interpolated (WaveformTable)
 };
 
 enum class InflowProfile {
@@ -27,6 +31,8 @@ struct InflowSettings {
   double mean_velocity = 0.0;  ///< Ubar [m/s], in +x
   Waveform waveform = Waveform::constant;
   double period = 2.0;           ///< T of the waveform [s]
+  CardiacWaveform cardiac;       ///< Waveform::cardiac's shape
+  WaveformTable table;           ///< Waveform::table's rows
   double value(double t) const;  ///< waveform(t)
 };
 
@@ -45,6 +51,19 @@ struct TractionSettings {
   double duration = 0.0;         ///< step: how long the full pressure acts [s]
   double ramp = 0.0;             ///< step: the linear ramp down after it [s]; 0 is a jump
   double value(double t) const;  ///< p(t)
+};
+
+/// A three-element Windkessel (R_p, C, R_d) closing the outlet (fluid/windkessel.hpp): the
+/// outlet pressure p_out = p_c + R_p Q, with C dp_c/dt = Q - (p_c - p_distal)/R_d and Q the
+/// outward flow rate through the boundaries. In 2D, Q is per unit depth [m^2/s], so R is in
+/// Pa s/m^2 and C in m^2/Pa (in 3D Pa s/m^3 and m^3/Pa).
+struct WindkesselSettings {
+  std::vector<std::string> boundaries;  ///< facet groups of the outlet; empty: none
+  double R_p = 0.0;                     ///< proximal (characteristic) resistance
+  double C = 1.0;                       ///< compliance
+  double R_d = 1.0;                     ///< distal (peripheral) resistance
+  double p_distal = 0.0;                ///< pressure downstream of R_d [Pa]
+  double p0 = 0.0;                      ///< the capacitor's pressure at t = 0 [Pa]
 };
 
 /// The simplified GLS stabilization of the paper, eq. (14):
@@ -87,6 +106,7 @@ struct FluidParameters {
   NonlinearSettings nonlinear;
   InflowSettings inflow;             ///< no boundaries: no inflow condition
   TractionSettings traction;         ///< no boundaries: none
+  WindkesselSettings windkessel;     ///< no boundaries: none
   std::vector<std::string> no_slip;  ///< facet groups with u = 0
   /// Straight facet groups normal to a coordinate axis (a symmetry line): u.n = 0, and the
   /// tangential traction is left natural (zero).

@@ -1,7 +1,7 @@
 #include "fluid/navier_stokes.hpp"
 
-#include "core/facet_normal.hpp"
 #include "core/lagrange.hpp"
+#include "fluid/facet_integrals.hpp"
 #include "fluid/gls_cell.hpp"
 #include "fluid/nonlinear_measures.hpp"
 #include "core/nonlinear_solver.hpp"
@@ -16,14 +16,6 @@
 #include <map>
 
 namespace fsilab::fluid {
-
-namespace {
-
-bool marked(const std::vector<int>& markers, int tag) {
-  return std::find(markers.begin(), markers.end(), tag) != markers.end();
-}
-
-}  // namespace
 
 NavierStokes::NavierStokes(Mesh& mesh, const FluidParameters& parameters, const Teuchos::ParameterList& solver)
     : mesh_(&mesh),
@@ -111,23 +103,11 @@ void NavierStokes::assemble(la::FECrsMatrix* A, la::FEMultiVector& b, const la::
 }
 
 void NavierStokes::add_tractions(double* b, double t, double k, bool steady) const {
-  const Mesh& mesh = *mesh_;
-  const int d = dim(), nc = d + 1;
   for (const TractionCondition& tc : tractions_) {
     // The time mean over the step, as the Dirichlet data: the momentum equation is tested at
     // the midpoint Ū.
     const double p = steady ? tc.pressure(t) : 0.5 * (tc.pressure(t) + tc.pressure(t - k));
-    if (p == 0.0) continue;
-    for (int f = 0; f < mesh.num_facets(); ++f) {
-      if (!marked(tc.markers, mesh.facet_marker[f])) continue;
-      const std::array<double, 3> a = outward_area_normal(mesh, f);
-      const int c = mesh.facet_cell[f];
-      const int* dofs = assembler_.cell_dofs(c);
-      // A P1 test function integrates to |facet| / d over the facet.
-      for (int j = 0; j <= d; ++j)
-        if (j != mesh.facet_local_index[f])
-          for (int e = 0; e < d; ++e) b[dofs[j * nc + e]] -= p * a[e] / d;
-    }
+    if (p != 0.0) add_pressure_traction(*mesh_, assembler_, tc.markers, p, b);
   }
 }
 
@@ -196,31 +176,34 @@ StepResult NavierStokes::iterate(double t, double k, bool steady) {
   return result;
 }
 
-StepResult NavierStokes::step(double t, double k) { return iterate(t, k, false); }
+void NavierStokes::add_windkessel_outlet(std::vector<int> markers, const WindkesselSettings& settings) {
+  windkessel_markers_ = std::move(markers);
+  windkessel_ = std::make_shared<WindkesselOutlet>(settings, flow_rate(windkessel_markers_));
+  add_traction_condition({windkessel_markers_, [outlet = windkessel_](double) { return outlet->applied_pressure(); }});
+}
 
-StepResult NavierStokes::solve_steady(double t) { return iterate(t, 0.0, true); }
+StepResult NavierStokes::step(double t, double k) {
+  if (windkessel_) windkessel_->begin_step(t, k);
+  const StepResult result = iterate(t, k, false);
+  if (windkessel_) windkessel_->end_step(flow_rate(windkessel_markers_));
+  return result;
+}
+
+StepResult NavierStokes::solve_steady(double t) {
+  if (windkessel_)
+    throw std::runtime_error("fluid.windkessel: the outlet's Windkessel needs a transient run (fluid.steady: false)");
+  return iterate(t, 0.0, true);
+}
 
 std::array<double, 3> NavierStokes::force_on(const std::vector<int>& markers) const {
   return residual_force(assembler_, *residual_, markers, dim(), mesh_->comm);
 }
 
 double NavierStokes::flow_rate(const std::vector<int>& markers) const {
-  const Mesh& mesh = *mesh_;
-  const int d = dim(), nc = d + 1;
   la::Vector ghosted(space_.overlap_map());
   space_.to_ghosted(*solution_, ghosted);
-  auto u = ghosted.getData(0);
-  double local = 0.0, global = 0.0;
-  for (int f = 0; f < mesh.num_facets(); ++f) {
-    if (!marked(markers, mesh.facet_marker[f])) continue;
-    const std::array<double, 3> a = outward_area_normal(mesh, f);
-    const int* dofs = assembler_.cell_dofs(mesh.facet_cell[f]);
-    // U is linear on the flat facet: its mean is the mean of the facet's vertex values.
-    for (int j = 0; j <= d; ++j)
-      if (j != mesh.facet_local_index[f])
-        for (int e = 0; e < d; ++e) local += u[dofs[j * nc + e]] * a[e] / d;
-  }
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh.comm);
+  double local = local_flow_rate(*mesh_, assembler_, ghosted.getData(0).getRawPtr(), markers), global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh_->comm);
   return global;
 }
 

@@ -32,7 +32,8 @@
 /// the facet term -(p n, v)_Gamma on the right-hand side, p taken as the mean of p(t - k) and
 /// p(t) like the Dirichlet data. It is the natural condition of the viscous form, so with the
 /// symmetric form it means sigma n = -p n and with the laplacian form mu du/dn - p n = -p n;
-/// a do-nothing boundary is p = 0.
+/// a do-nothing boundary is p = 0. A Windkessel outlet (add_windkessel_outlet) is such a
+/// pressure, p_out from the 0D model held over each step (windkessel_outlet.hpp).
 ///
 /// Not implemented yet: body forces, the split (pressure / momentum) iteration of Unicorn.
 
@@ -43,6 +44,7 @@
 #include "core/nonlinear_solver.hpp"
 #include "fluid/fluid_parameters.hpp"
 #include "fluid/velocity_conditions.hpp"
+#include "fluid/windkessel_outlet.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -93,6 +95,12 @@ class NavierStokes {
   /// follows). It wins over every velocity condition at shared nodes.
   void add_mesh_velocity_condition(const std::vector<int>& markers);
   void add_traction_condition(TractionCondition condition);
+  /// The traction -p_out n on the facets of `markers`, p_out from the Windkessel of `settings`,
+  /// which every step() begins at its start time and advances with the step's outward flow
+  /// rate through those facets.
+  void add_windkessel_outlet(std::vector<int> markers, const WindkesselSettings& settings);
+  /// The outlet's Windkessel, or nullptr.
+  const WindkesselOutlet* windkessel() const { return windkessel_.get(); }
   /// Fixes P at the mesh vertex nearest to `point` (for enclosed flows, where P is otherwise
   /// determined only up to a constant).
   void pin_pressure(const std::array<double, 3>& point, double value);
@@ -139,6 +147,8 @@ class NavierStokes {
   VelocityConditions conditions_;
   std::vector<int> mesh_velocity_dofs_;  ///< where u = M (add_mesh_velocity_condition)
   std::vector<TractionCondition> tractions_;
+  std::shared_ptr<WindkesselOutlet> windkessel_;  ///< shared with its traction condition
+  std::vector<int> windkessel_markers_;
   int pinned_dof_ = -1;  ///< owned local dof of the pinned pressure, or -1
   double pinned_value_ = 0.0;
 };

@@ -61,6 +61,10 @@ class Quantities {
       }
     }
     for (const auto& [name, tags] : flow_rate_) v.push_back({name, ns_->flow_rate(tags)});
+    if (const WindkesselOutlet* outlet = ns_->windkessel()) {
+      v.push_back({"p_windkessel", outlet->outlet_pressure()});
+      v.push_back({"Q_windkessel", outlet->model().flow_rate()});
+    }
     if (!probes_.empty()) {
       la::Vector ghosted(ns_->space().overlap_map());
       ns_->space().to_ghosted(ns_->solution(), ghosted);

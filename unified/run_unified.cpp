@@ -6,6 +6,7 @@
 #include "core/time_loop.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/mesh_quality.hpp"
+#include "fluid/windkessel_outlet.hpp"
 #include "solid/solid_case.hpp"
 #include "unified/field_output.hpp"
 #include "unified/unified_continuum.hpp"
@@ -64,8 +65,19 @@ class UnifiedStepper final : public TimeStepper {
     if (output_) output_->write(0.0);
   }
 
+  /// A Windkessel closes the outlet `markers` from now on (explicit, windkessel_outlet.hpp).
+  void close_outlet(std::vector<int> markers, const fluid::WindkesselSettings& settings) {
+    windkessel_markers_ = std::move(markers);
+    windkessel_ = std::make_unique<fluid::WindkesselOutlet>(settings, uc_.flow_rate(windkessel_markers_));
+  }
+
   void advance(long n, double t, double dt, StepReport& row, StepQuantities& quantities) override {
+    if (windkessel_) {
+      windkessel_->begin_step(t, dt);
+      uc_.set_boundary_pressure(windkessel_markers_, windkessel_->applied_pressure());
+    }
     const UnifiedStepResult r = uc_.step(t, dt);
+    if (windkessel_) windkessel_->end_step(uc_.flow_rate(windkessel_markers_));
     record_.add_phase_seconds("assembly", r.assembly_seconds);
     record_.add_phase_seconds("solve", r.solve_seconds);
     record_.add_phase_seconds("mesh_motion", r.mesh_seconds);
@@ -87,6 +99,10 @@ class UnifiedStepper final : public TimeStepper {
     const auto f = uc_.force_on(body_);
     quantities.push_back({"drag", f[0]});
     quantities.push_back({"lift", f[1]});
+    if (windkessel_) {
+      quantities.push_back({"p_windkessel", windkessel_->outlet_pressure()});
+      quantities.push_back({"Q_windkessel", windkessel_->model().flow_rate()});
+    }
     row.values.push_back({"residual", r.residual_norm});
     row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
     row.values.push_back({"min_quality", fluid_quality});
@@ -121,12 +137,19 @@ class UnifiedStepper final : public TimeStepper {
     state.time = time;
     state.step = step;
     state.metadata = {{"run", run}};
+    if (windkessel_)
+      state.metadata["windkessel"] = {{"p_c", windkessel_->model().capacitor_pressure()},
+                                      {"Q", windkessel_->model().flow_rate()}};
     uc_.write_checkpoint(path, state);
   }
   ResumedState read_checkpoint(const std::string& path, double dt, bool new_dt_allowed) override {
     ResumedState r;
     r.state = uc_.read_checkpoint(path);
     r.run = r.state.metadata.at("run");
+    if (windkessel_ && r.state.metadata.contains("windkessel")) {
+      const json& w = r.state.metadata.at("windkessel");
+      windkessel_->restore(r.state.time, {w.at("p_c").get<double>(), w.at("Q").get<double>()});
+    }
     const double written_dt = r.run.at("dt").get<double>();
     r.new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
     if (r.new_dt && !new_dt_allowed)
@@ -164,6 +187,8 @@ class UnifiedStepper final : public TimeStepper {
   std::vector<int> body_;
   std::unique_ptr<FieldOutput> output_;
   int output_interval_;
+  std::unique_ptr<fluid::WindkesselOutlet> windkessel_;  ///< closes the outlet, or null
+  std::vector<int> windkessel_markers_;
   long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
 };
 
@@ -219,6 +244,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
     output = std::make_unique<FieldOutput>(uc, reference_x, record.directory().string());
   UnifiedStepper stepper(uc, record, continuum_settings, sc.probe, body, std::move(output),
                          settings.at("output").at("interval"));
+  if (!fp.windkessel.boundaries.empty())
+    stepper.close_outlet(fluid::facet_tags(mesh, fp.windkessel.boundaries), fp.windkessel);
   run_time_loop(stepper, time_loop_settings(settings, "unified"), record);
 }
 

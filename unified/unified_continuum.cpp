@@ -1,6 +1,7 @@
 #include "unified/unified_continuum.hpp"
 
 #include "core/run_record.hpp"
+#include "fluid/facet_integrals.hpp"
 #include "fluid/nonlinear_measures.hpp"
 #include "unified/elastic_solid_kernel.hpp"
 #include "unified/fluid_cell_quality.hpp"
@@ -117,6 +118,18 @@ void UnifiedContinuum::set_outflow(const std::vector<int>& markers) {
   outflow_pressure_dofs_ = assembler_.boundary_dofs(markers, dim());
 }
 
+void UnifiedContinuum::set_boundary_pressure(const std::vector<int>& markers, double pressure) {
+  boundary_traction_.set_pressure(markers, pressure);
+}
+
+double UnifiedContinuum::flow_rate(const std::vector<int>& markers) const {
+  la::Vector ghosted(space_.overlap_map());
+  space_.to_ghosted(*solution_, ghosted);
+  double local = fluid::local_flow_rate(*mesh_, assembler_, ghosted.getData(0).getRawPtr(), markers), global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh_->comm);
+  return global;
+}
+
 DirichletBC UnifiedContinuum::dirichlet(double t, double k) const {
   std::map<int, double> values = conditions_.values(space_, t, k, false);
   for (int dof : solid_pressure_dofs_) values[dof] = 0.0;
@@ -182,6 +195,7 @@ nonlinear::Linearization UnifiedContinuum::linearize(const la::Vector& w_ghosted
   auto r_fe = assembler_.new_rhs();
   const bool valid = dim() == 2 ? assemble<2>(J.get(), *rhs_fe, *r_fe, w_ghosted, old_ghosted, k)
                                 : assemble<3>(J.get(), *rhs_fe, *r_fe, w_ghosted, old_ghosted, k);
+  boundary_traction_.add_to(*mesh_, assembler_, rhs_fe->getDataNonConst(0).getRawPtr());
   if (jacobian) Assembler::finish(*J);
   auto r = Assembler::finish(*rhs_fe);
   r->scale(-1.0);  // the assembly gives -r

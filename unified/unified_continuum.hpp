@@ -43,6 +43,7 @@
 #include "fluid/navier_stokes.hpp"
 #include "fluid/quality_smoother.hpp"
 #include "solid/material.hpp"
+#include "unified/boundary_traction.hpp"
 #include "unified/continuum_mesh_motion.hpp"
 #include "unified/elastic_solid_parameters.hpp"
 #include "unified/material_probe.hpp"
@@ -132,6 +133,13 @@ class UnifiedContinuum {
   /// (alone a Neumann problem); the coupled solve does not need them.
   void set_outflow(const std::vector<int>& markers);
 
+  /// The traction -pressure n on the facets of `markers` (n outward, on the current mesh) in
+  /// the steps from now on, until set again (boundary_traction.hpp): an outlet's pressure.
+  void set_boundary_pressure(const std::vector<int>& markers, double pressure);
+  /// Volume flow rate of U^n through the facets of `markers`, int U.n ds with n outward on the
+  /// current mesh (per unit depth in 2D). Collective.
+  double flow_rate(const std::vector<int>& markers) const;
+
   /// Advances from t - k to t, cutting the step back if it must. Throws Diverged.
   UnifiedStepResult step(double t, double k);
 
@@ -209,6 +217,7 @@ class UnifiedContinuum {
   Teuchos::RCP<la::Vector> solution_, fluid_residual_;
   std::vector<double> mesh_velocity_;
   fluid::VelocityConditions conditions_;
+  BoundaryTraction boundary_traction_;
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
   std::vector<int> outflow_pressure_dofs_;
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
