@@ -1,6 +1,6 @@
 #include "unified/boundary_measures.hpp"
 
-#include "core/facet_normal.hpp"
+#include "fluid/facet_integrals.hpp"
 
 #include <mpi.h>
 
@@ -29,16 +29,9 @@ double sum_over_facets(const Assembler& assembler, const std::vector<int>& marke
 
 double facet_flow_rate(const Assembler& assembler, const la::Vector& w_ghosted, const std::vector<int>& markers) {
   const Mesh& mesh = assembler.space().mesh();
-  const int d = mesh.dim, nc = d + 1;
-  auto w = w_ghosted.getData(0);
-  return sum_over_facets(assembler, markers, [&](int f, const int* dofs) {
-    const std::array<double, 3> a = outward_area_normal(mesh, f);
-    double q = 0.0;
-    for (int j = 0; j <= d; ++j)
-      if (j != mesh.facet_local_index[f])
-        for (int e = 0; e < d; ++e) q += w[dofs[j * nc + e]] * a[e] / d;
-    return q;
-  });
+  double local = fluid::local_flow_rate(mesh, assembler, w_ghosted.getData(0).getRawPtr(), markers), global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh.comm);
+  return global;
 }
 
 double facet_mean_pressure(const Assembler& assembler, const la::Vector& w_ghosted, const std::vector<int>& markers) {

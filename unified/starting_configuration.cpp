@@ -92,7 +92,13 @@ int bend_to_starting_configuration(Mesh& mesh, const std::vector<char>& solid_ce
   uc.add_velocity_condition(fluid::no_slip_condition(mesh, held));
   uc.set_prestress(leaflet_bending_stress(mesh, solid_cell, start.leaflets, start.axis_point, start.sigma0));
   const int steps = std::max(1, static_cast<int>(std::lround(start.duration / start.dt)));
-  for (int n = 1; n <= steps; ++n) uc.step(n * start.dt, start.dt);
+  int cut_backs = 0;
+  for (int n = 1; n <= steps; ++n) {
+    cut_backs += uc.step(n * start.dt, start.dt).cut_backs;
+    if (mesh.rank() == 0 && (n % 10 == 0 || n == steps))
+      std::cout << fmt::format("  starting configuration: step {} of {} (cut-backs so far {})\n", n, steps, cut_backs)
+                << std::flush;
+  }
   if (mesh.rank() == 0)
     std::cout << fmt::format(
         "  starting configuration: the leaflets bent by {} Pa at rest for {} s ({} steps), "

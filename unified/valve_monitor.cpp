@@ -1,5 +1,6 @@
 #include "unified/valve_monitor.hpp"
 
+#include "core/valve_phases.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "solid/von_mises.hpp"
 #include "unified/boundary_measures.hpp"
@@ -96,10 +97,12 @@ void ValveMonitor::after_step(UnifiedContinuum& uc, double t, StepQuantities& qu
     }
     quantities.push_back({"d_min", contact_->minimal_distance()});
     quantities.push_back({"contact", contact_->closed() ? 1.0 : 0.0});
-    quantities.push_back({"opening_area", contact_->opening(uc.mesh())});
-  } else {
-    quantities.push_back({"opening_area", facet_group_measure(uc.mesh(), closing_)});
   }
+  const double area = contact_ ? contact_->opening(uc.mesh()) : facet_group_measure(uc.mesh(), closing_);
+  quantities.push_back({"opening_area", area});
+  times_.push_back(t);
+  areas_.push_back(area);
+  contacts_.push_back(contact_ && contact_->closed() ? 1 : 0);
   const la::Vector w = uc.ghosted_solution();
   quantities.push_back({"flow_rate", -facet_flow_rate(uc.assembler(), w, inlet_)});  // inflow positive
   quantities.push_back({"pressure_drop", facet_mean_pressure(uc.assembler(), w, upstream_) -
@@ -108,11 +111,26 @@ void ValveMonitor::after_step(UnifiedContinuum& uc, double t, StepQuantities& qu
     quantities.push_back({fmt::format("von_mises_{}", i + 1), von_mises_max(uc, leaflet_cells_[i])});
 }
 
-std::vector<double> ValveMonitor::state() const { return contact_ ? contact_->state() : std::vector<double>{}; }
+void ValveMonitor::finish(RunRecord& record) const {
+  record.set_quantity("valve_contact", {{"events", events_}});
+  if (times_.size() < 2) return;
+  record.set_quantity("valve_phases", to_json(detect_valve_phases(times_, areas_, contact_ ? contacts_ : std::vector<int>{})));
+}
 
-void ValveMonitor::restore(const std::vector<double>& state, const nlohmann::json& events) {
-  events_ = events;
-  if (contact_) contact_->restore(state);
+json ValveMonitor::state() const {
+  return {{"contact", contact_ ? contact_->state() : std::vector<double>{}},
+          {"events", events_},
+          {"time", times_},
+          {"area", areas_},
+          {"in_contact", contacts_}};
+}
+
+void ValveMonitor::restore(const json& state) {
+  events_ = state.at("events");
+  times_ = state.at("time").get<std::vector<double>>();
+  areas_ = state.at("area").get<std::vector<double>>();
+  contacts_ = state.at("in_contact").get<std::vector<int>>();
+  if (contact_) contact_->restore(state.at("contact").get<std::vector<double>>());
 }
 
 }  // namespace fsilab::unified

@@ -5,6 +5,7 @@
 /// (mean pressure upstream minus downstream), and the largest von Mises stress of each
 /// leaflet (paper eq. 16, of the leaflet's cells at its surface, where bending puts it).
 
+#include "core/run_record.hpp"
 #include "core/time_loop.hpp"
 #include "unified/contact.hpp"
 
@@ -26,10 +27,13 @@ class ValveMonitor {
   /// After the step that ended at t: switches the contact, adds the step's quantities.
   void after_step(UnifiedContinuum& uc, double t, StepQuantities& quantities);
 
+  /// The phases of the opening (core/valve_phases.hpp) and the contact events, into summary.json.
+  void finish(RunRecord& record) const;
   /// Contact events (time, closed/released) so far.
   const nlohmann::json& events() const { return events_; }
-  std::vector<double> state() const;
-  void restore(const std::vector<double>& state, const nlohmann::json& events);
+  /// The switch's state, the events and the opening's series, for a checkpoint, and back.
+  nlohmann::json state() const;
+  void restore(const nlohmann::json& state);
 
  private:
   double von_mises_max(const UnifiedContinuum& uc, const std::vector<char>& cells) const;
@@ -40,6 +44,8 @@ class ValveMonitor {
   std::vector<int> closing_, inlet_, upstream_, downstream_;
   double shear_modulus_ = 0.0;
   nlohmann::json events_ = nlohmann::json::array();
+  std::vector<double> times_, areas_;  ///< the opening's series, for its phases
+  std::vector<int> contacts_;
 };
 
 }  // namespace fsilab::unified

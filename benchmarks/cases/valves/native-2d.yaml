@@ -17,10 +17,10 @@ geometry:
   file: ../../geometry/native_valve_2d.geo
   dim: 2
   level: 0
-  parameters: {h: 0.0015, h_valve: 0.0008, h_leaflet: 0.0003}
+  parameters: {h: 0.002, h_valve: 0.0012, h_leaflet: 0.0004}
 
 time:
-  dt: 0.0005
+  dt: 0.001
   end: 1.124
 
 fluid:
@@ -29,9 +29,14 @@ fluid:
   inflow:
     boundaries: [inlet]
     profile: plug
-    mean_velocity: 1.0
-    waveform: cosine-ramp
-    period: 0.1
+    mean_velocity: 1.0        # m/s: the systolic peak (healthy adults 1.0-1.3 m/s)
+    waveform: cardiac
+    period: 1.124             # s: one heart cycle (the paper's)
+    cardiac:
+      peak_time: 0.1          # s
+      systole: 0.33           # s: forward ejection (0.27-0.33 s at 75 bpm)
+      backflow_amplitude: 0.2 # of the peak: the end-systolic reversal that closes the valve
+      backflow_duration: 0.06 # s: about 4 % of the stroke volume flows back
   no_slip: [wall]
   outflow: [outlet]
   body: [leaflet_1, leaflet_2]
@@ -52,16 +57,17 @@ coupling:
 valve:
   leaflets: [leaflet_1, leaflet_2]
   closing: [closing]
-  contact_threshold: 5.0e-4   # m: about two leaflet cells
+  contact_threshold: 2.0e-3   # m: 5 % of the orifice; the whole opening then closes at once (paper §3.6)
   cycle: 1.124                # s: released at the next systole
   under: [-1.0, 0.0]          # the cells upstream of the closing segment close
-  start_stress: 1.5e4         # Pa: bends the open leaflets about 5 mm inwards at rest (paper §4.1.3)
+  start_stress: 0.0           # Pa: > 0 bends the open leaflets inwards at rest first (paper §4.1.3)
   start_duration: 0.05        # s
 
 unified:
   solid_incompressible: true
   solid_stress: deformation-gradient
   quality_threshold: 0.75
+  quality_steps: 8            # pseudo-steps of the quality smoother: the tips sweep 20 mm
   max_cut_backs: 5
 
 solver:
