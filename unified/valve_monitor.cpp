@@ -114,7 +114,8 @@ void ValveMonitor::after_step(UnifiedContinuum& uc, double t, StepQuantities& qu
 void ValveMonitor::finish(RunRecord& record) const {
   record.set_quantity("valve_contact", {{"events", events_}});
   if (times_.size() < 2) return;
-  record.set_quantity("valve_phases", to_json(detect_valve_phases(times_, areas_, contact_ ? contacts_ : std::vector<int>{})));
+  record.set_quantity("valve_phases",
+                      to_json(detect_valve_phases(times_, areas_, contact_ ? contacts_ : std::vector<int>{})));
 }
 
 json ValveMonitor::state() const {
