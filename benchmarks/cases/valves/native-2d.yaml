@@ -21,7 +21,7 @@ geometry:
 
 time:
   dt: 0.001
-  end: 1.124
+  end: 1.2                    # one cycle and the start of the next (the release)
 
 fluid:
   rho: 1060.0
@@ -35,8 +35,12 @@ fluid:
     cardiac:
       peak_time: 0.1          # s
       systole: 0.33           # s: forward ejection (0.27-0.33 s at 75 bpm)
-      backflow_amplitude: 0.2 # of the peak: the end-systolic reversal that closes the valve
-      backflow_duration: 0.06 # s: about 4 % of the stroke volume flows back
+      # The end-systolic reversal that closes the valve. With the inlet a Dirichlet boundary
+      # the ventricle is a closed chamber once the inflow stops, so the leaflets' closing
+      # sweep must flow back through it: about 9 % of the stroke volume in this section
+      # (0.2 for 60 ms left the tips 7.5 mm apart, and in diastole they sprang back open).
+      backflow_amplitude: 0.4 # of the peak
+      backflow_duration: 0.08 # s
   no_slip: [wall]
   outflow: [outlet]
   body: [leaflet_1, leaflet_2]
@@ -57,7 +61,7 @@ coupling:
 valve:
   leaflets: [leaflet_1, leaflet_2]
   closing: [closing]
-  contact_threshold: 2.0e-3   # m: 5 % of the orifice; the whole opening then closes at once (paper §3.6)
+  contact_threshold: 2.5e-3   # m: 6 % of the orifice; the whole opening then closes at once (paper §3.6)
   cycle: 1.124                # s: released at the next systole
   under: [-1.0, 0.0]          # the cells upstream of the closing segment close
   start_stress: 0.0           # Pa: > 0 bends the open leaflets inwards at rest first (paper §4.1.3)
