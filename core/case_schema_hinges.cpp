@@ -1,7 +1,7 @@
-// The case-file keys of hinged rigid leaflets (a bileaflet mechanical valve, issue 19 D): the
-// hinges, their stops and the paper's §4.2.3 rules, read by coupling/hinged_problem.cpp (the
-// rigid partitioned model). Angles are the plate's angle from the valve plane in degrees, as
-// benchmarks/geometry/bmhv_2d.geo draws them.
+// The case-file keys of hinged leaflets (a bileaflet mechanical valve, issue 19 D): the hinges,
+// their stops and the paper's §4.2.3 rules, read by coupling/hinged_problem.cpp (the rigid
+// partitioned model) and unified/hinge_constraint.cpp (the stiff elastic plates). Angles are the plate's angle from the
+// valve plane in degrees, as benchmarks/geometry/bmhv_2d.geo draws them.
 #include "core/case_schema.hpp"
 
 namespace fsilab {
@@ -12,8 +12,9 @@ void add_hinge_keys(Schema& s) {
       .only_when("problem", {"fsi"})
       .optional()
       .describe(
-          "rigid leaflets on hinges (I theta'' = M, ARKODE) instead of the elastic solid: the partitioned "
-          "strategies couple them to the fluid region; their facet groups are the interface");
+          "leaflets on hinges: under the partitioned strategies rigid (I theta'' = M, ARKODE) and coupled to the "
+          "fluid region through their facet groups; under strategy unified the solid region's very stiff plates, "
+          "held at a mesh vertex on each hinge point, with the same stops and rules");
   s.string_list("hinges.leaflets").require().describe("facet groups of the plates' boundaries, one per leaflet");
   s.number_list("hinges.points").require().in_unit("m").describe("hinge points, x and y per leaflet");
   s.number_list("hinges.opening_sense")

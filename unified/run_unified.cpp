@@ -8,6 +8,7 @@
 #include "fluid/mesh_quality.hpp"
 #include "solid/solid_case.hpp"
 #include "unified/field_output.hpp"
+#include "unified/hinge_constraint.hpp"
 #include "unified/starting_configuration.hpp"
 #include "unified/unified_continuum.hpp"
 #include "unified/valve_monitor.hpp"
@@ -91,11 +92,14 @@ class UnifiedStepper final : public TimeStepper {
     quantities.push_back({"drag", f[0]});
     quantities.push_back({"lift", f[1]});
     if (valve_) valve_->after_step(uc_, t, quantities);
+    if (hinges_) hinges_->after_step(t, dt, quantities);
     row.values.push_back({"residual", r.residual_norm});
     row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
     row.values.push_back({"min_quality", fluid_quality});
     row.values.push_back({"quality_smoothings", static_cast<double>(uc_.quality_smoothings())});
   }
+
+  void set_hinges(std::unique_ptr<HingeConstraint> hinges) { hinges_ = std::move(hinges); }
 
   void after_step(long n, double t) override {
     if (output_ && n % output_interval_ == 0) {
@@ -126,6 +130,7 @@ class UnifiedStepper final : public TimeStepper {
     state.step = step;
     state.metadata = {{"run", run}};
     if (valve_) state.metadata["valve"] = {{"state", valve_->state()}, {"events", valve_->events()}};
+    if (hinges_) state.metadata["hinges"] = hinges_->state();
     uc_.write_checkpoint(path, state);
   }
   ResumedState read_checkpoint(const std::string& path, double dt, bool new_dt_allowed) override {
@@ -133,6 +138,7 @@ class UnifiedStepper final : public TimeStepper {
     r.state = uc_.read_checkpoint(path);
     r.run = r.state.metadata.at("run");
     if (valve_) valve_->restore(r.state.metadata.at("valve").at("state"), r.state.metadata.at("valve").at("events"));
+    if (hinges_) hinges_->restore(r.state.metadata.at("hinges"));
     const double written_dt = r.run.at("dt").get<double>();
     r.new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
     if (r.new_dt && !new_dt_allowed)
@@ -152,6 +158,7 @@ class UnifiedStepper final : public TimeStepper {
       record.set_quantity("factorizations", {{"total", total_factorizations_}});
     record.set_quantity("quality_smoothings", {{"total", uc_.quality_smoothings()}});
     if (valve_) record.set_quantity("valve_contact", {{"events", valve_->events()}});
+    if (hinges_) record.set_quantity("hinge_events", hinges_->events());
     record.set_quantity("stress_state_drift", {{"value", uc_.stress_state_drift()}});
     if (settings_.rate_form) record.set_quantity("rate_stress_drift", {{"value", uc_.rate_stress_drift()}});
     if (settings_.solid_incompressible) {
@@ -172,6 +179,7 @@ class UnifiedStepper final : public TimeStepper {
   std::unique_ptr<FieldOutput> output_;
   int output_interval_;
   std::unique_ptr<ValveMonitor> valve_;
+  std::unique_ptr<HingeConstraint> hinges_;  ///< the bileaflet valve's model (a), hinge_constraint.hpp
   long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
 };
 
@@ -229,6 +237,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   uc.add_velocity_condition(fluid::no_slip_condition(mesh, walls));
   uc.set_outflow(fluid::facet_tags(mesh, fp.outflow));
   const std::vector<int> body = fluid::facet_tags(mesh, fp.body);
+  std::unique_ptr<HingeConstraint> hinges;  // before the first output: the plates start at initial_angle
+  if (settings.contains("hinges")) hinges = std::make_unique<HingeConstraint>(uc, settings.at("hinges"));
 
   long long solid_cells = 0, local = std::count(solid_cell.begin(), solid_cell.end(), 1);
   MPI_Allreduce(&local, &solid_cells, 1, MPI_LONG_LONG, MPI_SUM, mesh.comm);
@@ -248,6 +258,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   }
   UnifiedStepper stepper(uc, record, continuum_settings, sc.probe, body, std::move(output),
                          settings.at("output").at("interval"), std::move(valve));
+  stepper.set_hinges(std::move(hinges));
   run_time_loop(stepper, time_loop_settings(settings, "unified"), record);
 }
 

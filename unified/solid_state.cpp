@@ -69,6 +69,18 @@ void SolidState::begin_state(int c) {
   tau_[c] = Eigen::Matrix3d::Zero();
 }
 
+void SolidState::follow_geometry() {
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    if (!solid_[c]) continue;
+    const Eigen::Matrix3d F = cell_jacobian(*mesh_, c) * G0_inv_[c];
+    if (rate_form_) {
+      const Eigen::Matrix3d Q = F * F_[c].inverse();
+      tau_[c] = Q * tau_[c] * Q.transpose();
+    }
+    F_[c] = F;
+  }
+}
+
 void SolidState::end_state(int c) {
   solid_[c] = 0;
   F_[c] = Eigen::Matrix3d::Identity();

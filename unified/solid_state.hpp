@@ -49,6 +49,10 @@ class SolidState {
   /// current cell, F = I, tau = 0, so that it joins stress-free (a contact-closed cell, or a
   /// leaflet whose starting stress is reset).
   void begin_state(int c);
+  /// Every solid cell's F becomes its geometry's, J J_0^{-1}, after the mesh was moved between
+  /// steps; with the rate form tau turns with it, Q tau Q^T for Q = F_new F_old^{-1} (the
+  /// rotation, for a rigid placement).
+  void follow_geometry();
   /// Cell c carries no state any more (a contact-closed cell released to the fluid).
   void end_state(int c);
   bool carries_state(int c) const { return solid_[c] != 0; }

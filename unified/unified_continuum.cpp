@@ -159,8 +159,26 @@ void UnifiedContinuum::set_outflow(const std::vector<int>& markers) {
   outflow_pressure_dofs_ = assembler_.boundary_dofs(markers, dim());
 }
 
+void UnifiedContinuum::hold_velocity(std::vector<int> dofs) {
+  if (dofs != held_velocity_dofs_) reuse_ = FactorizationReuse(settings_.refactor_contraction);  // another Jacobian
+  held_velocity_dofs_ = std::move(dofs);
+}
+
+void UnifiedContinuum::place_solid(const std::vector<int>& vertices, const std::vector<double>& x) {
+  const int d = dim();
+  const std::vector<double> before = mesh_->x;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    if (!solid_vertex_[vertices[i]]) throw std::invalid_argument("unified: place_solid moves solid vertices only");
+    for (int a = 0; a < d; ++a) mesh_->x[static_cast<std::size_t>(vertices[i]) * d + a] = x[i * d + a];
+  }
+  if (quality_smoother_) motion_->smooth_from(before);  // as move_mesh: the smoother's corrections stay
+  else motion_->smooth();
+  solid_state_.follow_geometry();
+}
+
 DirichletBC UnifiedContinuum::dirichlet(double t, double k) const {
   std::map<int, double> values = conditions_.values(space_, t, k, false);
+  for (int dof : held_velocity_dofs_) values[dof] = 0.0;
   for (int dof : solid_pressure_dofs_) values[dof] = 0.0;
   DirichletBC bc;
   for (const auto& [dof, g] : values) bc.dofs.push_back(dof), bc.values.push_back(g);

@@ -136,6 +136,17 @@ class UnifiedContinuum {
   /// The do-nothing outflow boundaries, where the split iteration anchors its pressure block
   /// (alone a Neumann problem); the coupled solve does not need them.
   void set_outflow(const std::vector<int>& markers);
+  /// Zero velocity at these owned velocity dofs from the next step on, beside the conditions:
+  /// a vertex set that no facet group names (a hinge's axis, a leaflet locked at its stop).
+  /// Replaces the set before.
+  void hold_velocity(std::vector<int> dofs);
+  /// Between steps, moves the listed local solid vertices to `x` (dim coordinates each): a
+  /// rigid placement of a solid part (a leaflet turned to its start, or back onto its stop).
+  /// The fluid part of the mesh follows by the smoother, each solid cell's state follows its
+  /// geometry (exact for a rigid motion). Collective.
+  void place_solid(const std::vector<int>& vertices, const std::vector<double>& x);
+  /// The fluid cells' residual at the last iterate (owned dofs): minus the fluid's nodal forces.
+  const la::Vector& fluid_residual() const { return *fluid_residual_; }
 
   /// Advances from t - k to t, cutting the step back if it must. Throws Diverged.
   UnifiedStepResult step(double t, double k);
@@ -238,6 +249,7 @@ class UnifiedContinuum {
   fluid::VelocityConditions conditions_;
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
   std::vector<int> outflow_pressure_dofs_;
+  std::vector<int> held_velocity_dofs_;  ///< hold_velocity
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
   std::unique_ptr<SplitIteration> split_;              ///< when settings_.split
   std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split

@@ -59,6 +59,13 @@ plates() = upper();
 plates() += lower();
 fluid() = Surface{:};
 fluid() -= plates();
+// The hinge points are mesh vertices inside the plates: the unified model holds its rotation
+// axis there (unified/hinge_constraint.hpp). The plates' boundary meshes do not change by it;
+// gmsh's triangulation of the fluid region does, slightly (level 0: 2990 fluid cells for 2996).
+hinge_upper = newp; Point(hinge_upper) = {hinge_x, hinge_y, 0};
+hinge_lower = newp; Point(hinge_lower) = {hinge_x, -hinge_y, 0};
+Point{hinge_upper} In Surface{upper(0)};
+Point{hinge_lower} In Surface{lower(0)};
 leaflet_1() = Abs(Boundary{ Surface{upper()}; });
 leaflet_2() = Abs(Boundary{ Surface{lower()}; });
 

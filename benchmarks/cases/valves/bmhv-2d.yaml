@@ -24,7 +24,11 @@ description: >-
   positive: forward flow is negative), the transvalvular pressure drop dp (mean pressure 1 D
   upstream minus 2 D downstream), the minimum mesh quality; the lock and release events in
   summary.json (hinge_events). The scheme is `strategy` (--strategy aitken | iqn-ils |
-  explicit | constant | anderson).
+  explicit | constant | anderson). Model (a), --strategy unified: the paper's very stiff
+  incompressible elastic plates (solid.mu) in the unified continuum on the same mesh, each held
+  at its mesh vertex on the hinge point, turned to initial_angle before the first step with the
+  same smoother reference, the same stops and rules, the same angle, rate, lock and moment
+  columns (unified/hinge_constraint.hpp).
 problem: fsi
 strategy: iqn-ils
 
@@ -71,6 +75,7 @@ solid:                        # the plates (for model (a), the stiff elastic lea
   rho: 1000.0
   mu: 6.5e11                  # Pa: the paper's 6.5e5 MPa
   nu: 0.4999
+  clamped: []                 # the plates are held at their hinges (model (a)), not clamped
 
 hinges:
   leaflets: [leaflet_1, leaflet_2]
@@ -94,6 +99,9 @@ coupling:
   constant: {omega: 0.05}
   aitken: {initial_omega: 0.05, omega_max: 10}
   iqn-ils: {initial_relaxation: 0.05, reused_steps: 2}
+
+unified:                      # model (a), --strategy unified: the paper's stiff elastic plates
+  solid_incompressible: true
 
 solver:
   type: direct
