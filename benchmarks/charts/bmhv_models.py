@@ -4,7 +4,8 @@ stiff elastic plates of the unified continuum, and model (b), the rigid hinged l
 partitioned driver, from their run directories (history.csv, summary.json).
 
 Prints, over the time both runs cover: the largest difference of each leaflet's angle (and
-when), each model's lock and release events, and its cost (wall and CPU seconds per simulated
+when), each model's lock and release events (the ends of the steps where its lock column
+changes, the same ruler for both), and its cost (wall and CPU seconds per simulated
 second, nonlinear and coupling iterations per step). Draws both angle histories, one panel per
 leaflet, to PNG.
 
@@ -46,6 +47,19 @@ def interpolate(t, y, s):
     return (1 - w) * y[i - 1] + w * y[i]
 
 
+def history_events(rows, leaflet):
+    """Lock and release events from the <leaflet>_lock column (a run that stopped early has
+    none in summary.json): each change of the lock state, at the end of its step."""
+    events, before = [], None
+    for r in rows:
+        lock = int(float(r[leaflet + "_lock"]))
+        if before is not None and lock != before:
+            stop = {-1: "closed", 1: "open"}[lock if lock != 0 else before]
+            events.append({"time": float(r["time"]), "stop": stop, "event": "lock" if lock != 0 else "release"})
+        before = lock
+    return events
+
+
 def cost(rows, summary):
     t_end = float(rows[-1]["time"])
     steps = len(rows)
@@ -81,10 +95,9 @@ def main():
     axes[-1, 0].set_xlabel("t [s]")
     for m in "ab":
         rows, summary = runs[m]
-        events = summary.get("quantities", {}).get("hinge_events", {})
         for leaflet in leaflets:
-            text = ", ".join(f"{e['event']} {e['stop']} {e['time']:.4f}" for e in events.get(leaflet, []))
-            print(f"({m}) {leaflet} events: {text}")
+            text = ", ".join(f"{e['event']} {e['stop']} {e['time']:.4f}" for e in history_events(rows, leaflet))
+            print(f"({m}) {leaflet} events (step ends): {text}")
         c = cost(rows, summary)
         print(f"({m}) {c['status']}, {c['steps']} steps to t = {c['t_end']:.4f} s: {c['wall_per_s']:.0f} wall s and "
               f"{c['cpu_per_s']:.0f} CPU s per simulated s; {c['nonlinear_per_step']:.2f} nonlinear and "
