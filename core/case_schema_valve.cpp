@@ -25,6 +25,13 @@ void add_valve_keys(Schema& s) {
       .greater_than(0)
       .in_unit("s")
       .describe("the heart cycle: the closed cells are released at the start of the next one");
+  s.number("valve.inflow_stop")
+      .default_to(0.005)
+      .greater_than(0)
+      .in_unit("s")
+      .describe(
+          "unified: once the valve has closed, the inflow goes to zero over this time (a cosine ramp), the "
+          "paper's 'zero in diastole once the valve is closed'; the next cycle restores it");
   s.number_list("valve.under")
       .default_to(json::array({-1.0, 0.0}))
       .describe("direction from the closing surface to the cells that close (upstream, towards the ventricle)");

@@ -102,6 +102,7 @@ ValveContact::Event ValveContact::after_step(UnifiedContinuum& uc, double t) {
     uc.switch_phase(cells_, Phase::contact_closed);
     closed_ = true;
     closed_cycle_ = cycle;
+    closed_at_ = t;
     return Event::closed;
   }
   return Event::none;
@@ -113,14 +114,15 @@ double ValveContact::opening(const Mesh& mesh) const {
 }
 
 std::vector<double> ValveContact::state() const {
-  return {closed_ ? 1.0 : 0.0, armed_ ? 1.0 : 0.0, static_cast<double>(closed_cycle_)};
+  return {closed_ ? 1.0 : 0.0, armed_ ? 1.0 : 0.0, static_cast<double>(closed_cycle_), closed_at_};
 }
 
 void ValveContact::restore(const std::vector<double>& state) {
-  if (state.size() != 3) throw std::invalid_argument("contact: a checkpoint's contact state has 3 entries");
+  if (state.size() != 4) throw std::invalid_argument("contact: a checkpoint's contact state has 4 entries");
   closed_ = state[0] != 0.0;
   armed_ = state[1] != 0.0;
   closed_cycle_ = static_cast<long>(state[2]);
+  closed_at_ = state[3];
 }
 
 }  // namespace fsilab::unified

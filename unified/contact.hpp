@@ -54,6 +54,8 @@ class ValveContact {
 
   double minimal_distance() const { return d_min_; }
   bool closed() const { return closed_; }
+  /// When the valve last closed.
+  double closed_at() const { return closed_at_; }
   /// The open measure of the closing surface (2D: its length, 3D: its area) on the current
   /// mesh; 0 while closed (collective).
   double opening(const Mesh& mesh) const;
@@ -61,7 +63,7 @@ class ValveContact {
   const std::vector<int>& closing_cells() const { return cells_; }
   long long num_closing_cells() const { return num_cells_; }
 
-  /// The switch's state for a checkpoint, and back: closed, armed, the cycle it closed in.
+  /// The switch's state for a checkpoint, and back: closed, armed, the cycle it closed in, when.
   std::vector<double> state() const;
   void restore(const std::vector<double>& state);
 
@@ -72,6 +74,7 @@ class ValveContact {
   long long num_cells_ = 0;
   bool closed_ = false, armed_ = true;
   long closed_cycle_ = -1;
+  double closed_at_ = 0.0;
   double d_min_ = 0.0;
   EikonalDistance eikonal_;
 };

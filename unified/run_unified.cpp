@@ -9,6 +9,7 @@
 #include "fluid/windkessel_outlet.hpp"
 #include "solid/solid_case.hpp"
 #include "unified/field_output.hpp"
+#include "unified/hinge_constraint.hpp"
 #include "unified/starting_configuration.hpp"
 #include "unified/unified_continuum.hpp"
 #include "unified/valve_monitor.hpp"
@@ -107,11 +108,14 @@ class UnifiedStepper final : public TimeStepper {
       quantities.push_back({"p_windkessel", windkessel_->outlet_pressure()});
       quantities.push_back({"Q_windkessel", windkessel_->model().flow_rate()});
     }
+    if (hinges_) hinges_->after_step(t, dt, quantities);
     row.values.push_back({"residual", r.residual_norm});
     row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
     row.values.push_back({"min_quality", fluid_quality});
     row.values.push_back({"quality_smoothings", static_cast<double>(uc_.quality_smoothings())});
   }
+
+  void set_hinges(std::unique_ptr<HingeConstraint> hinges) { hinges_ = std::move(hinges); }
 
   void after_step(long n, double t) override {
     if (output_ && n % output_interval_ == 0) {
@@ -145,6 +149,7 @@ class UnifiedStepper final : public TimeStepper {
     if (windkessel_)
       state.metadata["windkessel"] = {{"p_c", windkessel_->model().capacitor_pressure()},
                                       {"Q", windkessel_->model().flow_rate()}};
+    if (hinges_) state.metadata["hinges"] = hinges_->state();
     uc_.write_checkpoint(path, state);
   }
   ResumedState read_checkpoint(const std::string& path, double dt, bool new_dt_allowed) override {
@@ -156,6 +161,7 @@ class UnifiedStepper final : public TimeStepper {
       const json& w = r.state.metadata.at("windkessel");
       windkessel_->restore(r.state.time, {w.at("p_c").get<double>(), w.at("Q").get<double>()});
     }
+    if (hinges_) hinges_->restore(r.state.metadata.at("hinges"));
     const double written_dt = r.run.at("dt").get<double>();
     r.new_dt = std::abs(written_dt - dt) > 1e-14 * dt;
     if (r.new_dt && !new_dt_allowed)
@@ -175,6 +181,7 @@ class UnifiedStepper final : public TimeStepper {
       record.set_quantity("factorizations", {{"total", total_factorizations_}});
     record.set_quantity("quality_smoothings", {{"total", uc_.quality_smoothings()}});
     if (valve_) valve_->finish(record);
+    if (hinges_) record.set_quantity("hinge_events", hinges_->events());
     record.set_quantity("stress_state_drift", {{"value", uc_.stress_state_drift()}});
     if (settings_.rate_form) record.set_quantity("rate_stress_drift", {{"value", uc_.rate_stress_drift()}});
     if (settings_.solid_incompressible) {
@@ -197,6 +204,7 @@ class UnifiedStepper final : public TimeStepper {
   std::unique_ptr<ValveMonitor> valve_;
   std::unique_ptr<fluid::WindkesselOutlet> windkessel_;  ///< closes the outlet, or null
   std::vector<int> windkessel_markers_;
+  std::unique_ptr<HingeConstraint> hinges_;  ///< the bileaflet valve's model (a), hinge_constraint.hpp
   long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
 };
 
@@ -247,13 +255,26 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   const std::vector<double> reference_x = mesh.x;
   UnifiedContinuum uc(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings, fixed,
                       solver_list);
-  uc.add_velocity_condition(fluid::inflow_condition(mesh, fp.inflow));
+  std::unique_ptr<ValveMonitor> valve;
+  fluid::VelocityCondition inflow = fluid::inflow_condition(mesh, fp.inflow);
+  if (settings.contains("valve")) {
+    valve = std::make_unique<ValveMonitor>(uc, settings.at("valve"), fp.inflow.boundaries);
+    uc.set_closed_material({sc.material, fp.rho, {}});
+    inflow.value = [plain = inflow.value, v = valve.get()](const std::array<double, 3>& x, double t) {
+      std::array<double, 3> u = plain(x, t);
+      for (double& c : u) c *= v->inflow_factor(t);
+      return u;
+    };
+  }
+  uc.add_velocity_condition(inflow);
   // The solid's clamped edge is a no-slip wall of the continuum.
   std::vector<std::string> walls = fp.no_slip;
   for (const auto& c : sc.clamped) walls.push_back(c);
   uc.add_velocity_condition(fluid::no_slip_condition(mesh, walls));
   uc.set_outflow(fluid::facet_tags(mesh, fp.outflow));
   const std::vector<int> body = fluid::facet_tags(mesh, fp.body);
+  std::unique_ptr<HingeConstraint> hinges;  // before the first output: the plates start at initial_angle
+  if (settings.contains("hinges")) hinges = std::make_unique<HingeConstraint>(uc, settings.at("hinges"));
 
   long long solid_cells = 0, local = std::count(solid_cell.begin(), solid_cell.end(), 1);
   MPI_Allreduce(&local, &solid_cells, 1, MPI_LONG_LONG, MPI_SUM, mesh.comm);
@@ -266,15 +287,11 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   std::unique_ptr<FieldOutput> output;
   if (settings.at("output").at("fields").get<bool>())
     output = std::make_unique<FieldOutput>(uc, reference_x, record.directory().string());
-  std::unique_ptr<ValveMonitor> valve;
-  if (settings.contains("valve")) {
-    valve = std::make_unique<ValveMonitor>(uc, settings.at("valve"), fp.inflow.boundaries);
-    uc.set_closed_material({sc.material, fp.rho, {}});
-  }
   UnifiedStepper stepper(uc, record, continuum_settings, sc.probe, body, std::move(output),
                          settings.at("output").at("interval"), std::move(valve));
   if (!fp.windkessel.boundaries.empty())
     stepper.close_outlet(fluid::facet_tags(mesh, fp.windkessel.boundaries), fp.windkessel);
+  stepper.set_hinges(std::move(hinges));
   run_time_loop(stepper, time_loop_settings(settings, "unified"), record);
 }
 

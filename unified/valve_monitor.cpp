@@ -47,6 +47,7 @@ ValveMonitor::ValveMonitor(const UnifiedContinuum& uc, const json& valve, const 
   upstream_ = tags(mesh, valve.at("upstream"));
   downstream_ = tags(mesh, valve.at("downstream"));
   shear_modulus_ = uc.solid_shear_modulus();
+  inflow_stop_ = valve.at("inflow_stop");
   if (valve.at("contact").get<bool>()) {
     ContactSettings s;
     s.leaflets = leaflets_;
@@ -72,6 +73,14 @@ ValveMonitor::ValveMonitor(const UnifiedContinuum& uc, const json& valve, const 
     }
     leaflet_cells_.push_back(cells);
   }
+}
+
+double ValveMonitor::inflow_factor(double t) const {
+  if (!contact_ || !contact_->closed()) return 1.0;
+  const double s = (t - contact_->closed_at()) / inflow_stop_;
+  if (s <= 0.0) return 1.0;
+  if (s >= 1.0) return 0.0;
+  return 0.5 * (1.0 + std::cos(M_PI * s));
 }
 
 double ValveMonitor::von_mises_max(const UnifiedContinuum& uc, const std::vector<char>& cells) const {

@@ -24,6 +24,12 @@ class ValveMonitor {
   /// `valve`: the case's valve section; `inlet`: the inflow's facet groups (collective).
   ValveMonitor(const UnifiedContinuum& uc, const nlohmann::json& valve, const std::vector<std::string>& inlet);
 
+  /// The factor on the inflow at time t: 1 while the valve is open; once it has closed, the
+  /// inflow (the end-systolic backflow) goes to zero over `inflow_stop` with a cosine ramp —
+  /// the paper's "zero in diastole once the valve is closed". A Dirichlet inlet makes the
+  /// ventricle a closed chamber, so a backflow still prescribed behind a closed valve would
+  /// have to come out of the valve's deflection alone.
+  double inflow_factor(double t) const;
   /// After the step that ended at t: switches the contact, adds the step's quantities.
   void after_step(UnifiedContinuum& uc, double t, StepQuantities& quantities);
 
@@ -43,6 +49,7 @@ class ValveMonitor {
   std::vector<std::vector<char>> leaflet_cells_;  ///< per leaflet, per local cell: at its surface
   std::vector<int> closing_, inlet_, upstream_, downstream_;
   double shear_modulus_ = 0.0;
+  double inflow_stop_ = 0.0;
   nlohmann::json events_ = nlohmann::json::array();
   std::vector<double> times_, areas_;  ///< the opening's series, for its phases
   std::vector<int> contacts_;
