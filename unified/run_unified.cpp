@@ -208,6 +208,37 @@ class UnifiedStepper final : public TimeStepper {
   long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
 };
 
+/// The inflow scaled by the valve's factor: zero once the valve has closed (valve_monitor.hpp).
+fluid::VelocityCondition gated_by(fluid::VelocityCondition inflow, const ValveMonitor& valve) {
+  inflow.value = [plain = inflow.value, v = &valve](const std::array<double, 3>& x, double t) {
+    std::array<double, 3> u = plain(x, t);
+    for (double& c : u) c *= v->inflow_factor(t);
+    return u;
+  };
+  return inflow;
+}
+
+/// The valve's starting stress from the case (starting_configuration.hpp).
+StartingStress starting_stress(const Mesh& mesh, const json& settings) {
+  const json& valve = settings.at("valve");
+  StartingStress start;
+  start.leaflets = fluid::facet_tags(mesh, valve.at("leaflets").get<std::vector<std::string>>());
+  const auto axis = valve.at("axis").get<std::vector<double>>();
+  start.axis_point = {axis.at(0), axis.at(1)};
+  start.sigma0 = valve.at("start_stress");
+  start.duration = valve.at("start_duration");
+  start.dt = settings.at("time").at("dt");
+  return start;
+}
+
+/// What the start at rest holds: the walls, the clamped edges and the inlet.
+std::vector<std::string> held_at_rest(const fluid::FluidParameters& fp, const solid::SolidCase& sc) {
+  std::vector<std::string> held = fp.no_slip;
+  for (const auto& c : sc.clamped) held.push_back(c);
+  for (const auto& b : fp.inflow.boundaries) held.push_back(b);
+  return held;
+}
+
 }  // namespace
 
 void run_unified(const CaseFile& case_file, RunRecord& record) {
@@ -238,19 +269,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   const UnifiedSettings continuum_settings = unified_settings(settings.at("unified"));
   if (settings.contains("valve") && settings.at("valve").at("start_stress").get<double>() > 0.0) {
     auto timer = record.phase("starting_configuration");
-    const json& valve = settings.at("valve");
-    StartingStress start;
-    start.leaflets = fluid::facet_tags(mesh, valve.at("leaflets").get<std::vector<std::string>>());
-    const auto axis = valve.at("axis").get<std::vector<double>>();
-    start.axis_point = {axis.at(0), axis.at(1)};
-    start.sigma0 = valve.at("start_stress");
-    start.duration = valve.at("start_duration");
-    start.dt = settings.at("time").at("dt");
-    std::vector<std::string> held = fp.no_slip;
-    for (const auto& c : sc.clamped) held.push_back(c);
-    for (const auto& b : fp.inflow.boundaries) held.push_back(b);
     bend_to_starting_configuration(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings,
-                                   fixed, solver_list, held, start);
+                                   fixed, solver_list, held_at_rest(fp, sc), starting_stress(mesh, settings));
   }
   const std::vector<double> reference_x = mesh.x;
   UnifiedContinuum uc(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings, fixed,
@@ -260,11 +280,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   if (settings.contains("valve")) {
     valve = std::make_unique<ValveMonitor>(uc, settings.at("valve"), fp.inflow.boundaries);
     uc.set_closed_material({sc.material, fp.rho, {}});
-    inflow.value = [plain = inflow.value, v = valve.get()](const std::array<double, 3>& x, double t) {
-      std::array<double, 3> u = plain(x, t);
-      for (double& c : u) c *= v->inflow_factor(t);
-      return u;
-    };
+    inflow = gated_by(std::move(inflow), *valve);
   }
   uc.add_velocity_condition(inflow);
   // The solid's clamped edge is a no-slip wall of the continuum.
