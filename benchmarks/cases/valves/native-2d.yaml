@@ -61,7 +61,8 @@ coupling:
 valve:
   leaflets: [leaflet_1, leaflet_2]
   closing: [closing]
-  contact_threshold: 2.5e-3   # m: 6 % of the orifice; the whole opening then closes at once (paper §3.6)
+  contact_threshold: 4.0e-3   # m: 10 % of the orifice; the whole opening then closes at once (paper §3.6)
+  inflow_stop: 0.002          # s: the backflow stops this fast behind the closed valve
   cycle: 1.124                # s: released at the next systole
   under: [-1.0, 0.0]          # the cells upstream of the closing segment close
   start_stress: 0.0           # Pa: > 0 bends the open leaflets inwards at rest first (paper §4.1.3)
