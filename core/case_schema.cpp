@@ -64,6 +64,11 @@ KeySpec& KeySpec::optional() {
   return *this;
 }
 
+KeySpec& KeySpec::or_single_string() {
+  single_string = true;
+  return *this;
+}
+
 KeySpec& KeySpec::one_of(std::vector<nlohmann::json> values) {
   allowed = std::move(values);
   return *this;
@@ -143,7 +148,8 @@ std::string KeySpec::expectation() const {
       e = "a list of numbers" + (range.empty() ? "" : ", each" + range);
       break;
     case KeyType::StringList:
-      e = "a list of strings" + (allowed.empty() ? "" : " from: " + join(allowed, ", "));
+      e = std::string(single_string ? "a string or a list of strings" : "a list of strings") +
+          (allowed.empty() ? "" : " from: " + join(allowed, ", "));
       break;
     case KeyType::Path:
       e = "the name of an existing file" + (extensions.empty() ? "" : " ending in " + join(extensions, " or "));

@@ -37,6 +37,7 @@ struct KeySpec {
   std::string path;
   KeyType type = KeyType::String;
   bool free = false;  ///< Section only: unknown sub-keys are accepted
+  bool single_string = false;  ///< StringList only: a lone string is read as a one-element list
   bool required = false;
   std::optional<Condition> required_when;  ///< required when this holds
   std::optional<Condition> when;           ///< the key exists only when this holds
@@ -57,6 +58,7 @@ struct KeySpec {
   KeySpec& default_from(ComputedDefault f);
   KeySpec& optional();  ///< no default: the key stays absent unless given
   KeySpec& one_of(std::vector<nlohmann::json> values);
+  KeySpec& or_single_string();  ///< StringList: a lone string stands for the list of it alone
   KeySpec& at_least(double v);
   KeySpec& greater_than(double v);
   KeySpec& below(double v);

@@ -10,7 +10,10 @@ void add_coupling_keys(Schema& s) {
   s.section("coupling")
       .only_when("problem", {"fsi", "added-mass-model"})
       .describe("partitioned Dirichlet-Neumann coupling of fluid and solid (the scheme is `strategy`)");
-  s.string("coupling.interface").default_to("interface").describe("facet group of the wet interface (in both regions)");
+  s.string_list("coupling.interface")
+      .or_single_string()
+      .default_to(json::array({"interface"}))
+      .describe("facet groups of the wet interface (in both regions), one moving boundary together");
   s.string_list("coupling.fluid_regions").default_to(json::array({"fluid"})).describe("cell groups of the fluid");
   s.string_list("coupling.solid_regions").default_to(json::array({"solid"})).describe("cell groups of the solid");
   s.string_list("coupling.fixed")

@@ -154,6 +154,7 @@ class Checker {
         }
         break;
       case KeyType::StringList:
+        if (spec.single_string && v.is_string()) v = json::array({v});
         if (!v.is_array()) wrong();
         for (const json& x : v) {
           if (!x.is_string()) wrong();

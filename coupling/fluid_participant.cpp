@@ -22,9 +22,9 @@ bool any_inverted(const Mesh& mesh, long long& first) {
 }
 
 /// The smoother's data: the interface moves by the participant's vertex displacements.
-fluid::BoundaryMotion moving_interface(int tag, const std::vector<double>& by_vertex) {
+fluid::BoundaryMotion moving_interface(const std::vector<int>& tags, const std::vector<double>& by_vertex) {
   fluid::BoundaryMotion motion;
-  motion.markers = {tag};
+  motion.markers = tags;
   motion.vertex_displacement = &by_vertex;
   return motion;
 }
@@ -32,15 +32,29 @@ fluid::BoundaryMotion moving_interface(int tag, const std::vector<double>& by_ve
 }  // namespace
 
 FluidParticipant::FluidParticipant(fluid::NavierStokes& fluid, Mesh& mesh, const InterfaceMap& interface,
-                                   int interface_tag, const std::vector<int>& fixed_tags,
+                                   const std::vector<int>& interface_tags, const std::vector<int>& fixed_tags,
                                    const Teuchos::ParameterList& solver)
     : fluid_(&fluid),
       mesh_(&mesh),
       interface_(&interface),
       interface_displacement_(mesh.x.size(), 0.0),
-      smoother_(mesh, {moving_interface(interface_tag, interface_displacement_)}, fixed_tags, solver),
+      smoother_(mesh, {moving_interface(interface_tags, interface_displacement_)}, fixed_tags, solver),
       u_old_(fluid.solution().getMap()) {
-  fluid.add_mesh_velocity_condition({interface_tag});
+  fluid.add_mesh_velocity_condition(interface_tags);
+}
+
+void FluidParticipant::hold_at_rest(const std::vector<int>& vertices) {
+  const int d = mesh_->dim;
+  held_ = vertices;
+  held_position_.clear();
+  for (int v : held_) held_position_.insert(held_position_.end(), mesh_->vertex(v), mesh_->vertex(v) + d);
+  fluid_->hold_at_rest(held_);
+  auto w = fluid_->solution().getDataNonConst(0);
+  for (int v : held_) {
+    const int node = fluid_->space().vertex_node(v);
+    if (node < fluid_->space().num_owned_nodes())
+      for (int a = 0; a < d; ++a) w[static_cast<std::size_t>(node) * (d + 1) + a] = 0.0;
+  }
 }
 
 void FluidParticipant::begin_step(long n, double t, double dt) {
@@ -61,6 +75,13 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
   const auto timer = report_.time("mesh_motion");
   interface_->scatter_to_fluid_vertices(x, interface_displacement_);
   smoother_.move_to(t_, dt_, fluid_->mesh_velocity());
+  const int d = mesh_->dim;
+  for (std::size_t i = 0; i < held_.size(); ++i)
+    for (int a = 0; a < d; ++a) {
+      const std::size_t k = static_cast<std::size_t>(held_[i]) * d + a;
+      mesh_->x[k] = held_position_[i * d + a];
+      fluid_->mesh_velocity()[k] = 0.0;
+    }
   if (long long cell = 0; any_inverted(*mesh_, cell))
     throw Diverged(fmt::format("step {}: fluid cell {} (original number) inverted by the mesh motion", step_, cell));
 }

@@ -13,6 +13,10 @@
 /// The step's state is the mesh position and (U, P); the mesh velocity, the residual and the
 /// interface velocity are recomputed by every iteration before they are read.
 /// Report phases: "mesh_motion", "fluid", and the fluid's own "fluid_assembly", "fluid_solve".
+///
+/// Held vertices (hold_at_rest) are put back where they were after the smoother's move, with
+/// M = 0 there: the ALE map is arbitrary inside the fluid, so this is a valid mesh motion as
+/// long as M is the vertices' true rate, which it is.
 
 #include "coupling/interface_map.hpp"
 #include "coupling/participant.hpp"
@@ -30,7 +34,12 @@ class FluidParticipant final : public Participant {
   /// Adds the interface condition to `fluid` and builds the smoother on the mesh as it stands
   /// (the reference configuration). `interface_tag`: the interface's facet tag in the fluid mesh.
   FluidParticipant(fluid::NavierStokes& fluid, Mesh& mesh, const InterfaceMap& interface, int interface_tag,
-                   const std::vector<int>& fixed_tags, const Teuchos::ParameterList& solver);
+                   const std::vector<int>& fixed_tags, const Teuchos::ParameterList& solver)
+      : FluidParticipant(fluid, mesh, interface, std::vector<int>{interface_tag}, fixed_tags, solver) {}
+  /// The interface as the union of the facet groups `interface_tags`.
+  FluidParticipant(fluid::NavierStokes& fluid, Mesh& mesh, const InterfaceMap& interface,
+                   const std::vector<int>& interface_tags, const std::vector<int>& fixed_tags,
+                   const Teuchos::ParameterList& solver);
   FluidParticipant(const FluidParticipant&) = delete;  // the smoother reads this object's data
   FluidParticipant& operator=(const FluidParticipant&) = delete;
 
@@ -41,14 +50,22 @@ class FluidParticipant final : public Participant {
   void interface_load(InterfaceLoad& load) const override;
   const ParticipantReport& report() const override { return report_; }
 
+  /// Holds the local vertices `vertices` at rest where they stand (a closed valve's rigid
+  /// plug): from the next step on their velocity is zero (no-slip) and the mesh motion leaves
+  /// them in place. The flow there is stopped at once (U = 0 at them), so that the step's mean
+  /// velocity Ū and its end value U^n are both zero. An empty list releases them.
+  void hold_at_rest(const std::vector<int>& vertices);
+
  private:
   fluid::NavierStokes* fluid_;
   Mesh* mesh_;
   const InterfaceMap* interface_;
   std::vector<double> interface_displacement_;  ///< by vertex, Mesh::x layout; set at interface vertices
   fluid::LinearSmoother smoother_;
-  std::vector<double> x_old_;  ///< the mesh at t^{n-1}
-  la::Vector u_old_;           ///< (U, P) at t^{n-1}
+  std::vector<double> x_old_;          ///< the mesh at t^{n-1}
+  std::vector<int> held_;              ///< vertices held at rest (hold_at_rest)
+  std::vector<double> held_position_;  ///< their positions, dim per vertex
+  la::Vector u_old_;                   ///< (U, P) at t^{n-1}
   long step_ = 0;
   double t_ = 0.0, dt_ = 0.0;
   ParticipantReport report_;

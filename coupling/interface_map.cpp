@@ -72,11 +72,15 @@ int parent_of(const Mesh& mesh, const std::vector<int>& parent, int v) {
   return parent.at(static_cast<std::size_t>(mesh.vertex_original_id[static_cast<std::size_t>(v)]));
 }
 
-/// The parents of the vertices on this rank's facets with `tag`, from every rank, ascending.
-std::vector<int> tagged_parents(const Mesh& mesh, const std::vector<int>& parent, int tag) {
+/// The parents of the vertices on this rank's facets with any of `tags`, from every rank, ascending.
+bool tagged(const std::vector<int>& tags, int marker) {
+  return std::find(tags.begin(), tags.end(), marker) != tags.end();
+}
+
+std::vector<int> tagged_parents(const Mesh& mesh, const std::vector<int>& parent, const std::vector<int>& tags) {
   std::vector<int> local;
   for (int f = 0; f < mesh.num_facets(); ++f)
-    if (mesh.facet_marker[f] == tag)
+    if (tagged(tags, mesh.facet_marker[f]))
       for (int a = 0; a < mesh.dim; ++a)
         local.push_back(parent_of(mesh, parent, mesh.facets[static_cast<std::size_t>(f) * mesh.dim + a]));
   std::vector<int> all = gather_to_all(local, mesh.comm);
@@ -113,11 +117,11 @@ struct InterfaceMap::Numbering {
 struct InterfaceMap::SolidFacets {
   std::vector<long long> ends;  ///< the two vertices' original ids per facet (the edge-node key)
   std::vector<double> lengths;
-  SolidFacets(const Mesh& solid, int tag, MPI_Comm comm) {
+  SolidFacets(const Mesh& solid, const std::vector<int>& tags, MPI_Comm comm) {
     std::vector<long long> local_ends;
     std::vector<double> local_lengths;
     for (int f = 0; f < solid.num_facets(); ++f) {
-      if (solid.facet_marker[f] != tag) continue;
+      if (!tagged(tags, solid.facet_marker[f])) continue;
       for (int a = 0; a < 2; ++a)
         local_ends.push_back(solid.vertex_original_id[solid.facets[2 * static_cast<std::size_t>(f) + a]]);
       local_lengths.push_back(solid.facet_measure(f));
@@ -127,8 +131,9 @@ struct InterfaceMap::SolidFacets {
   }
 };
 
-InterfaceMap::InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int tag_fluid, const Mesh& solid,
-                           std::vector<int> solid_parent, int tag_solid, const FunctionSpace& solid_space)
+InterfaceMap::InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, const std::vector<int>& tag_fluid,
+                           const Mesh& solid, std::vector<int> solid_parent, const std::vector<int>& tag_solid,
+                           const FunctionSpace& solid_space)
     : comm_(fluid.comm), dim_(fluid.dim), solid_space_(&solid_space) {
   if (dim_ != 2) throw std::runtime_error("partitioned FSI: 2D only (the traction lumping is per facet length)");
   fluid_parent = broadcast_from_root(std::move(fluid_parent), comm_);
@@ -278,6 +283,24 @@ void InterfaceMap::forces_to_traction(const Eigen::VectorXd& forces, la::Vector&
     for (int a = 0; a < dim_; ++a)
       out[node * dim_ + a] =
           0.5 * (t[static_cast<std::size_t>(ka) * dim_ + a] + t[static_cast<std::size_t>(kb) * dim_ + a]);
+}
+
+std::vector<int> InterfaceMap::solid_nodes_at(const std::vector<int>& fluid_vertices) const {
+  std::vector<int> numbers;
+  for (int v : fluid_vertices) {
+    const auto it = std::find(fluid_vertices_.begin(), fluid_vertices_.end(), v);
+    if (it != fluid_vertices_.end())
+      numbers.push_back(fluid_number_[static_cast<std::size_t>(it - fluid_vertices_.begin())]);
+  }
+  std::vector<char> held(lumped_length_.size(), 0);
+  for (int k : gather_to_all(numbers, comm_)) held[static_cast<std::size_t>(k)] = 1;
+  std::vector<int> nodes;
+  for (int i = 0; i < local_size(); ++i)
+    if (held[static_cast<std::size_t>(entry_number_[i])])
+      nodes.push_back(solid_space_->vertex_node(solid_vertices_[i]));
+  for (const auto& [node, ka, kb] : edge_nodes_)
+    if (held[static_cast<std::size_t>(ka)] && held[static_cast<std::size_t>(kb)]) nodes.push_back(node);
+  return nodes;
 }
 
 InterfaceMap::Largest InterfaceMap::largest(const InterfaceVector& x) const {

@@ -32,6 +32,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace fsilab::coupling {
@@ -43,7 +44,13 @@ class InterfaceMap {
   /// where the regions are cut), they are broadcast here. `tag_fluid`, `tag_solid`: the
   /// interface's facet tag in each mesh.
   InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, int tag_fluid, const Mesh& solid,
-               std::vector<int> solid_parent, int tag_solid, const FunctionSpace& solid_space);
+               std::vector<int> solid_parent, int tag_solid, const FunctionSpace& solid_space)
+      : InterfaceMap(fluid, std::move(fluid_parent), std::vector<int>{tag_fluid}, solid, std::move(solid_parent),
+                     std::vector<int>{tag_solid}, solid_space) {}
+  /// The interface as the union of several facet groups (a valve's leaflets), the tags of
+  /// each mesh: one moving boundary.
+  InterfaceMap(const Mesh& fluid, std::vector<int> fluid_parent, const std::vector<int>& tags_fluid, const Mesh& solid,
+               std::vector<int> solid_parent, const std::vector<int>& tags_solid, const FunctionSpace& solid_space);
 
   int dim() const { return dim_; }
   MPI_Comm comm() const { return comm_; }
@@ -70,6 +77,12 @@ class InterfaceMap {
   /// Nodal forces at fluid_owned_vertices() (vertex-major, dim per vertex) into a traction
   /// field of the solid's space (owned map, zero off the interface). Collective.
   void forces_to_traction(const Eigen::VectorXd& forces, la::Vector& traction) const;
+
+  /// The owned solid nodes at the interface vertices among `fluid_vertices` (local fluid
+  /// vertices, of any rank; the interface ones count, the others are ignored), and on a P2
+  /// solid the edge nodes of the interface facets whose two ends are both among them: where a
+  /// held fluid region meets the solid. Collective.
+  std::vector<int> solid_nodes_at(const std::vector<int>& fluid_vertices) const;
 
   /// The largest |x_v| over the interface and the reference position of its vertex (the
   /// lowest-numbered on a tie), the same on every rank. Collective.

@@ -65,7 +65,7 @@ PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) 
     throw std::runtime_error(
         "problem fsi is the partitioned solver: pick a coupling scheme with --strategy (aitken, iqn-ils, ...), not "
         "unified");
-  const std::string interface_name = cs.at("interface");
+  const auto interface_names = cs.at("interface").get<std::vector<std::string>>();
   std::vector<int> fluid_parent, solid_parent;
   {
     auto timer = record.phase("mesh");
@@ -91,19 +91,18 @@ PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) 
   if (!sc.gravity.empty()) solid_operator->set_gravity(sc.gravity);
   solid_solver = std::make_unique<LinearSolver>(solver_list);
   const std::vector<int> clamp = solid_operator->boundary_dofs(tags_of(solid_mesh, sc.clamped));
-  solid = std::make_unique<solid::CouplingInterface>(*solid_operator,
-                                                     std::vector<int>{solid_mesh.names.facet_tag(interface_name)},
-                                                     clamp, *sc.scheme, *solid_solver, sc.newton);
+  const std::vector<int> solid_tags = tags_of(solid_mesh, interface_names);
+  solid = std::make_unique<solid::CouplingInterface>(*solid_operator, solid_tags, clamp, *sc.scheme, *solid_solver,
+                                                     sc.newton);
   solid->initialize(0.0);
   if (!sc.probe.empty())
     probe = std::make_unique<PointProbe>(solid_operator->space(), std::array<double, 3>{sc.probe[0], sc.probe[1], 0.0});
 
-  const int fluid_tag = fluid_mesh.names.facet_tag(interface_name);
-  interface = std::make_unique<InterfaceMap>(fluid_mesh, std::move(fluid_parent), fluid_tag, solid_mesh,
-                                             std::move(solid_parent), solid_mesh.names.facet_tag(interface_name),
-                                             solid_operator->space());
+  const std::vector<int> fluid_tags = tags_of(fluid_mesh, interface_names);
+  interface = std::make_unique<InterfaceMap>(fluid_mesh, std::move(fluid_parent), fluid_tags, solid_mesh,
+                                             std::move(solid_parent), solid_tags, solid_operator->space());
   // Mesh motion: the interface moves by the iterate, the other marked boundaries stay.
-  flow = std::make_unique<FluidParticipant>(*fluid, fluid_mesh, *interface, fluid_tag,
+  flow = std::make_unique<FluidParticipant>(*fluid, fluid_mesh, *interface, fluid_tags,
                                             tags_of(fluid_mesh, cs.at("fixed").get<std::vector<std::string>>()),
                                             solver_list);
   structure = std::make_unique<SolidParticipant>(*solid, *interface);
@@ -120,6 +119,7 @@ PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) 
   criteria = fixed_point::criteria_from_json(cs.value("convergence", json::object()));
   predictor = std::make_unique<InterfacePredictor>(cs.at("predictor_order").get<int>());
   verbose = cs.at("verbose").get<bool>();
+  if (settings.contains("valve")) valve = settings.at("valve");
   if (fluid_mesh.rank() == 0)
     std::cout << fmt::format(
         "  fsi {}: fluid {} cells ({} dofs), solid {} cells ({} dofs, P{}), {} interface vertices\n", strategy,

@@ -2,7 +2,9 @@
 /// The objects of a partitioned Dirichlet–Neumann run, built from a case (partitioned_fsi.hpp):
 /// the case's one conforming mesh split into its fluid and solid regions, the Navier–Stokes
 /// solver and the elastic solid on them, the interface map between them, the two participants,
-/// and the coupling scheme with its convergence criteria and predictor. Everything refers to
+/// and the coupling scheme with its convergence criteria and predictor. The interface is the
+/// union of the facet groups coupling.interface names (a valve's leaflets: one moving
+/// boundary; each group keeps its own tag, so the valve can still tell the leaflets apart). Everything refers to
 /// everything else by address, so the problem is built in place and never moves.
 
 #include "core/case_file.hpp"
@@ -53,6 +55,7 @@ struct PartitionedProblem {
   fixed_point::ConvergenceCriteria criteria;
   std::unique_ptr<InterfacePredictor> predictor;
   bool verbose = false;  ///< coupling.verbose: the residuals of each step on the console
+  nlohmann::json valve;  ///< the case's valve section (null: not a valve; partitioned_valve.hpp)
 };
 
 }  // namespace fsilab::coupling

@@ -24,6 +24,8 @@ PartitionedStepper::PartitionedStepper(PartitionedProblem& problem, RunRecord& r
                   *problem.scheme, problem.solid_case.dt),
       solid_ghosted_(problem.solid_operator->space().overlap_map()) {
   problem.predictor->push(problem.interface->new_vector());
+  if (!problem.valve.is_null())
+    valve_ = std::make_unique<PartitionedValve>(problem, problem.valve, problem.fluid_parameters.inflow.boundaries);
 }
 
 void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, StepQuantities& quantities) {
@@ -55,6 +57,7 @@ void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, S
   row.iterations.nonlinear = flow.iterations + structure.iterations;
   row.iterations.linear = flow.linear_iterations + structure.linear_iterations;
   measure(x, quantities);
+  if (valve_) valve_->after_step(t, quantities);
   row.values.push_back({"fluid_newton", static_cast<double>(flow.iterations)});
   row.values.push_back({"solid_newton", static_cast<double>(structure.iterations)});
   row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});
@@ -100,13 +103,17 @@ void PartitionedStepper::restore_totals(const json& j) {
 }
 
 void PartitionedStepper::write_checkpoint(const std::string& path, long step, double time, const json& run) {
-  checkpoint_.write(path, step, time, run);
+  if (!valve_) return checkpoint_.write(path, step, time, run);
+  json with_valve = run;
+  with_valve["valve"] = valve_->state();
+  checkpoint_.write(path, step, time, with_valve);
 }
 
 ResumedState PartitionedStepper::read_checkpoint(const std::string& path, double dt, bool new_dt_allowed) {
   ResumedState resumed;
   resumed.state = checkpoint_.read(path, new_dt_allowed, &resumed.new_dt);
   resumed.run = resumed.state.metadata.at("run");
+  if (valve_) valve_->restore(resumed.run.at("valve"));
   if (resumed.new_dt)
     resumed.note = fmt::format(", dt {} -> {}: predictor from the last state, {} starts afresh",
                                resumed.state.metadata.at("case").at("dt").get<double>(), dt, problem_->scheme->name());
@@ -137,6 +144,7 @@ void PartitionedStepper::finish(RunRecord& record, long steps) {
   if (p.fluid_parameters.nonlinear.refactor_contraction > 0.0)  // else it equals the fluid's Newton iterations
     record.set_quantity("fluid_factorizations", {{"total", totals_.fluid_factorizations}});
   record.set_quantity("coupling_scheme", {{"name", p.scheme->name()}, {"settings", p.scheme->settings()}});
+  if (valve_) record.set_quantity("valve_contact", {{"events", valve_->events()}});
   if (p.fluid_mesh.rank() == 0)
     std::cout << fmt::format("  coupling iterations: mean {:.2f}, max {}\n", mean, totals_.max_coupling);
 }

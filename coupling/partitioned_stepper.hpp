@@ -6,8 +6,9 @@
 /// The row: the quantities the case defines (ux_A, uy_A where solid.probe is given, drag and
 /// lift where fluid.body is, Q_<group> per fluid.flow_rate group, and always the largest
 /// interface displacement u_interface_max with the reference x of its vertex,
-/// x_interface_max), then fluid_newton, solid_newton, coupling_residual, Aitken's last omega
-/// (for a scheme that has one), and the wall seconds of fluid, solid and mesh motion.
+/// x_interface_max; for a valve the quantities of partitioned_valve.hpp), then fluid_newton,
+/// solid_newton, coupling_residual, Aitken's last omega (for a scheme that has one), and the
+/// wall seconds of fluid, solid and mesh motion.
 /// A step whose coupling does not converge ends the run as diverged.
 /// Each quantity's summary entry: a periodic reference ([mean, amplitude, frequency]: FSI2,
 /// FSI3) is met by the last full period's statistics, as the unified solver reports, anything
@@ -18,6 +19,9 @@
 #include "coupling/dirichlet_neumann.hpp"
 #include "coupling/partitioned_checkpoint.hpp"
 #include "coupling/partitioned_problem.hpp"
+#include "coupling/partitioned_valve.hpp"
+
+#include <memory>
 
 namespace fsilab::coupling {
 
@@ -41,6 +45,9 @@ class PartitionedStepper final : public TimeStepper {
                           const nlohmann::json& reference) const override;
   void finish(RunRecord& record, long steps) override;
 
+  /// The valve's quantities and closed state; null for a case without a valve section.
+  const PartitionedValve* valve() const { return valve_.get(); }
+
  private:
   /// The case's quantities at the end of the step, `x` the converged interface displacement.
   void measure(const InterfaceVector& x, StepQuantities& quantities);
@@ -51,6 +58,7 @@ class PartitionedStepper final : public TimeStepper {
   PartitionedCheckpoint checkpoint_;
   la::Vector solid_ghosted_;  ///< the solid displacement with ghosts, for the probe
   RunTotals totals_;
+  std::unique_ptr<PartitionedValve> valve_;  ///< for a valve case
 };
 
 }  // namespace fsilab::coupling

@@ -31,6 +31,14 @@ void SolidParticipant::solve() {
   report_.linear_iterations += r.linear_iterations;
 }
 
+void SolidParticipant::hold_nodes(const std::vector<int>& nodes) {
+  const int c = solid_->solid().space().components();
+  std::vector<int> dofs;
+  for (int node : nodes)
+    for (int a = 0; a < c; ++a) dofs.push_back(node * c + a);
+  solid_->hold(dofs);
+}
+
 void SolidParticipant::interface_motion(InterfaceVector& x) const {
   interface_->gather_solid(solid_->solid().space(), solid_->displacement(), x.local());
 }

@@ -23,6 +23,10 @@ class SolidParticipant final : public Participant {
   void interface_motion(InterfaceVector& x) const override;
   const ParticipantReport& report() const override { return report_; }
 
+  /// Holds the owned solid nodes `nodes` where they stand, at rest (a valve's leaflet tips at
+  /// contact: solid::CouplingInterface::hold, every component); an empty list releases them.
+  void hold_nodes(const std::vector<int>& nodes);
+
  private:
   solid::CouplingInterface* solid_;
   const InterfaceMap* interface_;

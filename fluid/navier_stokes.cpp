@@ -48,6 +48,15 @@ void NavierStokes::add_mesh_velocity_condition(const std::vector<int>& markers) 
 
 void NavierStokes::add_traction_condition(TractionCondition condition) { tractions_.push_back(std::move(condition)); }
 
+void NavierStokes::hold_at_rest(const std::vector<int>& vertices) {
+  rest_dofs_.clear();
+  for (int v : vertices) {
+    const int node = space_.vertex_node(v);
+    if (node >= space_.num_owned_nodes()) continue;  // its owner holds it
+    for (int a = 0; a < dim(); ++a) rest_dofs_.push_back(node * (dim() + 1) + a);
+  }
+}
+
 void NavierStokes::pin_pressure(const std::array<double, 3>& point, double value) {
   // The owned vertex nearest to the point, then the nearest over the ranks (lowest rank on ties).
   double best = std::numeric_limits<double>::max();
@@ -73,6 +82,7 @@ DirichletBC NavierStokes::dirichlet(double t, double k, bool steady) const {
   const int nc = dim() + 1;
   for (int dof : mesh_velocity_dofs_)
     values[dof] = mesh_velocity_[static_cast<std::size_t>(space_.node_vertex(dof / nc)) * dim() + dof % nc];
+  for (int dof : rest_dofs_) values[dof] = 0.0;
   if (pinned_dof_ >= 0) values[pinned_dof_] = pinned_value_;
   DirichletBC bc;
   for (const auto& [dof, g] : values) {

@@ -93,6 +93,10 @@ class NavierStokes {
   /// follows). It wins over every velocity condition at shared nodes.
   void add_mesh_velocity_condition(const std::vector<int>& markers);
   void add_traction_condition(TractionCondition condition);
+  /// u = 0 at the local vertices `vertices` (their owned nodes), over every other velocity
+  /// condition: a region held at rest (a closed valve's plug in the partitioned model). Replaces
+  /// the previous set; an empty list releases them.
+  void hold_at_rest(const std::vector<int>& vertices);
   /// Fixes P at the mesh vertex nearest to `point` (for enclosed flows, where P is otherwise
   /// determined only up to a constant).
   void pin_pressure(const std::array<double, 3>& point, double value);
@@ -138,6 +142,7 @@ class NavierStokes {
   FactorizationReuse reuse_;  ///< of the factorization in solver_
   VelocityConditions conditions_;
   std::vector<int> mesh_velocity_dofs_;  ///< where u = M (add_mesh_velocity_condition)
+  std::vector<int> rest_dofs_;           ///< where u = 0 (hold_at_rest)
   std::vector<TractionCondition> tractions_;
   int pinned_dof_ = -1;  ///< owned local dof of the pinned pressure, or -1
   double pinned_value_ = 0.0;

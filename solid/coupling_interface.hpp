@@ -35,6 +35,10 @@ class CouplingInterface {
     dynamics_->resume(u, v, a, t);
   }
 
+  /// Holds the owned dofs `dofs` at their current displacement, at rest (Dynamics::hold);
+  /// an empty list releases them.
+  void hold(const std::vector<int>& dofs) { dynamics_->hold(dofs); }
+
   const la::Vector& displacement() const { return dynamics_->displacement(); }
   const la::Vector& velocity() const { return dynamics_->velocity(); }
   const la::Vector& acceleration() const { return dynamics_->acceleration(); }

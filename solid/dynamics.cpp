@@ -17,6 +17,21 @@ Dynamics::Dynamics(const SolidOperator& op, TimeScheme scheme, std::vector<int> 
     : op_(&op), scheme_(std::move(scheme)), solver_(&solver), newton_(newton), mass_(op.mass()) {
   clamped_.dofs = std::move(clamped);
   clamped_.values.assign(clamped_.dofs.size(), 0.0);
+  num_clamped_ = clamped_.dofs.size();
+}
+
+void Dynamics::hold(const std::vector<int>& dofs) {
+  clamped_.dofs.resize(num_clamped_);
+  clamped_.values.resize(num_clamped_);
+  auto u = u_->getData(0);
+  auto v = v_->getDataNonConst(0);
+  auto a = a_->getDataNonConst(0);
+  for (int dof : dofs) {
+    clamped_.dofs.push_back(dof);
+    clamped_.values.push_back(u[dof]);
+    v[dof] = 0.0;
+    a[dof] = 0.0;
+  }
 }
 
 void Dynamics::initialize(const la::Vector& u0, const la::Vector& v0, double t0) {

@@ -31,6 +31,13 @@ class Dynamics {
   /// recomputed, so that the next step is the one the interrupted run would have taken).
   void resume(const la::Vector& u, const la::Vector& v, const la::Vector& a, double t);
 
+  /// Holds the owned dofs `dofs` where they stand (a valve's leaflet tips at contact): from
+  /// the next step on they are Dirichlet dofs at their current displacement, and their
+  /// velocity and acceleration are zero now, so that the time scheme keeps them at rest
+  /// instead of reflecting the motion they had. Replaces the previous held set; an empty list
+  /// releases them. The clamped dofs stay clamped.
+  void hold(const std::vector<int>& dofs);
+
   double time() const { return time_; }
   const la::Vector& displacement() const { return *u_; }
   const la::Vector& velocity() const { return *v_; }
@@ -47,6 +54,7 @@ class Dynamics {
   const SolidOperator* op_;
   TimeScheme scheme_;
   DirichletBC clamped_;
+  std::size_t num_clamped_ = 0;  ///< clamped_ is these, then the held dofs (hold)
   LinearSolver* solver_;
   NewtonSettings newton_;
   Teuchos::RCP<la::FECrsMatrix> mass_;

@@ -2,6 +2,7 @@
 
 #include "core/lagrange.hpp"
 #include "core/quadrature.hpp"
+#include "solid/von_mises.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -294,6 +295,33 @@ double SolidOperator::min_jacobian(const la::Vector& u) const {
   double global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, mesh_->comm);
   return global;
+}
+
+std::vector<double> SolidOperator::cell_von_mises(const la::Vector& u) const {
+  la::Vector ug(space_.overlap_map());
+  space_.to_ghosted(u, ug);
+  auto uv = ug.getData(0);
+  std::vector<double> tau(static_cast<std::size_t>(mesh_->num_cells()), 0.0);
+  dispatch(mesh_->dim, space_.degree(), [&](auto Dc, auto Pc) {
+    constexpr int D = decltype(Dc)::value, Degree = decltype(Pc)::value;
+    constexpr int Nodes = nodes_per_cell<D, Degree>();
+    const ReferenceTabulation tab(D, Degree, stiffness_quadrature(Degree));
+    std::visit(
+        [&](const auto& law) {
+          for (int c = 0; c < mesh_->num_cells(); ++c) {
+            const auto map = cell_map<D>(*mesh_, c);
+            for (int q = 0; q < tab.rule->size(); ++q) {
+              const auto G = physical_gradients<D, Nodes>(tab, q, map.J_inv_T);
+              Tensor2<3> F = Tensor2<3>::Identity();
+              F.topLeftCorner<D, D>() = deformation_gradient<D, Nodes>(G, uv, space_.cell_nodes(c));
+              const Tensor2<3> sigma = law.template stress<3>(F) * F.transpose() / F.determinant();
+              tau[static_cast<std::size_t>(c)] = std::max(tau[static_cast<std::size_t>(c)], von_mises_stress(sigma));
+            }
+          }
+        },
+        material_);
+  });
+  return tau;
 }
 
 }  // namespace fsilab::solid

@@ -60,6 +60,11 @@ class SolidOperator {
   Teuchos::RCP<la::FECrsMatrix> mass() const;
   /// Stored energy int W(F) dX (collective).
   double strain_energy(const la::Vector& u) const;
+  /// Per local cell, the largest von Mises stress of the valve paper's eq. (16) over its
+  /// quadrature points (solid/von_mises.hpp), of the law's Cauchy stress sigma = P F^T / J;
+  /// in 2D of the plane-strain 3D state (F_zz = 1, so sigma_zz comes from the law). `u` on
+  /// the owned map. Local: no communication beyond the ghost exchange.
+  std::vector<double> cell_von_mises(const la::Vector& u) const;
   /// Smallest det F over the quadrature points (collective): <= 0 means an inverted element.
   double min_jacobian(const la::Vector& u) const;
 

@@ -46,7 +46,7 @@ solid:
   rho_infinity: 0.5
 
 coupling:
-  interface: leaflets
+  interface: [leaflet_1, leaflet_2]
   fixed: [inlet, outlet, wall, annulus]
 
 valve:
