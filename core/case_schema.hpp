@@ -36,7 +36,7 @@ using ComputedDefault =
 struct KeySpec {
   std::string path;
   KeyType type = KeyType::String;
-  bool free = false;  ///< Section only: unknown sub-keys are accepted
+  bool free = false;           ///< Section only: unknown sub-keys are accepted
   bool single_string = false;  ///< StringList only: a lone string is read as a one-element list
   bool required = false;
   std::optional<Condition> required_when;  ///< required when this holds

@@ -1,6 +1,7 @@
 // The case-file keys of a valve (benchmarks/cases/valves): its leaflets, the contact that
-// closes it in the unified continuum (unified/contact.hpp, paper §3.6), the starting
-// configuration (paper §4.1.3) and what a valve run reports.
+// closes it (paper §3.6: unified/contact.hpp, and for the partitioned strategies
+// coupling/partitioned_valve.hpp), the starting configuration (paper §4.1.3, unified only) and
+// what a valve run reports.
 #include "core/case_schema.hpp"
 
 namespace fsilab {
@@ -14,7 +15,9 @@ void add_valve_keys(Schema& s) {
       .describe("facet groups of the closing surface across the orifice (its length/area is the opening)");
   s.boolean("valve.contact")
       .default_to(true)
-      .describe("unified: close the cells under the closing surface when the leaflets touch (paper §3.6)");
+      .describe(
+          "close the cells under the closing surface when the leaflets touch (paper §3.6): unified, they switch "
+          "to solid; partitioned, they are held rigid with the leaflet tips");
   s.number("valve.contact_threshold")
       .default_to(5e-4)
       .greater_than(0)
