@@ -72,6 +72,9 @@ PartitionedValve::PartitionedValve(PartitionedProblem& p, const json& valve, con
   held_nodes_ = p.interface->solid_nodes_at(plug_vertices_);
   const long long n = static_cast<long long>(plug_cells_.size());
   MPI_Allreduce(&n, &num_plug_cells_, 1, MPI_LONG_LONG, MPI_SUM, fluid.comm);
+  if (valve.at("start_stress").get<double>() > 0.0 && fluid.rank() == 0)
+    std::cout << "  valve.start_stress: the starting configuration is the unified solver's (a stress state of its "
+                 "solid cells); the partitioned run starts from the leaflets as built\n";
   if (contact_ && num_plug_cells_ == 0)
     throw std::runtime_error("valve.closing: no fluid cell lies under the closing surface (valve.under)");
 }

@@ -20,6 +20,10 @@
 /// are released at the start of the next cycle (valve.cycle), and the contact is armed again
 /// once d_min exceeds twice the threshold, as in the unified model.
 ///
+/// valve.start_stress (paper §4.1.3) is the unified solver's starting configuration and is not
+/// applied here: a partitioned run starts from the leaflets as built (say so on the console),
+/// so that a comparison with the unified run sets valve.start_stress=0 there.
+///
 /// What differs from the unified model: there the closed cells become an elastic solid (the
 /// contact-closed phase), stress-free at the switch and moving with the leaflets, so the
 /// closed valve bulges as one body under the pressure jump; here the fluid cannot carry a
