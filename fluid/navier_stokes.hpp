@@ -101,6 +101,10 @@ class NavierStokes {
   void add_windkessel_outlet(std::vector<int> markers, const WindkesselSettings& settings);
   /// The outlet's Windkessel, or nullptr.
   const WindkesselOutlet* windkessel() const { return windkessel_.get(); }
+  /// u = 0 at the local vertices `vertices` (their owned nodes), over every other velocity
+  /// condition: a region held at rest (a closed valve's plug in the partitioned model). Replaces
+  /// the previous set; an empty list releases them.
+  void hold_at_rest(const std::vector<int>& vertices);
   /// Fixes P at the mesh vertex nearest to `point` (for enclosed flows, where P is otherwise
   /// determined only up to a constant).
   void pin_pressure(const std::array<double, 3>& point, double value);
@@ -146,6 +150,7 @@ class NavierStokes {
   FactorizationReuse reuse_;  ///< of the factorization in solver_
   VelocityConditions conditions_;
   std::vector<int> mesh_velocity_dofs_;  ///< where u = M (add_mesh_velocity_condition)
+  std::vector<int> rest_dofs_;           ///< where u = 0 (hold_at_rest)
   std::vector<TractionCondition> tractions_;
   std::shared_ptr<WindkesselOutlet> windkessel_;  ///< shared with its traction condition
   std::vector<int> windkessel_markers_;
