@@ -28,6 +28,12 @@ void add_valve_keys(Schema& s) {
       .greater_than(0)
       .in_unit("s")
       .describe("the heart cycle: the closed cells are released at the start of the next one");
+  s.number("valve.closed_stiffness")
+      .default_to(1.0)
+      .greater_than(0)
+      .describe(
+          "unified: the contact-closed cells' shear modulus as a multiple of the leaflets' (one cell thick, a "
+          "bridge as soft as the leaflets buckles while they still close on it)");
   s.number("valve.inflow_stop")
       .default_to(0.005)
       .greater_than(0)

@@ -124,7 +124,8 @@ class UnifiedStepper final : public TimeStepper {
     }
   }
   void on_diverged(double t) override {
-    if (output_) output_->write(t);  // the last accepted state, for the post-mortem
+    if (output_) output_->write(t);       // the last accepted state, for the post-mortem
+    if (valve_) valve_->finish(record_);  // the phases and events as far as the run got
   }
 
   json totals() const override {
@@ -218,6 +219,13 @@ fluid::VelocityCondition gated_by(fluid::VelocityCondition inflow, const ValveMo
   return inflow;
 }
 
+/// The contact-closed cells' law: the leaflets' with its shear modulus scaled by `factor` (the
+/// incompressible solid's stress depends on mu alone).
+solid::Material closed_law(solid::Material law, double factor) {
+  std::visit([factor](auto& m) { m.mu *= factor; }, law);
+  return law;
+}
+
 /// The valve's starting stress from the case (starting_configuration.hpp).
 StartingStress starting_stress(const Mesh& mesh, const json& settings) {
   const json& valve = settings.at("valve");
@@ -279,7 +287,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   fluid::VelocityCondition inflow = fluid::inflow_condition(mesh, fp.inflow);
   if (settings.contains("valve")) {
     valve = std::make_unique<ValveMonitor>(uc, settings.at("valve"), fp.inflow.boundaries);
-    uc.set_closed_material({sc.material, fp.rho, {}});
+    uc.set_closed_material({closed_law(sc.material, settings.at("valve").at("closed_stiffness")), fp.rho, {}});
     inflow = gated_by(std::move(inflow), *valve);
   }
   uc.add_velocity_condition(inflow);
