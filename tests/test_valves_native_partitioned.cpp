@@ -1,5 +1,5 @@
 // The native valve in 2D (benchmarks/cases/valves/native-2d.yaml) under the partitioned
-// IQN-ILS coupling on a very coarse mesh, a few steps of the sine inflow's rise: the coupling
+// IQN-ILS coupling on a very coarse mesh, a few steps of the cardiac inflow's rise: the coupling
 // converges each step, the leaflets open further with the flow, and the valve
 // quantities of the unified run are in each step's row with their meaning (d_min no more than
 // the closing segment's length, the inflow through the inlet, a positive pressure drop). With
@@ -21,7 +21,8 @@ using coupling::InterfaceVector;
 
 namespace {
 
-constexpr double kPeriod = 0.3;  // s, of the sine inflow
+// The case's cardiac inflow rises as sin(pi t / (2 peak_time)) to its peak at 0.1 s.
+constexpr double kPeriod = 0.2;  // s: 2 peak_time
 constexpr double kDt = 0.002;    // s
 
 CaseFile coarse_case(const std::string& name, const std::string& threshold) {
@@ -32,8 +33,6 @@ CaseFile coarse_case(const std::string& name, const std::string& threshold) {
                     {"geometry.parameters.h_valve", "0.003", "test"},
                     {"geometry.parameters.h_leaflet", "0.0008", "test"},
                     {"fem.degree", "1", "test"},
-                    {"fluid.inflow.waveform", "sine", "test"},
-                    {"fluid.inflow.period", std::to_string(kPeriod), "test"},
                     {"time.dt", std::to_string(kDt), "test"},
                     {"valve.contact_threshold", threshold, "test"},
                     {"coupling.convergence.relative_tolerance", "1e-6", "test"},

@@ -2,83 +2,23 @@
 
 #include "unified/unified_continuum.hpp"
 
+#include "core/cells_under_surface.hpp"
+#include "core/facet_measures.hpp"
+
 #include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <stdexcept>
 
 namespace fsilab::unified {
-
-namespace {
-
-using Key = std::array<long long, 3>;
-
-Key facet_key(const Mesh& mesh, const int* local_vertices) {
-  Key key{-1, -1, -1};
-  for (int i = 0; i < mesh.dim && i < 3; ++i) key[i] = mesh.vertex_gid[local_vertices[i]];
-  std::sort(key.begin(), key.end());  // in 2D the unused -1 sorts first
-  return key;
-}
-
-/// The closing facets of every rank, by their vertices' global numbers: a facet is stored with
-/// one of its two cells, and the cell under it may be on another rank.
-std::set<Key> all_closing_facets(const Mesh& mesh, const std::vector<int>& closing) {
-  std::vector<long long> mine;
-  for (int f = 0; f < mesh.num_facets(); ++f)
-    if (std::find(closing.begin(), closing.end(), mesh.facet_marker[f]) != closing.end()) {
-      const Key key = facet_key(mesh, &mesh.facets[static_cast<std::size_t>(f) * mesh.dim]);
-      mine.insert(mine.end(), key.begin(), key.end());
-    }
-  int n = static_cast<int>(mine.size()), size = mesh.size();
-  std::vector<int> counts(size), offsets(size, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, mesh.comm);
-  for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<long long> all(offsets[size - 1] + counts[size - 1]);
-  MPI_Allgatherv(mine.data(), n, MPI_LONG_LONG, all.data(), counts.data(), offsets.data(), MPI_LONG_LONG, mesh.comm);
-  std::set<Key> keys;
-  for (std::size_t i = 0; i + 2 < all.size(); i += 3) keys.insert({all[i], all[i + 1], all[i + 2]});
-  return keys;
-}
-
-}  // namespace
-
-double facet_group_measure(const Mesh& mesh, const std::vector<int>& markers) {
-  double local = 0.0, global = 0.0;
-  for (int f = 0; f < mesh.num_facets(); ++f)
-    if (std::find(markers.begin(), markers.end(), mesh.facet_marker[f]) != markers.end())
-      local += mesh.facet_measure(f);
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, mesh.comm);
-  return global;
-}
 
 ValveContact::ValveContact(const Mesh& mesh, ContactSettings settings)
     : mesh_(&mesh), settings_(std::move(settings)), eikonal_(mesh, settings_.exact_layers) {
   if (settings_.leaflets.size() < 2) throw std::invalid_argument("contact: needs at least two leaflets");
   if (!(settings_.threshold > 0.0)) throw std::invalid_argument("contact: the threshold must be positive");
-  std::set<long long> on_surface;  // the closing surface's vertices, by global number
-  for (const Key& key : all_closing_facets(mesh, settings_.closing))
-    for (long long gid : key)
-      if (gid >= 0) on_surface.insert(gid);
-  const int d = mesh.dim, nv = d + 1;
-  for (int c = 0; c < mesh.num_cells(); ++c) {
-    if (settings_.solid_cell[c]) continue;
-    const int* v = mesh.cell_vertices(c);
-    int touching = -1;
-    for (int i = 0; i < nv && touching < 0; ++i)
-      if (on_surface.count(mesh.vertex_gid[v[i]])) touching = v[i];
-    if (touching < 0) continue;
-    // Under the surface: the centroid lies on the side `under` points to.
-    double side = 0.0;
-    for (int a = 0; a < d; ++a) {
-      double centroid = 0.0;
-      for (int i = 0; i < nv; ++i) centroid += mesh.vertex(v[i])[a] / nv;
-      side += (centroid - mesh.vertex(touching)[a]) * settings_.under[a];
-    }
-    if (side > 0.0) cells_.push_back(c);
-  }
+  cells_ = cells_under_surface(mesh, settings_.closing, settings_.under, settings_.solid_cell);
   long long local = static_cast<long long>(cells_.size());
   MPI_Allreduce(&local, &num_cells_, 1, MPI_LONG_LONG, MPI_SUM, mesh.comm);
   if (num_cells_ == 0) throw std::invalid_argument("contact: no cell lies under the closing surface");

@@ -79,7 +79,4 @@ class ValveContact {
   EikonalDistance eikonal_;
 };
 
-/// The total measure of the facets of `markers` on the current mesh (collective).
-double facet_group_measure(const Mesh& mesh, const std::vector<int>& markers);
-
 }  // namespace fsilab::unified

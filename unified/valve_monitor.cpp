@@ -1,5 +1,6 @@
 #include "unified/valve_monitor.hpp"
 
+#include "core/facet_measures.hpp"
 #include "core/valve_phases.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "solid/von_mises.hpp"
