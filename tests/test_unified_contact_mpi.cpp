@@ -10,7 +10,7 @@
 #include "core/gmsh_io.hpp"
 #include "core/partition.hpp"
 #include "fluid/boundary_conditions.hpp"
-#include "unified/boundary_measures.hpp"
+#include "core/facet_measures.hpp"
 #include "unified/contact.hpp"
 #include "unified/unified_continuum.hpp"
 
@@ -91,8 +91,8 @@ struct Valve {
   }
   double pressure_difference() const {
     const la::Vector w = uc->ghosted_solution();
-    return unified::facet_mean_pressure(uc->assembler(), w, fluid::facet_tags(mesh, {"inlet"})) -
-           unified::facet_mean_pressure(uc->assembler(), w, fluid::facet_tags(mesh, {"outlet"}));
+    return facet_mean(uc->space(), w, fluid::facet_tags(mesh, {"inlet"}), 2) -
+           facet_mean(uc->space(), w, fluid::facet_tags(mesh, {"outlet"}), 2);
   }
   void march(int steps, double k, int first = 1) {
     for (int n = first; n < first + steps; ++n) uc->step(n * k, k);

@@ -4,7 +4,6 @@
 #include "core/valve_phases.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "solid/von_mises.hpp"
-#include "unified/boundary_measures.hpp"
 #include "unified/phase.hpp"
 #include "unified/unified_continuum.hpp"
 
@@ -114,9 +113,9 @@ void ValveMonitor::after_step(UnifiedContinuum& uc, double t, StepQuantities& qu
   areas_.push_back(area);
   contacts_.push_back(contact_ && contact_->closed() ? 1 : 0);
   const la::Vector w = uc.ghosted_solution();
-  quantities.push_back({"flow_rate", -facet_flow_rate(uc.assembler(), w, inlet_)});  // inflow positive
-  quantities.push_back({"pressure_drop", facet_mean_pressure(uc.assembler(), w, upstream_) -
-                                             facet_mean_pressure(uc.assembler(), w, downstream_)});
+  quantities.push_back({"flow_rate", -uc.flow_rate(inlet_)});  // inflow positive
+  quantities.push_back({"pressure_drop", facet_mean(uc.space(), w, upstream_, uc.dim()) -
+                                             facet_mean(uc.space(), w, downstream_, uc.dim())});
   for (std::size_t i = 0; i < leaflet_cells_.size(); ++i)
     quantities.push_back({fmt::format("von_mises_{}", i + 1), von_mises_max(uc, leaflet_cells_[i])});
 }
