@@ -19,6 +19,16 @@ void add_coupling_keys(Schema& s) {
   s.string_list("coupling.fixed")
       .default_to(json::array({"inlet", "outlet", "walls", "cylinder"}))
       .describe("fluid facet groups that the mesh motion holds fixed");
+  s.number("coupling.quality_threshold")
+      .default_to(0.0)
+      .at_least(0)
+      .describe(
+          "partitioned: run the fluid mesh's quality smoother once its worst cell falls below this fraction of "
+          "its quality as built (as unified.quality_threshold); 0: the linear smoother alone");
+  s.integer("coupling.quality_steps")
+      .default_to(8)
+      .at_least(1)
+      .describe("partitioned: pseudo-steps of the quality smoother each time it runs");
   s.integer("coupling.predictor_order")
       .at_least(0)
       .at_most(2)

@@ -258,6 +258,12 @@ void add_fluid_keys(Schema& s) {
   s.string_list("fluid.outflow")
       .default_to(json::array())
       .describe("do-nothing (natural) boundaries; listed so that a misspelt group is caught");
+  s.number("fluid.backflow_stabilization")
+      .default_to(0.0)
+      .at_least(0)
+      .describe(
+          "beta of the traction beta rho (u.n)_- u on the outflow and Windkessel boundaries where flow enters "
+          "(Moghadam et al. 2011): 1/2 balances the kinetic energy that backflow brings in; 0: plain do-nothing");
   s.string_list("fluid.body")
       .default_to(json::array())
       .describe("facet groups of the body whose force (drag, lift) is reported, by the residual form");

@@ -28,11 +28,17 @@ void add_valve_keys(Schema& s) {
       .greater_than(0)
       .in_unit("s")
       .describe("the heart cycle: the closed cells are released at the start of the next one");
+  s.string("valve.closed_state")
+      .default_to("rigid")
+      .one_of({"rigid", "elastic"})
+      .describe(
+          "unified: the contact-closed cells held at rest with the leaflet tips (rigid, the partitioned strategies' "
+          "closed state too) or a solid of the leaflets' law (elastic, the paper's; one cell thick in 2D it buckles)");
   s.number("valve.closed_stiffness")
       .default_to(1.0)
       .greater_than(0)
       .describe(
-          "unified: the contact-closed cells' shear modulus as a multiple of the leaflets' (one cell thick, a "
+          "unified, elastic closed state: the contact-closed cells' shear modulus as a multiple of the leaflets' (one cell thick, a "
           "bridge as soft as the leaflets buckles while they still close on it)");
   s.number("valve.inflow_stop")
       .default_to(0.005)
@@ -41,6 +47,12 @@ void add_valve_keys(Schema& s) {
       .describe(
           "unified: once the valve has closed, the inflow goes to zero over this time (a cosine ramp), the "
           "paper's 'zero in diastole once the valve is closed'; the next cycle restores it");
+  s.string("valve.diastole_inlet")
+      .default_to("pressure")
+      .one_of({"pressure", "velocity"})
+      .describe(
+          "unified: the inlet once the closed valve's inflow has stopped, until the release: free (pressure, the "
+          "ventricle relaxes to the outlet's pressure) or held at zero velocity (velocity, a sealed ventricle)");
   s.number_list("valve.under")
       .default_to(json::array({-1.0, 0.0}))
       .describe("direction from the closing surface to the cells that close (upstream, towards the ventricle)");

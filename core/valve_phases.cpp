@@ -98,8 +98,10 @@ void detect_contact_and_reopening(const std::vector<double>& t, const std::vecto
     if (touching && !p.contact_time) p.contact_time = t[m];
     if (!touching && !contact.empty() && p.contact_time && !p.release_time) p.release_time = t[m];
     if (m > k && !touching && a[m] > closed) {
-      // Rising out of the closed level, or already above it when the contact was released.
-      p.reopening_time = a[m - 1] <= closed ? crossing(t, a, m - 1, closed) : t[m];
+      // Rising out of the closed level, or already above it when the contact was released
+      // (then not before the release: a closed valve's area is zero by definition).
+      const bool released_here = !contact.empty() && contact[m - 1] != 0;
+      p.reopening_time = a[m - 1] <= closed && !released_here ? crossing(t, a, m - 1, closed) : t[m];
       return;
     }
   }

@@ -1,6 +1,7 @@
 #include "coupling/fluid_participant.hpp"
 
 #include "core/run_record.hpp"
+#include "fluid/mesh_quality.hpp"
 
 #include <fmt/format.h>
 
@@ -39,6 +40,8 @@ FluidParticipant::FluidParticipant(fluid::NavierStokes& fluid, Mesh& mesh, const
       interface_(&interface),
       interface_displacement_(mesh.x.size(), 0.0),
       smoother_(mesh, {moving_interface(interface_tags, interface_displacement_)}, fixed_tags, solver),
+      interface_tags_(interface_tags),
+      reference_x_(mesh.x),
       u_old_(fluid.solution().getMap()) {
   fluid.add_mesh_velocity_condition(interface_tags);
 }
@@ -49,12 +52,22 @@ void FluidParticipant::hold_at_rest(const std::vector<int>& vertices) {
   held_position_.clear();
   for (int v : held_) held_position_.insert(held_position_.end(), mesh_->vertex(v), mesh_->vertex(v) + d);
   fluid_->hold_at_rest(held_);
+  if (quality_smoother_)  // the held vertices stay where they are under it too
+    quality_smoother_ = std::make_unique<fluid::QualitySmoother>(*mesh_, quality_fixed_, held_);
   auto w = fluid_->solution().getDataNonConst(0);
   for (int v : held_) {
     const int node = fluid_->space().vertex_node(v);
     if (node < fluid_->space().num_owned_nodes())
       for (int a = 0; a < d; ++a) w[static_cast<std::size_t>(node) * (d + 1) + a] = 0.0;
   }
+}
+
+void FluidParticipant::smooth_quality(double threshold, int steps, const std::vector<int>& fixed) {
+  quality_fixed_ = fixed;
+  quality_fixed_.insert(quality_fixed_.end(), interface_tags_.begin(), interface_tags_.end());
+  quality_floor_ = threshold * fluid::mesh_quality(*mesh_).min_quality;
+  quality_steps_ = steps;
+  quality_smoother_ = std::make_unique<fluid::QualitySmoother>(*mesh_, quality_fixed_, held_);
 }
 
 void FluidParticipant::begin_step(long n, double t, double dt) {
@@ -74,7 +87,44 @@ void FluidParticipant::redo_step() {
 void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
   const auto timer = report_.time("mesh_motion");
   interface_->scatter_to_fluid_vertices(x, interface_displacement_);
-  smoother_.move_to(t_, dt_, fluid_->mesh_velocity());
+  long long cell = 0;
+  if (!quality_smoother_) {  // the mesh a function of the interface alone
+    smoother_.move_to(t_, dt_, fluid_->mesh_velocity());
+    hold_in_place();
+    if (any_inverted(*mesh_, cell))
+      throw Diverged(fmt::format("step {}: fluid cell {} (original number) inverted by the mesh motion", step_, cell));
+    return;
+  }
+  // With the quality smoother the interface's increment over the step is taken in 1, 2, 4, 8
+  // stages, each a linear move from where the mesh stands and a smoothing: a tip that sweeps
+  // across the cells ahead of it in one step inverts them in one linear move, and the smoother
+  // repairs only what is not inverted.
+  const std::vector<double> target = interface_displacement_;
+  for (int stages = 1; stages <= 8; stages *= 2) {
+    mesh_->x = x_old_;
+    bool inverted = false;
+    for (int s = 1; s <= stages && !inverted; ++s) {
+      const double f = static_cast<double>(s) / stages;
+      for (std::size_t i = 0; i < target.size(); ++i) {
+        const double start = x_old_[i] - reference_x_[i];
+        interface_displacement_[i] = start + f * (target[i] - start);
+      }
+      smoother_.move_to(t_, dt_, fluid_->mesh_velocity(), fluid::LinearSmoother::Start::current);
+      hold_in_place();
+      inverted = any_inverted(*mesh_, cell);
+      if (!inverted && fluid::mesh_quality(*mesh_).min_quality < quality_floor_) quality_smoother_->smooth(quality_steps_);
+    }
+    if (!inverted) {
+      // M from the final positions, so that the sum of k M stays the displacement.
+      for (std::size_t i = 0; i < mesh_->x.size(); ++i) fluid_->mesh_velocity()[i] = (mesh_->x[i] - x_old_[i]) / dt_;
+      return;
+    }
+  }
+  throw Diverged(fmt::format(
+      "step {}: fluid cell {} (original number) inverted by the mesh motion, also in 8 smoothed stages", step_, cell));
+}
+
+void FluidParticipant::hold_in_place() {
   const int d = mesh_->dim;
   for (std::size_t i = 0; i < held_.size(); ++i)
     for (int a = 0; a < d; ++a) {
@@ -82,8 +132,6 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
       mesh_->x[k] = held_position_[i * d + a];
       fluid_->mesh_velocity()[k] = 0.0;
     }
-  if (long long cell = 0; any_inverted(*mesh_, cell))
-    throw Diverged(fmt::format("step {}: fluid cell {} (original number) inverted by the mesh motion", step_, cell));
 }
 
 void FluidParticipant::solve() {

@@ -21,10 +21,12 @@
 #include "coupling/interface_map.hpp"
 #include "coupling/participant.hpp"
 #include "fluid/mesh_motion.hpp"
+#include "fluid/quality_smoother.hpp"
 #include "fluid/navier_stokes.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace fsilab::coupling {
@@ -56,12 +58,27 @@ class FluidParticipant final : public Participant {
   /// velocity Ū and its end value U^n are both zero. An empty list releases them.
   void hold_at_rest(const std::vector<int>& vertices);
 
+  /// The quality smoother after the linear one (paper §3.5.2, as the unified continuum's):
+  /// once the fluid's worst cell falls below `threshold` times its quality as built, `steps`
+  /// pseudo-steps, the interface and the `fixed` facets held. The linear move then starts from
+  /// the step's initial mesh rather than the reference, so that the corrections stay.
+  void smooth_quality(double threshold, int steps, const std::vector<int>& fixed);
+
  private:
+  /// The held vertices back at their positions, at rest.
+  void hold_in_place();
+
   fluid::NavierStokes* fluid_;
   Mesh* mesh_;
   const InterfaceMap* interface_;
   std::vector<double> interface_displacement_;  ///< by vertex, Mesh::x layout; set at interface vertices
   fluid::LinearSmoother smoother_;
+  std::unique_ptr<fluid::QualitySmoother> quality_smoother_;  ///< smooth_quality, or null
+  double quality_floor_ = 0.0;                               ///< threshold x the quality as built
+  int quality_steps_ = 0;
+  std::vector<int> interface_tags_;
+  std::vector<double> reference_x_;  ///< the mesh as built: the linear smoother's reference
+  std::vector<int> quality_fixed_;  ///< the facets the quality smoother holds: fixed and interface
   std::vector<double> x_old_;          ///< the mesh at t^{n-1}
   std::vector<int> held_;              ///< vertices held at rest (hold_at_rest)
   std::vector<double> held_position_;  ///< their positions, dim per vertex

@@ -105,6 +105,9 @@ PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) 
   flow = std::make_unique<FluidParticipant>(*fluid, fluid_mesh, *interface, fluid_tags,
                                             tags_of(fluid_mesh, cs.at("fixed").get<std::vector<std::string>>()),
                                             solver_list);
+  if (const double threshold = cs.at("quality_threshold"); threshold > 0.0)
+    flow->smooth_quality(threshold, cs.at("quality_steps"),
+                         tags_of(fluid_mesh, cs.at("fixed").get<std::vector<std::string>>()));
   structure = std::make_unique<SolidParticipant>(*solid, *interface);
 
   const long long n_interface = static_cast<long long>(interface->global_size()) * d;

@@ -92,7 +92,9 @@ void add_case_conditions(NavierStokes& ns) {
   if (!p.traction.boundaries.empty()) ns.add_traction_condition(traction_condition(ns.mesh(), p.traction));
   if (!p.windkessel.boundaries.empty())
     ns.add_windkessel_outlet(facet_tags(ns.mesh(), p.windkessel.boundaries), p.windkessel);
-  facet_tags(ns.mesh(), p.outflow);  // only checks that the groups exist
+  std::vector<std::string> outlets = p.outflow;  // facet_tags checks that the groups exist
+  outlets.insert(outlets.end(), p.windkessel.boundaries.begin(), p.windkessel.boundaries.end());
+  ns.stabilize_backflow(facet_tags(ns.mesh(), outlets));
   facet_tags(ns.mesh(), p.flow_rate);
 }
 

@@ -98,6 +98,7 @@ FluidParameters fluid_parameters_from_json(const nlohmann::json& f) {
   p.flow_rate = f.at("flow_rate").get<std::vector<std::string>>();
   p.no_slip = f.at("no_slip").get<std::vector<std::string>>();
   p.outflow = f.at("outflow").get<std::vector<std::string>>();
+  p.backflow_beta = f.at("backflow_stabilization");
   p.body = f.at("body").get<std::vector<std::string>>();
   return p;
 }

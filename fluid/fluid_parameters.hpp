@@ -114,6 +114,9 @@ struct FluidParameters {
   std::vector<std::string> flow_rate;  ///< facet groups whose flow rate is reported (Q_<group>)
   std::vector<std::string> body;       ///< facet groups whose force is reported (drag/lift)
   std::vector<std::string> outflow;    ///< do-nothing boundaries (nothing to impose; listed for checks)
+  /// beta of the backflow stabilization on the outflow and Windkessel boundaries
+  /// (backflow_stabilization.hpp); 0: none.
+  double backflow_beta = 0.0;
   /// Steady mode: solve the steady equations directly (Newton); `steady_k` is the time step
   /// that the stabilization delta1 is computed with, so that the steady solution is exactly
   /// the state that pseudo-time marching with that step converges to.

@@ -57,7 +57,7 @@ LinearSmoother::LinearSmoother(Mesh& mesh, std::vector<BoundaryMotion> moving, c
   solver_.set_operator(elimination_->eliminated());
 }
 
-void LinearSmoother::move_to(double t, double k, std::vector<double>& mesh_velocity) {
+void LinearSmoother::move_to(double t, double k, std::vector<double>& mesh_velocity, Start start) {
   const int d = mesh_->dim;
   // g: the boundaries' displacements at t, zero on the fixed facets (a vertex on both moves).
   la::Vector g(space_.owned_map()), b(space_.owned_map()), displacement(space_.owned_map());
@@ -66,13 +66,16 @@ void LinearSmoother::move_to(double t, double k, std::vector<double>& mesh_veloc
     for (std::size_t m = 0; m < moving_.size(); ++m)
       for (std::size_t i = moving_offsets_[m]; i < moving_offsets_[m + 1]; ++i) {
         const int dof = moving_dofs_[i], v = space_.node_vertex(dof / d);
+        const std::size_t at = static_cast<std::size_t>(v) * d + dof % d;
+        // From the current mesh the lifting carries the increment from where the boundary stands.
+        const double now = start == Start::current ? mesh_->x[at] - reference_[at] : 0.0;
         if (moving_[m].vertex_displacement) {
-          gv[dof] = (*moving_[m].vertex_displacement)[static_cast<std::size_t>(v) * d + dof % d];
+          gv[dof] = (*moving_[m].vertex_displacement)[at] - now;
           continue;
         }
         std::array<double, 3> X{0, 0, 0};
         for (int a = 0; a < d; ++a) X[a] = reference_[static_cast<std::size_t>(v) * d + a];
-        gv[dof] = moving_[m].displacement(X, t)[dof % d];
+        gv[dof] = moving_[m].displacement(X, t)[dof % d] - now;
       }
   }
   elimination_->rhs(g, b);
@@ -86,7 +89,7 @@ void LinearSmoother::move_to(double t, double k, std::vector<double>& mesh_veloc
     const int v = space_.node_vertex(n);
     for (int a = 0; a < d; ++a) {
       const std::size_t i = static_cast<std::size_t>(v) * d + a;
-      const double x_new = reference_[i] + dv[n * d + a];
+      const double x_new = (start == Start::current ? mesh_->x[i] : reference_[i]) + dv[n * d + a];
       mesh_velocity[i] = (x_new - mesh_->x[i]) / k;
       mesh_->x[i] = x_new;
     }

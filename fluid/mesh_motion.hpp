@@ -45,9 +45,13 @@ class LinearSmoother {
   LinearSmoother(Mesh& mesh, std::vector<BoundaryMotion> moving, const std::vector<int>& fixed,
                  const Teuchos::ParameterList& solver);
 
+  /// Where a move starts: the reference mesh (x = X + d, the mesh a function of the boundary
+  /// alone), or the current mesh (x += the lifting of the boundary's increment, so that what a
+  /// quality smoother did to the mesh since stays).
+  enum class Start { reference, current };
   /// Moves the vertices to their positions at time t and writes M = (x(t) - x(t - k)) / k
-  /// at every local vertex (Mesh::x layout). Collective.
-  void move_to(double t, double k, std::vector<double>& mesh_velocity);
+  /// at every local vertex (Mesh::x layout), the current mesh being x(t - k). Collective.
+  void move_to(double t, double k, std::vector<double>& mesh_velocity, Start start = Start::reference);
 
  private:
   Mesh* mesh_;

@@ -38,6 +38,10 @@ void NavierStokes::add_mesh_velocity_condition(const std::vector<int>& markers) 
     if (dof % nc < dim()) mesh_velocity_dofs_.push_back(dof);
 }
 
+void NavierStokes::stabilize_backflow(const std::vector<int>& markers) {
+  backflow_ = BackflowStabilization(*mesh_, markers, parameters_.backflow_beta * parameters_.rho);
+}
+
 void NavierStokes::add_traction_condition(TractionCondition condition) { tractions_.push_back(std::move(condition)); }
 
 void NavierStokes::hold_at_rest(const std::vector<int>& vertices) {
@@ -106,6 +110,10 @@ void NavierStokes::assemble(la::FECrsMatrix* A, la::FEMultiVector& b, const la::
                                                      old_values.getRawPtr(), mesh_velocity_);
     ElementVector<N> be = ElementVector<N>::Zero();
     add_gls_cell<D>(cell, co, tab, Ae, be);
+    std::array<double, 4> cj;
+    if (backflow_.coefficients(mesh, c, dofs, w_values.getRawPtr(), cj))
+      for (int j = 0; j < Nodes; ++j)
+        for (int e = 0; e < D; ++e) Ae(j * C + e, j * C + e) += cj[j];
     // Residual only: b - A(w) w, cell by cell, no global matrix filled and applied.
     if (!A) be.noalias() -= Ae * cell_iterate<D>(w_values.getRawPtr(), dofs);
     for (int i = 0; i < N; ++i) b_values[dofs[i]] += be[i];

@@ -42,6 +42,7 @@
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
 #include "core/nonlinear_solver.hpp"
+#include "fluid/backflow_stabilization.hpp"
 #include "fluid/fluid_parameters.hpp"
 #include "fluid/velocity_conditions.hpp"
 #include "fluid/windkessel_outlet.hpp"
@@ -99,6 +100,9 @@ class NavierStokes {
   /// which every step() begins at its start time and advances with the step's outward flow
   /// rate through those facets.
   void add_windkessel_outlet(std::vector<int> markers, const WindkesselSettings& settings);
+  /// The backflow stabilization on the facets of `markers` with the parameters' beta
+  /// (backflow_stabilization.hpp).
+  void stabilize_backflow(const std::vector<int>& markers);
   /// The outlet's Windkessel, or nullptr.
   const WindkesselOutlet* windkessel() const { return windkessel_.get(); }
   /// u = 0 at the local vertices `vertices` (their owned nodes), over every other velocity
@@ -152,6 +156,7 @@ class NavierStokes {
   std::vector<int> mesh_velocity_dofs_;  ///< where u = M (add_mesh_velocity_condition)
   std::vector<int> rest_dofs_;           ///< where u = 0 (hold_at_rest)
   std::vector<TractionCondition> tractions_;
+  BackflowStabilization backflow_;
   std::shared_ptr<WindkesselOutlet> windkessel_;  ///< shared with its traction condition
   std::vector<int> windkessel_markers_;
   int pinned_dof_ = -1;  ///< owned local dof of the pinned pressure, or -1

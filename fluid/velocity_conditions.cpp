@@ -17,13 +17,15 @@ void VelocityConditions::add(const Assembler& assembler, int dim, VelocityCondit
 std::map<int, double> VelocityConditions::values(const FunctionSpace& space, double t, double k, bool steady) const {
   std::map<int, double> values;
   const int nc = space.components();
-  for (std::size_t c = 0; c < conditions_.size(); ++c)
+  for (std::size_t c = 0; c < conditions_.size(); ++c) {
+    if (conditions_[c].imposed && !conditions_[c].imposed(t)) continue;
     for (std::size_t i = offsets_[c]; i < offsets_[c + 1]; ++i) {
       const int dof = dofs_[i];
       const auto x = space.node_coordinates(dof / nc);
       values[dof] = steady ? conditions_[c].value(x, t)[dof % nc]
                            : 0.5 * (conditions_[c].value(x, t)[dof % nc] + conditions_[c].value(x, t - k)[dof % nc]);
     }
+  }
   return values;
 }
 

@@ -13,10 +13,12 @@
 
 namespace fsilab::fluid {
 
-/// u = value(x, t) on the facets of `markers`.
+/// u = value(x, t) on the facets of `markers`, in the steps that end at a t where `imposed`
+/// holds (always when it is empty); in the others the boundary is left natural (do-nothing).
 struct VelocityCondition {
   std::vector<int> markers;
   std::function<std::array<double, 3>(const std::array<double, 3>& x, double t)> value;
+  std::function<bool(double t)> imposed;
 };
 
 class VelocityConditions {

@@ -162,3 +162,33 @@ TEST(UnifiedContact, ReleaseRestoresTheFluidCells) {
   v.march(5, k, 4);
   EXPECT_LT(std::abs(v.pressure_difference()), 3.0 * std::abs(open.pressure_difference()) + 1.0);
 }
+
+TEST(UnifiedContact, RigidClosureHoldsTheClosedCellsAtRestUntilTheRelease) {
+  const double k = 1e-3;
+  Valve v(0.02);
+  v.march(2, k);
+  // A threshold wider than the orifice closes the valve at the first look; the cycle of 5 ms
+  // releases it at t = 5 ms.
+  unified::ContactSettings cs;
+  cs.leaflets = {fluid::facet_tags(v.mesh, {"leaflet_1"}), fluid::facet_tags(v.mesh, {"leaflet_2"})};
+  cs.closing = fluid::facet_tags(v.mesh, {"closing"});
+  cs.threshold = 1.0;
+  cs.cycle_period = 0.005;
+  cs.solid_cell = v.solid;
+  unified::ValveContact contact(v.mesh, cs);
+  ASSERT_EQ(contact.after_step(*v.uc, 2 * k), unified::ValveContact::Event::closed);
+  const std::vector<int> held = v.uc->velocity_dofs_of_cells(contact.closing_cells());
+  v.march(2, k, 3);
+  double largest = 0.0;
+  for (int dof : held) largest = std::max(largest, std::abs(v.uc->solution().getData(0)[dof]));
+  EXPECT_EQ(sum_over(largest, v.mesh.comm), 0.0);  // held, not merely small
+  EXPECT_LT(v.pressure_difference(), 0.0);
+  // Released at the next cycle: fluid again and free to move.
+  EXPECT_EQ(contact.after_step(*v.uc, 4 * k), unified::ValveContact::Event::none);
+  v.march(1, k, 5);
+  ASSERT_EQ(contact.after_step(*v.uc, 5 * k), unified::ValveContact::Event::released);
+  v.march(2, k, 6);
+  largest = 0.0;
+  for (int dof : held) largest = std::max(largest, std::abs(v.uc->solution().getData(0)[dof]));
+  EXPECT_GT(sum_over(largest, v.mesh.comm), 1e-4);
+}

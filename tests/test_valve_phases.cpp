@@ -233,3 +233,18 @@ TEST(ValvePhases, BadInputNamesWhatIsWrong) {
   EXPECT_NE(message({0, 0}, {0, 1}, {}).find("strictly increasing"), std::string::npos);
   EXPECT_NE(message({0, 1}, {0, 1}, {}, {0.3, 0.25, 0.9}).find("closed < rapid_closing"), std::string::npos);
 }
+
+TEST(ValvePhases, ReleasedIntoAnOpenGapTheValveReopensAtTheRelease) {
+  // The unified contact reports A = 0 while closed; released, A is at once the tips' gap (15 %
+  // here): the reopening is the release's sample, not an interpolation back into the closure.
+  const Series s = sample_ms(1.174, [](double t) {
+    if (t >= 0.39 - 1e-12 && t < 1.124 - 1e-12) return 0.0;
+    return t >= 1.124 - 1e-12 ? 0.15 : piecewise_linear(kCycle, t);
+  });
+  std::vector<int> contact(s.t.size(), 0);
+  for (std::size_t i = 390; i < 1124; ++i) contact[i] = 1;
+  const ValvePhases p = detect_valve_phases(s.t, s.a, contact);
+  ASSERT_TRUE(p.release_time && p.reopening_time);
+  EXPECT_NEAR(*p.release_time, 1.124, kExact);
+  EXPECT_NEAR(*p.reopening_time, 1.124, kExact);
+}

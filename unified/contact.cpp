@@ -32,17 +32,24 @@ ValveContact::Event ValveContact::after_step(UnifiedContinuum& uc, double t) {
   const double T = settings_.cycle_period;
   const long cycle = T > 0.0 ? static_cast<long>(std::floor(t / T + 1e-9)) : 0;
   if (closed_ && T > 0.0 && cycle > closed_cycle_) {
-    uc.switch_phase(cells_, Phase::fluid);
+    uc.switch_phase(closed_cells_, Phase::fluid);
+    closed_cells_.clear();
     closed_ = false;
+    hold(uc);
     armed_ = false;
     return Event::released;
   }
   if (!closed_ && !armed_ && d_min_ > 2.0 * settings_.threshold) armed_ = true;
   if (!closed_ && armed_ && d_min_ < settings_.threshold) {
     uc.switch_phase(cells_, Phase::contact_closed);
+    closed_cells_ = cells_;
+    const std::vector<int> enclosed = enclosed_fluid_cells(uc);
+    uc.switch_phase(enclosed, Phase::contact_closed);
+    closed_cells_.insert(closed_cells_.end(), enclosed.begin(), enclosed.end());
     closed_ = true;
     closed_cycle_ = cycle;
     closed_at_ = t;
+    hold(uc);
     return Event::closed;
   }
   return Event::none;
@@ -57,12 +64,36 @@ std::vector<double> ValveContact::state() const {
   return {closed_ ? 1.0 : 0.0, armed_ ? 1.0 : 0.0, static_cast<double>(closed_cycle_), closed_at_};
 }
 
-void ValveContact::restore(const std::vector<double>& state) {
+std::vector<int> ValveContact::enclosed_fluid_cells(const UnifiedContinuum& uc) const {
+  std::vector<char> solid(mesh_->num_cells(), 0);
+  for (int c = 0; c < mesh_->num_cells(); ++c) solid[c] = is_solid(uc.phase(c));
+  const std::vector<char> solid_vertex = vertices_of_cells(*mesh_, solid);
+  std::vector<int> enclosed;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    if (solid[c]) continue;
+    const int* v = mesh_->cell_vertices(c);
+    bool all = true;
+    for (int i = 0; i <= mesh_->dim; ++i) all = all && solid_vertex[v[i]];
+    if (all) enclosed.push_back(c);
+  }
+  return enclosed;
+}
+
+void ValveContact::hold(UnifiedContinuum& uc) const {
+  uc.hold_velocity("contact",
+                   closed_ && settings_.rigid ? uc.velocity_dofs_of_cells(closed_cells_) : std::vector<int>{});
+}
+
+void ValveContact::restore(UnifiedContinuum& uc, const std::vector<double>& state) {
   if (state.size() != 4) throw std::invalid_argument("contact: a checkpoint's contact state has 4 entries");
   closed_ = state[0] != 0.0;
   armed_ = state[1] != 0.0;
   closed_cycle_ = static_cast<long>(state[2]);
   closed_at_ = state[3];
+  closed_cells_.clear();  // the checkpoint's phases say which cells this closure took
+  for (int c = 0; c < mesh_->num_cells(); ++c)
+    if (uc.phase(c) == Phase::contact_closed) closed_cells_.push_back(c);
+  hold(uc);
 }
 
 }  // namespace fsilab::unified

@@ -12,6 +12,13 @@
 /// After a release the leaflets still touch, so the contact is armed again only once d_min has
 /// grown past twice the threshold: the valve must open before it can close again.
 ///
+/// The closed cells are rigid by default: their vertices, the leaflets' tips among them, are
+/// held at rest, which is the closed state of the partitioned strategies too
+/// (coupling/partitioned_valve.hpp), so that every strategy closes onto the same physics. The
+/// paper's elastic closure (`rigid` false) leaves the closed cells a solid of the leaflets'
+/// law; one cell thick in 2D, that bridge buckles under the leaflets' ringing after the
+/// closure (RESULTS.md, "Valves in 2D").
+///
 /// "Under" is the side of the closing surface that `under` points to (upstream, towards the
 /// ventricle), decided once on the mesh as built. A cell is attached to the surface when it
 /// has a vertex on it, not only a facet: a fluid cell that touched the surface at one vertex
@@ -40,6 +47,7 @@ struct ContactSettings {
   /// Cell layers around a leaflet whose distance to it is exact (eikonal_distance.hpp): the
   /// threshold is a few cells, and within the band d_min carries no marching error.
   int exact_layers = 2;
+  bool rigid = true;  ///< the closed cells' vertices are held at rest
 };
 
 class ValveContact {
@@ -59,13 +67,17 @@ class ValveContact {
   /// The open measure of the closing surface (2D: its length, 3D: its area) on the current
   /// mesh; 0 while closed (collective).
   double opening(const Mesh& mesh) const;
-  /// This rank's cells under the closing surface, and how many there are on all ranks.
+  /// This rank's cells under the closing surface, and how many there are on all ranks. A
+  /// closure also takes the fluid cells they enclose (closed_cells).
   const std::vector<int>& closing_cells() const { return cells_; }
   long long num_closing_cells() const { return num_cells_; }
+  /// The cells the valve holds closed now (this rank's); empty while open.
+  const std::vector<int>& closed_cells() const { return closed_cells_; }
 
   /// The switch's state for a checkpoint, and back: closed, armed, the cycle it closed in, when.
   std::vector<double> state() const;
-  void restore(const std::vector<double>& state);
+  /// Also holds the closed cells of `uc` again when the state is closed and rigid.
+  void restore(UnifiedContinuum& uc, const std::vector<double>& state);
 
  private:
   const Mesh* mesh_;
@@ -76,6 +88,11 @@ class ValveContact {
   long closed_cycle_ = -1;
   double closed_at_ = 0.0;
   double d_min_ = 0.0;
+  std::vector<int> closed_cells_;  ///< this closure's: cells_ and the fluid cells they enclosed
+  /// The fluid cells whose every vertex is a solid one: nothing but the solid moves them, so
+  /// they close with the valve rather than be crushed between a leaflet and the closed cells.
+  std::vector<int> enclosed_fluid_cells(const UnifiedContinuum& uc) const;
+  void hold(UnifiedContinuum& uc) const;
   EikonalDistance eikonal_;
 };
 

@@ -251,7 +251,7 @@ void HingeConstraint::hold() {
     for (int v : l.vertices)
       if (owned(*uc_, v) && (l.stop != 0 || v == l.hinge_vertex))
         for (int a = 0; a < kDim; ++a) dofs.push_back(velocity_dof(*uc_, v, a));
-  uc_->hold_velocity(std::move(dofs));
+  uc_->hold_velocity("hinges", std::move(dofs));
 }
 
 json HingeConstraint::events() const {

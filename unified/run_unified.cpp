@@ -157,7 +157,7 @@ class UnifiedStepper final : public TimeStepper {
     ResumedState r;
     r.state = uc_.read_checkpoint(path);
     r.run = r.state.metadata.at("run");
-    if (valve_) valve_->restore(r.state.metadata.at("valve"));
+    if (valve_) valve_->restore(uc_, r.state.metadata.at("valve"));
     if (windkessel_ && r.state.metadata.contains("windkessel")) {
       const json& w = r.state.metadata.at("windkessel");
       windkessel_->restore(r.state.time, {w.at("p_c").get<double>(), w.at("Q").get<double>()});
@@ -216,6 +216,7 @@ fluid::VelocityCondition gated_by(fluid::VelocityCondition inflow, const ValveMo
     for (double& c : u) c *= v->inflow_factor(t);
     return u;
   };
+  inflow.imposed = [v = &valve](double t) { return v->inflow_imposed(t); };
   return inflow;
 }
 
@@ -296,6 +297,9 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   for (const auto& c : sc.clamped) walls.push_back(c);
   uc.add_velocity_condition(fluid::no_slip_condition(mesh, walls));
   uc.set_outflow(fluid::facet_tags(mesh, fp.outflow));
+  std::vector<std::string> outlets = fp.outflow;
+  outlets.insert(outlets.end(), fp.windkessel.boundaries.begin(), fp.windkessel.boundaries.end());
+  uc.stabilize_backflow(fluid::facet_tags(mesh, outlets));
   const std::vector<int> body = fluid::facet_tags(mesh, fp.body);
   std::unique_ptr<HingeConstraint> hinges;  // before the first output: the plates start at initial_angle
   if (settings.contains("hinges")) hinges = std::make_unique<HingeConstraint>(uc, settings.at("hinges"));

@@ -156,6 +156,10 @@ void UnifiedContinuum::add_velocity_condition(fluid::VelocityCondition condition
   conditions_.add(assembler_, dim(), std::move(condition), only);
 }
 
+void UnifiedContinuum::stabilize_backflow(const std::vector<int>& markers) {
+  backflow_ = fluid::BackflowStabilization(*mesh_, markers, fluid_.backflow_beta * fluid_.rho);
+}
+
 void UnifiedContinuum::set_outflow(const std::vector<int>& markers) {
   outflow_pressure_dofs_ = assembler_.boundary_dofs(markers, dim());
 }
@@ -172,9 +176,21 @@ double UnifiedContinuum::flow_rate(const std::vector<int>& markers) const {
   return global;
 }
 
-void UnifiedContinuum::hold_velocity(std::vector<int> dofs) {
-  if (dofs != held_velocity_dofs_) reuse_ = FactorizationReuse(settings_.refactor_contraction);  // another Jacobian
-  held_velocity_dofs_ = std::move(dofs);
+void UnifiedContinuum::hold_velocity(const std::string& by, std::vector<int> dofs) {
+  std::vector<int>& held = held_velocity_dofs_[by];
+  if (dofs != held) reuse_ = FactorizationReuse(settings_.refactor_contraction);  // another Jacobian
+  held = std::move(dofs);
+}
+
+std::vector<int> UnifiedContinuum::velocity_dofs_of_cells(const std::vector<int>& cells) const {
+  std::vector<char> on(mesh_->num_cells(), 0);
+  for (int c : cells) on[c] = 1;
+  const std::vector<char> vertex = vertices_of_cells(*mesh_, on);
+  std::vector<int> dofs;
+  for (int n = 0; n < space_.num_owned_nodes(); ++n)
+    if (vertex[space_.node_vertex(n)])
+      for (int a = 0; a < dim(); ++a) dofs.push_back(n * (dim() + 1) + a);
+  return dofs;
 }
 
 void UnifiedContinuum::place_solid(const std::vector<int>& vertices, const std::vector<double>& x) {
@@ -191,7 +207,11 @@ void UnifiedContinuum::place_solid(const std::vector<int>& vertices, const std::
 
 DirichletBC UnifiedContinuum::dirichlet(double t, double k) const {
   std::map<int, double> values = conditions_.values(space_, t, k, false);
-  for (int dof : held_velocity_dofs_) values[dof] = 0.0;
+  // The unknown is the step's mean velocity (cG(1)): a held vertex ends the step at rest when
+  // its mean is half its velocity at the step's start, and stays there.
+  const auto u_old = solution_->getData(0);
+  for (const auto& [by, dofs] : held_velocity_dofs_)
+    for (int dof : dofs) values[dof] = 0.5 * u_old[dof];
   for (int dof : solid_pressure_dofs_) values[dof] = 0.0;
   DirichletBC bc;
   for (const auto& [dof, g] : values) bc.dofs.push_back(dof), bc.values.push_back(g);
@@ -242,6 +262,14 @@ bool UnifiedContinuum::assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::
                            old_values.getRawPtr()};
     ElementVector<N> minus_r = ElementVector<N>::Zero();
     if (!kernel.add_cell(cell, Ae, minus_r)) inverted = true;
+    std::array<double, 4> cj;
+    if (backflow_.coefficients(*mesh_, c, cell.dofs, cell.w, cj))
+      for (int j = 0; j <= D; ++j)
+        for (int e = 0; e < D; ++e) {
+          const int i = j * (D + 1) + e;
+          Ae(i, i) += cj[j];
+          minus_r[i] -= cj[j] * cell.w[cell.dofs[i]];
+        }
     for (int i = 0; i < N; ++i) rhs_values[cell.dofs[i]] += minus_r[i];
     if (kernel.carries_fluid_load())
       for (int i = 0; i < N; ++i) r_values[cell.dofs[i]] -= minus_r[i];
@@ -298,6 +326,10 @@ nonlinear::Problem UnifiedContinuum::step_problem(la::Vector& w_ghosted, const l
 
 UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   const DirichletBC bc = dirichlet(t, k);
+  if (bc.dofs != dirichlet_dofs_) {  // a condition switched on or off: another Jacobian
+    reuse_ = FactorizationReuse(settings_.refactor_contraction);
+    dirichlet_dofs_ = bc.dofs;
+  }
   const std::vector<double> x_old = mesh_->x;
 
   la::Vector old_ghosted(space_.overlap_map()), w_ghosted(space_.overlap_map());

@@ -39,6 +39,7 @@
 #include "core/function_space.hpp"
 #include "core/linear_solver.hpp"
 #include "core/nonlinear_solver.hpp"
+#include "fluid/backflow_stabilization.hpp"
 #include "fluid/fluid_parameters.hpp"
 #include "fluid/navier_stokes.hpp"
 #include "fluid/quality_smoother.hpp"
@@ -57,6 +58,7 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -137,10 +139,15 @@ class UnifiedContinuum {
   /// The do-nothing outflow boundaries, where the split iteration anchors its pressure block
   /// (alone a Neumann problem); the coupled solve does not need them.
   void set_outflow(const std::vector<int>& markers);
+  /// The fluid's backflow stabilization on the facets of `markers` (its beta from the fluid's
+  /// parameters; fluid/backflow_stabilization.hpp).
+  void stabilize_backflow(const std::vector<int>& markers);
   /// Zero velocity at these owned velocity dofs from the next step on, beside the conditions:
-  /// a vertex set that no facet group names (a hinge's axis, a leaflet locked at its stop).
-  /// Replaces the set before.
-  void hold_velocity(std::vector<int> dofs);
+  /// a vertex set that no facet group names (a hinge's axis, a leaflet locked at its stop, a
+  /// valve closed rigidly). Each holder (`by`) has its own set, which replaces its set before.
+  void hold_velocity(const std::string& by, std::vector<int> dofs);
+  /// The owned velocity dofs of the vertices of these local cells.
+  std::vector<int> velocity_dofs_of_cells(const std::vector<int>& cells) const;
   /// Between steps, moves the listed local solid vertices to `x` (dim coordinates each): a
   /// rigid placement of a solid part (a leaflet turned to its start, or back onto its stop).
   /// The fluid part of the mesh follows by the smoother, each solid cell's state follows its
@@ -258,7 +265,9 @@ class UnifiedContinuum {
   BoundaryTraction boundary_traction_;
   std::vector<int> solid_pressure_dofs_;  ///< owned pressure dofs with no fluid cell: p = 0
   std::vector<int> outflow_pressure_dofs_;
-  std::vector<int> held_velocity_dofs_;  ///< hold_velocity
+  std::map<std::string, std::vector<int>> held_velocity_dofs_;
+  fluid::BackflowStabilization backflow_;
+  std::vector<int> dirichlet_dofs_;  ///< the last step's, to see a condition switch  ///< hold_velocity, by holder
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
   std::unique_ptr<SplitIteration> split_;              ///< when settings_.split
   std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split

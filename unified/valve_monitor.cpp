@@ -48,6 +48,7 @@ ValveMonitor::ValveMonitor(const UnifiedContinuum& uc, const json& valve, const 
   downstream_ = tags(mesh, valve.at("downstream"));
   shear_modulus_ = uc.solid_shear_modulus();
   inflow_stop_ = valve.at("inflow_stop");
+  free_diastole_ = valve.at("diastole_inlet") == "pressure";
   if (valve.at("contact").get<bool>()) {
     ContactSettings s;
     s.leaflets = leaflets_;
@@ -55,6 +56,7 @@ ValveMonitor::ValveMonitor(const UnifiedContinuum& uc, const json& valve, const 
     s.threshold = valve.at("contact_threshold");
     s.cycle_period = valve.at("cycle");
     s.under = direction(valve.at("under"));
+    s.rigid = valve.at("closed_state") == "rigid";
     for (int c = 0; c < mesh.num_cells(); ++c) s.solid_cell.push_back(uc.phase(c) == Phase::elastic_solid);
     contact_ = std::make_unique<ValveContact>(mesh, s);
   }
@@ -81,6 +83,10 @@ double ValveMonitor::inflow_factor(double t) const {
   if (s <= 0.0) return 1.0;
   if (s >= 1.0) return 0.0;
   return 0.5 * (1.0 + std::cos(M_PI * s));
+}
+
+bool ValveMonitor::inflow_imposed(double t) const {
+  return !(free_diastole_ && contact_ && contact_->closed() && t - contact_->closed_at() > inflow_stop_);
 }
 
 double ValveMonitor::von_mises_max(const UnifiedContinuum& uc, const std::vector<char>& cells) const {
@@ -135,12 +141,12 @@ json ValveMonitor::state() const {
           {"in_contact", contacts_}};
 }
 
-void ValveMonitor::restore(const json& state) {
+void ValveMonitor::restore(UnifiedContinuum& uc, const json& state) {
   events_ = state.at("events");
   times_ = state.at("time").get<std::vector<double>>();
   areas_ = state.at("area").get<std::vector<double>>();
   contacts_ = state.at("in_contact").get<std::vector<int>>();
-  if (contact_) contact_->restore(state.at("contact").get<std::vector<double>>());
+  if (contact_) contact_->restore(uc, state.at("contact").get<std::vector<double>>());
 }
 
 }  // namespace fsilab::unified

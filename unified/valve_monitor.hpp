@@ -30,6 +30,12 @@ class ValveMonitor {
   /// ventricle a closed chamber, so a backflow still prescribed behind a closed valve would
   /// have to come out of the valve's deflection alone.
   double inflow_factor(double t) const;
+  /// Whether the inflow is imposed in the step that ends at t: with `diastole_inlet: pressure`
+  /// not once the closed valve's inflow has stopped, until the release. The ventricle then
+  /// relaxes to the outlet's pressure instead of staying a sealed chamber: a Dirichlet inlet
+  /// keeps the closure's suction locked in behind the valve (-525 Pa on the coarse mesh), and
+  /// at the release it pulls the freed tips together.
+  bool inflow_imposed(double t) const;
   /// After the step that ended at t: switches the contact, adds the step's quantities.
   void after_step(UnifiedContinuum& uc, double t, StepQuantities& quantities);
 
@@ -39,7 +45,7 @@ class ValveMonitor {
   const nlohmann::json& events() const { return events_; }
   /// The switch's state, the events and the opening's series, for a checkpoint, and back.
   nlohmann::json state() const;
-  void restore(const nlohmann::json& state);
+  void restore(UnifiedContinuum& uc, const nlohmann::json& state);
 
  private:
   double von_mises_max(const UnifiedContinuum& uc, const std::vector<char>& cells) const;
@@ -50,6 +56,7 @@ class ValveMonitor {
   std::vector<int> closing_, inlet_, upstream_, downstream_;
   double shear_modulus_ = 0.0;
   double inflow_stop_ = 0.0;
+  bool free_diastole_ = false;  ///< diastole_inlet: pressure
   nlohmann::json events_ = nlohmann::json::array();
   std::vector<double> times_, areas_;  ///< the opening's series, for its phases
   std::vector<int> contacts_;

@@ -43,6 +43,10 @@ fluid:
       backflow_duration: 0.08 # s
   no_slip: [wall]
   outflow: [outlet]
+  # Behind the closed valve the aorta's vortices leave and re-enter through the outlet; a plain
+  # do-nothing outlet lets that backflow pump energy in until the run fails (at t = 0.6 s on
+  # the coarse mesh). beta = 1/2 balances the energy it brings.
+  backflow_stabilization: 0.5
   body: [leaflet_1, leaflet_2]
 
 solid:
@@ -57,11 +61,19 @@ solid:
 coupling:
   interface: [leaflet_1, leaflet_2]
   fixed: [inlet, outlet, wall, annulus]
+  # The partitioned strategies' fluid mesh: the quality smoother as the unified continuum's
+  # (the linear smoother alone inverts a fluid cell at t = 0.335 s on the coarse mesh).
+  quality_threshold: 0.75
+  quality_steps: 8
+
+fem:
+  degree: 2                   # the partitioned solid: a P1 leaflet two cells thick locks in bending
 
 valve:
   leaflets: [leaflet_1, leaflet_2]
   closing: [closing]
   contact_threshold: 4.0e-3   # m: 10 % of the orifice; the whole opening then closes at once (paper §3.6)
+  closed_state: rigid         # the closed cells and the tips held at rest, as the partitioned closure
   inflow_stop: 0.002          # s: the backflow stops this fast behind the closed valve
   cycle: 1.124                # s: released at the next systole
   under: [-1.0, 0.0]          # the cells upstream of the closing segment close
