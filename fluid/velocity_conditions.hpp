@@ -18,7 +18,7 @@ namespace fsilab::fluid {
 struct VelocityCondition {
   std::vector<int> markers;
   std::function<std::array<double, 3>(const std::array<double, 3>& x, double t)> value;
-  std::function<bool(double t)> imposed;
+  std::function<bool(double t)> imposed = nullptr;
 };
 
 class VelocityConditions {

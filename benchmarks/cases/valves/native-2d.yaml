@@ -5,7 +5,8 @@ description: >-
   sinus of Valsalva behind each leaflet. Blood (mu 0.0027 Pa s, rho 1060) enters as plug flow
   with one heart cycle's waveform; the leaflets are incompressible neo-Hookean. The valve opens
   in systole, closes with the end-systolic backflow, the leaflets' contact switches the cells
-  under the closing segment to solid (paper §3.6), and they are released at the next systole.
+  under the closing segment to solid (paper §3.6), held at rest with the tips, and they are
+  released at the next systole; in diastole the inlet is free (the ventricle relaxes).
   Two material sets: soft tissue (mu_s 1 MPa, rho_s 1060, the default: the leaflets bend as
   tissue does, rho_s/rho_f = 1, where partitioned coupling meets its added mass) and the
   paper's (--set solid.mu=3.3e9 --set solid.rho=1000, which the paper states is not realistic;
