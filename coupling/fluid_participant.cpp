@@ -13,12 +13,19 @@ namespace fsilab::coupling {
 namespace {
 
 /// Whether the mesh motion inverted a fluid cell on any rank (collective, so that every rank
-/// throws together); `first` gets the lowest original number of an inverted cell.
-bool any_inverted(const Mesh& mesh, long long& first) {
+/// throws together); `first` gets the lowest original number of an inverted cell and `where`
+/// its centroid, for the message.
+bool any_inverted(const Mesh& mesh, long long& first, std::array<double, 3>& where) {
   long long mine = LLONG_MAX;
+  int local = -1;
   for (int c = 0; c < mesh.num_cells(); ++c)
-    if (mesh.cell_volume(c) <= 0.0) mine = std::min<long long>(mine, mesh.cell_original_id[c]);
+    if (mesh.cell_volume(c) <= 0.0 && mesh.cell_original_id[c] < mine) mine = mesh.cell_original_id[c], local = c;
   MPI_Allreduce(&mine, &first, 1, MPI_LONG_LONG, MPI_MIN, mesh.comm);
+  std::array<double, 3> centroid{0, 0, 0};
+  if (local >= 0 && mine == first)
+    for (int i = 0; i <= mesh.dim; ++i)
+      for (int a = 0; a < mesh.dim; ++a) centroid[a] += mesh.vertex(mesh.cell_vertices(local)[i])[a] / (mesh.dim + 1);
+  MPI_Allreduce(centroid.data(), where.data(), 3, MPI_DOUBLE, MPI_SUM, mesh.comm);
   return first != LLONG_MAX;
 }
 
@@ -88,11 +95,13 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
   const auto timer = report_.time("mesh_motion");
   interface_->scatter_to_fluid_vertices(x, interface_displacement_);
   long long cell = 0;
+  std::array<double, 3> at{0, 0, 0};
   if (!quality_smoother_) {  // the mesh a function of the interface alone
     smoother_.move_to(t_, dt_, fluid_->mesh_velocity());
     hold_in_place();
-    if (any_inverted(*mesh_, cell))
-      throw Diverged(fmt::format("step {}: fluid cell {} (original number) inverted by the mesh motion", step_, cell));
+    if (any_inverted(*mesh_, cell, at))
+      throw Diverged(fmt::format("step {}: fluid cell {} (original number, at ({:.4g}, {:.4g})) inverted by the mesh motion",
+                                 step_, cell, at[0], at[1]));
     return;
   }
   // With the quality smoother the interface's increment over the step is taken in 1, 2, 4, 8
@@ -111,7 +120,7 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
       }
       smoother_.move_to(t_, dt_, fluid_->mesh_velocity(), fluid::LinearSmoother::Start::current);
       hold_in_place();
-      inverted = any_inverted(*mesh_, cell);
+      inverted = any_inverted(*mesh_, cell, at);
       if (!inverted && fluid::mesh_quality(*mesh_).min_quality < quality_floor_) quality_smoother_->smooth(quality_steps_);
     }
     if (!inverted) {
@@ -121,7 +130,9 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
     }
   }
   throw Diverged(fmt::format(
-      "step {}: fluid cell {} (original number) inverted by the mesh motion, also in 8 smoothed stages", step_, cell));
+      "step {}: fluid cell {} (original number, at ({:.4g}, {:.4g})) inverted by the mesh motion, also in 8 smoothed "
+      "stages",
+      step_, cell, at[0], at[1]));
 }
 
 void FluidParticipant::hold_in_place() {

@@ -57,7 +57,17 @@ void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, S
   row.iterations.nonlinear = flow.iterations + structure.iterations;
   row.iterations.linear = flow.linear_iterations + structure.linear_iterations;
   measure(x, quantities);
-  if (valve_) valve_->after_step(t, quantities);
+  if (valve_) {
+    const bool was_closed = valve_->closed();
+    valve_->after_step(t, quantities);
+    if (valve_->closed() != was_closed) {
+      // A closure or a release changes the interface's motion at once (the tips stop, or are
+      // let go): extrapolated from the steps before, the first iterate would carry the tips on
+      // into the plug, and the scheme's secant history describes the map before the switch.
+      p.predictor->restore({x});
+      p.scheme->reset();
+    }
+  }
   row.values.push_back({"fluid_newton", static_cast<double>(flow.iterations)});
   row.values.push_back({"solid_newton", static_cast<double>(structure.iterations)});
   row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});
