@@ -38,11 +38,8 @@ std::vector<int> cells_under_surface(const Mesh& mesh, const std::vector<int>& m
       if (on_surface.count(mesh.vertex_gid[v[i]])) touching = v[i];
     if (touching < 0) continue;
     double side = 0.0;  // (centroid - the touching vertex) . under
-    for (int a = 0; a < d; ++a) {
-      double centroid = 0.0;
-      for (int i = 0; i < nv; ++i) centroid += mesh.vertex(v[i])[a] / nv;
-      side += (centroid - mesh.vertex(touching)[a]) * under[a];
-    }
+    const std::array<double, 3> centroid = mesh.cell_centroid(c);
+    for (int a = 0; a < d; ++a) side += (centroid[a] - mesh.vertex(touching)[a]) * under[a];
     if (side > 0.0) cells.push_back(c);
   }
   return cells;

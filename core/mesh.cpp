@@ -19,6 +19,14 @@ int lookup(const std::map<std::string, int>& groups, const std::string& name, co
 int PhysicalNames::cell_tag(const std::string& name) const { return lookup(cell_groups, name, "cell"); }
 int PhysicalNames::facet_tag(const std::string& name) const { return lookup(facet_groups, name, "facet"); }
 
+std::array<double, 3> Mesh::cell_centroid(int c) const {
+  std::array<double, 3> centroid{0, 0, 0};
+  const int* v = cell_vertices(c);
+  for (int i = 0; i <= dim; ++i)
+    for (int a = 0; a < dim; ++a) centroid[a] += vertex(v[i])[a] / (dim + 1);
+  return centroid;
+}
+
 double Mesh::cell_volume(int c) const {
   const int* v = cell_vertices(c);
   if (dim == 2) {

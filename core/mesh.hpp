@@ -106,6 +106,8 @@ struct Mesh {
   double cell_volume(int c) const;
   /// Longest edge of a cell (the h of the stabilization parameters).
   double cell_diameter(int c) const;
+  /// Mean of a cell's vertices, from the current coordinates (component 2 is 0 in 2D).
+  std::array<double, 3> cell_centroid(int c) const;
   /// Measure (length in 2D, area in 3D) of a boundary facet.
   double facet_measure(int f) const;
 

@@ -21,10 +21,8 @@ bool any_inverted(const Mesh& mesh, long long& first, std::array<double, 3>& whe
   for (int c = 0; c < mesh.num_cells(); ++c)
     if (mesh.cell_volume(c) <= 0.0 && mesh.cell_original_id[c] < mine) mine = mesh.cell_original_id[c], local = c;
   MPI_Allreduce(&mine, &first, 1, MPI_LONG_LONG, MPI_MIN, mesh.comm);
-  std::array<double, 3> centroid{0, 0, 0};
-  if (local >= 0 && mine == first)
-    for (int i = 0; i <= mesh.dim; ++i)
-      for (int a = 0; a < mesh.dim; ++a) centroid[a] += mesh.vertex(mesh.cell_vertices(local)[i])[a] / (mesh.dim + 1);
+  const std::array<double, 3> centroid =
+      local >= 0 && mine == first ? mesh.cell_centroid(local) : std::array<double, 3>{0, 0, 0};
   MPI_Allreduce(centroid.data(), where.data(), 3, MPI_DOUBLE, MPI_SUM, mesh.comm);
   return first != LLONG_MAX;
 }
@@ -48,7 +46,6 @@ FluidParticipant::FluidParticipant(fluid::NavierStokes& fluid, Mesh& mesh, const
       interface_displacement_(mesh.x.size(), 0.0),
       smoother_(mesh, {moving_interface(interface_tags, interface_displacement_)}, fixed_tags, solver),
       interface_tags_(interface_tags),
-      reference_x_(mesh.x),
       u_old_(fluid.solution().getMap()) {
   fluid.add_mesh_velocity_condition(interface_tags);
 }
@@ -115,7 +112,7 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
     for (int s = 1; s <= stages && !inverted; ++s) {
       const double f = static_cast<double>(s) / stages;
       for (std::size_t i = 0; i < target.size(); ++i) {
-        const double start = x_old_[i] - reference_x_[i];
+        const double start = x_old_[i] - smoother_.reference()[i];
         interface_displacement_[i] = start + f * (target[i] - start);
       }
       smoother_.move_to(t_, dt_, fluid_->mesh_velocity(), fluid::LinearSmoother::Start::current);

@@ -77,7 +77,6 @@ class FluidParticipant final : public Participant {
   double quality_floor_ = 0.0;                               ///< threshold x the quality as built
   int quality_steps_ = 0;
   std::vector<int> interface_tags_;
-  std::vector<double> reference_x_;  ///< the mesh as built: the linear smoother's reference
   std::vector<int> quality_fixed_;  ///< the facets the quality smoother holds: fixed and interface
   std::vector<double> x_old_;          ///< the mesh at t^{n-1}
   std::vector<int> held_;              ///< vertices held at rest (hold_at_rest)

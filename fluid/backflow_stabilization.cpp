@@ -1,9 +1,8 @@
 #include "fluid/backflow_stabilization.hpp"
 
-#include "core/facet_normal.hpp"
+#include "fluid/facet_integrals.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace fsilab::fluid {
 
@@ -19,15 +18,11 @@ bool BackflowStabilization::coefficients(const Mesh& mesh, int c, const int* dof
                                          std::array<double, 4>& cj) const {
   const auto found = facets_of_cell_.find(c);
   if (found == facets_of_cell_.end()) return false;
-  const int d = mesh.dim, nc = d + 1;
+  const int d = mesh.dim;
   bool any = false;
   cj.fill(0.0);
   for (int f : found->second) {
-    const std::array<double, 3> a = outward_area_normal(mesh, f);  // |facet| n
-    double un_area = 0.0;  // the facet's mean u.n times its measure
-    for (int j = 0; j <= d; ++j)
-      if (j != mesh.facet_local_index[f])
-        for (int e = 0; e < d; ++e) un_area += w[dofs[j * nc + e]] * a[e] / d;
+    const double un_area = facet_flow_rate(mesh, f, dofs, w);  // the facet's mean u.n times its measure
     if (un_area >= 0.0) continue;
     any = true;
     // int (u.n)_- phi_j ds, lumped: the facet's share |F| / d per vertex.

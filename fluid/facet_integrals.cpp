@@ -28,18 +28,21 @@ void add_pressure_traction(const Mesh& mesh, const Assembler& assembler, const s
   }
 }
 
-double local_flow_rate(const Mesh& mesh, const Assembler& assembler, const double* u, const std::vector<int>& markers) {
+double facet_flow_rate(const Mesh& mesh, int f, const int* dofs, const double* u) {
   const int d = mesh.dim, nc = d + 1;
+  const std::array<double, 3> a = outward_area_normal(mesh, f);
   double q = 0.0;
-  for (int f = 0; f < mesh.num_facets(); ++f) {
-    if (!marked(markers, mesh.facet_marker[f])) continue;
-    const std::array<double, 3> a = outward_area_normal(mesh, f);
-    const int* dofs = assembler.cell_dofs(mesh.facet_cell[f]);
-    // U is linear on the flat facet: its mean is the mean of the facet's vertex values.
-    for (int j = 0; j <= d; ++j)
-      if (j != mesh.facet_local_index[f])
-        for (int e = 0; e < d; ++e) q += u[dofs[j * nc + e]] * a[e] / d;
-  }
+  // U is linear on the flat facet: its mean is the mean of the facet's vertex values.
+  for (int j = 0; j <= d; ++j)
+    if (j != mesh.facet_local_index[f])
+      for (int e = 0; e < d; ++e) q += u[dofs[j * nc + e]] * a[e] / d;
+  return q;
+}
+
+double local_flow_rate(const Mesh& mesh, const Assembler& assembler, const double* u, const std::vector<int>& markers) {
+  double q = 0.0;
+  for (int f = 0; f < mesh.num_facets(); ++f)
+    if (marked(markers, mesh.facet_marker[f])) q += facet_flow_rate(mesh, f, assembler.cell_dofs(mesh.facet_cell[f]), u);
   return q;
 }
 

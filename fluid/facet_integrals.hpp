@@ -16,6 +16,10 @@ namespace fsilab::fluid {
 void add_pressure_traction(const Mesh& mesh, const Assembler& assembler, const std::vector<int>& markers, double p,
                            double* b);
 
+/// int u.n ds over the boundary facet f, from the (u, p) values `u` indexed by `dofs`, the
+/// dofs of the facet's cell (per unit depth in 2D).
+double facet_flow_rate(const Mesh& mesh, int f, const int* dofs, const double* u);
+
 /// This rank's part of int u.n ds over the facets of `markers`, from the ghosted (u, p) values
 /// (per unit depth in 2D); the sum over the ranks is the flow rate.
 double local_flow_rate(const Mesh& mesh, const Assembler& assembler, const double* u_ghosted,

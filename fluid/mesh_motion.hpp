@@ -52,6 +52,8 @@ class LinearSmoother {
   /// Moves the vertices to their positions at time t and writes M = (x(t) - x(t - k)) / k
   /// at every local vertex (Mesh::x layout), the current mesh being x(t - k). Collective.
   void move_to(double t, double k, std::vector<double>& mesh_velocity, Start start = Start::reference);
+  /// X, the mesh the displacements are measured from (Mesh::x layout).
+  const std::vector<double>& reference() const { return reference_; }
 
  private:
   Mesh* mesh_;

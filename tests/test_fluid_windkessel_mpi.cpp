@@ -20,6 +20,7 @@
 #include "fluid/windkessel_outlet.hpp"
 
 #include "support/distributed_square.hpp"
+#include "support/windkessel_channel.hpp"
 #include "support/world.hpp"
 
 #include <gtest/gtest.h>
@@ -65,34 +66,11 @@ double model_error(int N) {
   return error;
 }
 
-constexpr double H = 0.5, L = 2.0, U = 1.0;
+constexpr double H = test::channel_H, L = test::channel_L, U = test::channel_U;
 
-Mesh channel(double h) {
-  GlobalMesh global;
-  if (test::world_rank() == 0) global = unit_box_mesh(2, h, 0, {0, 0, 0}, {L, H, 0});
-  return distribute(global, MPI_COMM_WORLD);
-}
+Mesh channel(double h) { return test::windkessel_channel(h); }
 
-FluidParameters valve_flow(Waveform waveform) {
-  FluidParameters p;
-  p.rho = 1060.0;
-  p.mu = 0.0027;
-  p.nonlinear.tolerance = 1e-11;
-  p.inflow.boundaries = {"left"};
-  p.inflow.profile = InflowProfile::plug;
-  p.inflow.mean_velocity = U;
-  p.inflow.waveform = waveform;
-  p.inflow.period = 0.4;
-  p.inflow.cardiac = {0.05, 0.15, 0.1, 0.04};
-  p.symmetry = {"bottom", "top"};
-  p.windkessel.boundaries = {"right"};
-  p.windkessel.R_p = 100.0;  // Pa s/m^2 (2D)
-  p.windkessel.C = 5e-5;     // m^2/Pa: R_d C = 0.05 s
-  p.windkessel.R_d = 1000.0;
-  p.windkessel.p_distal = 1000.0;
-  p.windkessel.p0 = 1200.0;
-  return p;
-}
+FluidParameters valve_flow(Waveform waveform) { return test::windkessel_flow(waveform, true); }
 
 // What each step of a channel run gives: its end time, the outlet's flow rate, the pressure
 // the step imposed, the Windkessel's p_out after it, and the largest distance of the fluid's

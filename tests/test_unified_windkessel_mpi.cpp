@@ -17,6 +17,7 @@
 #include "unified/unified_continuum.hpp"
 
 #include "support/distributed_square.hpp"
+#include "support/windkessel_channel.hpp"
 #include "support/world.hpp"
 
 #include <gtest/gtest.h>
@@ -29,34 +30,11 @@ using namespace fsilab::fluid;
 
 namespace {
 
-constexpr double H = 0.5, L = 2.0, U = 1.0;
+constexpr double H = test::channel_H, L = test::channel_L, U = test::channel_U;
 
-Mesh channel() {
-  GlobalMesh global;
-  if (test::world_rank() == 0) global = unit_box_mesh(2, 0.25, 0, {0, 0, 0}, {L, H, 0});
-  return distribute(global, MPI_COMM_WORLD);
-}
+Mesh channel() { return test::windkessel_channel(0.25); }
 
-FluidParameters valve_flow(Waveform waveform, bool slip) {
-  FluidParameters p;
-  p.rho = 1060.0;
-  p.mu = 0.0027;
-  p.nonlinear.tolerance = 1e-11;
-  p.inflow.boundaries = {"left"};
-  p.inflow.profile = InflowProfile::plug;
-  p.inflow.mean_velocity = U;
-  p.inflow.waveform = waveform;
-  p.inflow.period = 0.4;
-  p.inflow.cardiac = {0.05, 0.15, 0.1, 0.04};
-  (slip ? p.symmetry : p.no_slip) = {"bottom", "top"};
-  p.windkessel.boundaries = {"right"};
-  p.windkessel.R_p = 100.0;  // Pa s/m^2 (2D)
-  p.windkessel.C = 5e-5;     // m^2/Pa
-  p.windkessel.R_d = 1000.0;
-  p.windkessel.p_distal = 1000.0;
-  p.windkessel.p0 = 1200.0;
-  return p;
-}
+FluidParameters valve_flow(Waveform waveform, bool slip) { return test::windkessel_flow(waveform, slip); }
 
 // The fluid-only continuum with the case's conditions and its Windkessel, stepped as
 // run_unified steps it.

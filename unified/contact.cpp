@@ -41,11 +41,10 @@ ValveContact::Event ValveContact::after_step(UnifiedContinuum& uc, double t) {
   }
   if (!closed_ && !armed_ && d_min_ > 2.0 * settings_.threshold) armed_ = true;
   if (!closed_ && armed_ && d_min_ < settings_.threshold) {
-    uc.switch_phase(cells_, Phase::contact_closed);
     closed_cells_ = cells_;
     const std::vector<int> enclosed = enclosed_fluid_cells(uc);
-    uc.switch_phase(enclosed, Phase::contact_closed);
     closed_cells_.insert(closed_cells_.end(), enclosed.begin(), enclosed.end());
+    uc.switch_phase(closed_cells_, Phase::contact_closed);  // one switch: the mesh motion is rebuilt once
     closed_ = true;
     closed_cycle_ = cycle;
     closed_at_ = t;
@@ -65,8 +64,9 @@ std::vector<double> ValveContact::state() const {
 }
 
 std::vector<int> ValveContact::enclosed_fluid_cells(const UnifiedContinuum& uc) const {
-  std::vector<char> solid(mesh_->num_cells(), 0);
+  std::vector<char> solid(mesh_->num_cells(), 0);  // as it will be: the solid and the cells under the surface
   for (int c = 0; c < mesh_->num_cells(); ++c) solid[c] = is_solid(uc.phase(c));
+  for (int c : cells_) solid[c] = 1;
   const std::vector<char> solid_vertex = vertices_of_cells(*mesh_, solid);
   std::vector<int> enclosed;
   for (int c = 0; c < mesh_->num_cells(); ++c) {

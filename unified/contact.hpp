@@ -89,8 +89,9 @@ class ValveContact {
   double closed_at_ = 0.0;
   double d_min_ = 0.0;
   std::vector<int> closed_cells_;  ///< this closure's: cells_ and the fluid cells they enclosed
-  /// The fluid cells whose every vertex is a solid one: nothing but the solid moves them, so
-  /// they close with the valve rather than be crushed between a leaflet and the closed cells.
+  /// The fluid cells that the closing cells leave with every vertex a solid one: nothing but
+  /// the solid would move them, so they close with the valve rather than be crushed between a
+  /// leaflet and the closed cells. Collective.
   std::vector<int> enclosed_fluid_cells(const UnifiedContinuum& uc) const;
   void hold(UnifiedContinuum& uc) const;
   EikonalDistance eikonal_;

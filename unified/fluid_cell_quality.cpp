@@ -41,11 +41,10 @@ std::string worst_fluid_cell(const Mesh& mesh, const std::vector<Phase>& phase, 
   const int d = mesh.dim;
   double info[4] = {0, 0, 0, 0};  // centroid, vertices moving with the solid
   if (global.rank == mesh.rank()) {
+    const std::array<double, 3> centroid = mesh.cell_centroid(worst);
+    for (int a = 0; a < d; ++a) info[a] = centroid[a];
     const int* v = mesh.cell_vertices(worst);
-    for (int i = 0; i <= d; ++i) {
-      for (int a = 0; a < d; ++a) info[a] += mesh.x[static_cast<std::size_t>(v[i]) * d + a] / (d + 1);
-      info[3] += solid_vertex[v[i]] ? 1 : 0;
-    }
+    for (int i = 0; i <= d; ++i) info[3] += solid_vertex[v[i]] ? 1 : 0;
   }
   MPI_Bcast(info, 4, MPI_DOUBLE, global.rank, mesh.comm);
   std::string at = fmt::format("({:.4g}", info[0]);

@@ -177,9 +177,7 @@ double UnifiedContinuum::flow_rate(const std::vector<int>& markers) const {
 }
 
 void UnifiedContinuum::hold_velocity(const std::string& by, std::vector<int> dofs) {
-  std::vector<int>& held = held_velocity_dofs_[by];
-  if (dofs != held) reuse_ = FactorizationReuse(settings_.refactor_contraction);  // another Jacobian
-  held = std::move(dofs);
+  held_velocity_dofs_[by] = std::move(dofs);  // another Dirichlet set: attempt() renews the Jacobian
 }
 
 std::vector<int> UnifiedContinuum::velocity_dofs_of_cells(const std::vector<int>& cells) const {
@@ -326,7 +324,7 @@ nonlinear::Problem UnifiedContinuum::step_problem(la::Vector& w_ghosted, const l
 
 UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   const DirichletBC bc = dirichlet(t, k);
-  if (bc.dofs != dirichlet_dofs_) {  // a condition switched on or off: another Jacobian
+  if (bc.dofs != dirichlet_dofs_) {  // a condition switched on or off, or a hold: another Jacobian
     reuse_ = FactorizationReuse(settings_.refactor_contraction);
     dirichlet_dofs_ = bc.dofs;
   }
