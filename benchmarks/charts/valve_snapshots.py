@@ -58,17 +58,10 @@ def requested_instants(args):
     """(label, time) of the snapshots to draw."""
     if args.times:
         return [(None, t) for t in number_list(args.times, "--times")]
-    path = os.path.join(args.run_dir, "summary.json")
     try:
-        record = valve_summary.find_phases(valve_summary.read(path))
+        return valve_summary.phase_instants(args.run_dir)
     except valve_summary.SummaryError as error:
-        fail(f"{error} (needed for --phases; or give --times)")
-    if record is None:
-        fail(f"{path} has no valve phases (an object with \"phases\": rapid_opening, ...); give --times")
-    instants = valve_summary.instants(record)
-    if not instants:
-        fail(f"{path}: the valve phases record no instant (the valve never opened?); give --times")
-    return instants
+        fail(str(error))
 
 
 def scalar(step, field):

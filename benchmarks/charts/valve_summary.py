@@ -65,6 +65,23 @@ def instants(record):
     return unique
 
 
+def phase_instants(run_dir):
+    """(label, time) of the instants of the valve's phases in RUN_DIR/summary.json, for the
+    snapshot scripts' --phases; a SummaryError naming the file where there are none."""
+    path = os.path.join(run_dir, "summary.json")
+    try:
+        record = find_phases(read(path))
+    except SummaryError as error:
+        raise SummaryError(f"{error} (needed for --phases; or give --times)")
+    if record is None:
+        raise SummaryError(f"{path} has no valve phases (an object with \"phases\": rapid_opening, ...); "
+                           "give --times")
+    found = instants(record)
+    if not found:
+        raise SummaryError(f"{path}: the valve phases record no instant (the valve never opened?); give --times")
+    return found
+
+
 def case_name(summary, directory):
     return summary.get("case") if isinstance(summary, dict) and summary.get("case") else os.path.basename(
         os.path.abspath(directory))

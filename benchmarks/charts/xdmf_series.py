@@ -107,13 +107,14 @@ class Series:
             raise XdmfError(f"{self.path}: no output near t = {time:g} (outputs from {times[0]:g} to {times[-1]:g})")
         return self.steps[int(np.argmin(np.abs(times - time)))]
 
-    def moved_coordinates(self, step):
-        """The mesh at `step`, in the plane. The writer stores the moved (ALE) mesh as the
-        geometry; where a step refers to the first step's geometry while its displacement is
-        not zero (the reference mesh kept), the displacement is added to it."""
+    def moved_coordinates(self, step, dim=2):
+        """The mesh at `step`, its first `dim` coordinates (the plane's two by default). The
+        writer stores the moved (ALE) mesh as the geometry; where a step refers to the first
+        step's geometry while its displacement is not zero (the reference mesh kept), the
+        displacement is added to it."""
         x = step.geometry()
         if step.has("displacement") and step.geometry_path == self.steps[0].geometry_path:
             d = step.field("displacement", "Node")
             if np.any(d != 0.0):
                 x = x + d
-        return x[:, :2]
+        return x[:, :dim]
