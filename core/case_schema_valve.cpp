@@ -23,6 +23,13 @@ void add_valve_keys(Schema& s) {
       .greater_than(0)
       .in_unit("m")
       .describe("d_min, the leaflets' smallest distance, below which the valve closes");
+  s.number("valve.distance_band")
+      .default_to(0.0)
+      .at_least(0)
+      .in_unit("m")
+      .describe(
+          "how far from each leaflet the Eikonal distance is marched (a few thresholds are enough for the switch); "
+          "d_min beyond it is recorded as infinite. 0: the whole mesh");
   s.number("valve.cycle")
       .default_to(1.124)
       .greater_than(0)

@@ -68,6 +68,7 @@ Report NonlinearSolver::solve(const Problem& problem, const DirichletBC& dirichl
     const auto t0 = Clock::now();
     const SolveStats stats = linear_step(problem, state, lin, x, dx, solved_increment, report);
     report.solve_seconds += seconds_since(t0);
+    report.setup_seconds += stats.setup_seconds;
     report.linear_iterations += stats.iterations;
     ++report.iterations;
     report.last_solve = stats;

@@ -81,6 +81,7 @@ struct Report {
   std::vector<double> increments;  ///< the problem's measures of the last update
   SolveStats last_solve;           ///< of the last linear step
   double prepare_seconds = 0.0, assembly_seconds = 0.0, solve_seconds = 0.0;
+  double setup_seconds = 0.0;  ///< the part of solve_seconds spent factoring or building preconditioners
 
   bool converged() const { return outcome == Outcome::converged; }
   double residual() const { return residuals.empty() ? 0.0 : residuals.back(); }

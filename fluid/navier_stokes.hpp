@@ -72,6 +72,7 @@ struct StepResult {
   double velocity_increment = 0.0, pressure_increment = 0.0;  ///< last relative increments
   double residual_norm = 0.0;                                 ///< ||r|| on the free dofs at the accepted iterate
   double assembly_seconds = 0.0, solve_seconds = 0.0;
+  double setup_seconds = 0.0;  ///< of solve_seconds: the factorizations or preconditioner builds
 };
 
 class NavierStokes {

@@ -58,6 +58,7 @@ StepResult step_result_of(const nonlinear::Report& report) {
   result.residual_norm = report.residual();
   result.assembly_seconds = report.assembly_seconds;
   result.solve_seconds = report.solve_seconds;
+  result.setup_seconds = report.setup_seconds;
   return result;
 }
 

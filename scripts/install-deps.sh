@@ -15,7 +15,7 @@ packages=(
   libgmsh-dev gmsh
   libgtest-dev googletest
   libcli11-dev libfmt-dev nlohmann-json3-dev libyaml-cpp-dev libmetis-dev libsuitesparse-dev libmumps-dev
-  libopenblas0-serial libmuparser-dev
+  libopenblas0-serial libmuparser-dev libnanoflann-dev
   python3 python3-matplotlib python3-h5py python3-numpy
 )
 benchmark_packages=(python3-dolfin python3-meshio python3-gmsh)

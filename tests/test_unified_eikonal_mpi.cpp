@@ -11,10 +11,14 @@
 //   halves every distance exactly;
 // * in tetrahedra plane fronts are exact to round-off (gmsh's box to its side, Kuhn cubes to
 //   their diagonal plane);
+// * a band leaves d within it as it was and nothing beyond, and takes fewer rounds; a d_min
+//   beyond it is infinite;
+// * the k-d tree over a facet set finds the nearest facet of trying every one, bit for bit;
 // * unknown facet groups are named; the cost of one call on 20k vertices is printed.
 #include "core/gmsh_io.hpp"
 #include "core/partition.hpp"
 #include "unified/eikonal_distance.hpp"
+#include "unified/facet_tree.hpp"
 
 #include "support/structured_box.hpp"
 #include "support/world.hpp"
@@ -26,7 +30,9 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -219,6 +225,77 @@ TEST(Eikonal, MinimalDistanceAFewCellsApartIsWithinAFractionOfH) {
   EXPECT_LT(std::abs(found.distance - exact.distance), 0.1 * h);
   EXPECT_LT(std::abs(found.point[1] - 0.5), 2 * h) << "attained near the line of centres";
   EXPECT_NEAR(found.point[0], 0.7 - r, 0.05 * h) << "on the target circle";
+}
+
+TEST(Eikonal, ABandKeepsTheDistanceWithinItAndNothingBeyond) {
+  const double band = 0.12;
+  Mesh mesh = distribute(square_with(0.02, {circle}), MPI_COMM_WORLD);
+  unified::EikonalDistance whole(mesh), banded(mesh, 1, band);
+  const std::vector<double> all = whole.distance({1});
+  const std::vector<double>& near = banded.distance({1});
+  double largest = 0.0;
+  int wrong = 0, inside = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (all[v] <= band) {
+      largest = std::max(largest, std::abs(near[v] - all[v]));
+      ++inside;
+    } else {
+      wrong += near[v] != std::numeric_limits<double>::infinity();
+    }
+  }
+  EXPECT_LT(test::max_over(largest), 1e-13);  // bit for bit on one rank; ties move round-off on two
+  EXPECT_EQ(test::sum_over(wrong), 0) << "beyond the band d is unknown";
+  EXPECT_GT(test::sum_over(inside), 100);
+  EXPECT_LE(banded.rounds(), whole.rounds());
+
+  // Two circles 0.1 apart: their d_min is the whole mesh's within a wider band, infinite
+  // beyond a narrower one.
+  const double r = 0.15;
+  Mesh pair = distribute(square_with(0.02, {{true, {0.3, 0.5, r, 0}}, {true, {0.7, 0.5, r, 0}}}), MPI_COMM_WORLD);
+  const double gap = unified::minimal_distance(pair, {1}, {2}).distance;
+  unified::EikonalDistance wide(pair, 1, 0.2), narrow(pair, 1, 0.05);
+  EXPECT_EQ(wide.minimal_distance({1}, {2}).distance, gap);
+  EXPECT_EQ(narrow.minimal_distance({1}, {2}).distance, std::numeric_limits<double>::infinity());
+  wide.distance({2});
+  EXPECT_EQ(wide.nearest({1}).distance, unified::minimal_distance(pair, {2}, {1}).distance)
+      << "nearest() measures from the last distance()'s source";
+}
+
+TEST(Eikonal, TheFacetTreeFindsWhatTryingEveryFacetFinds) {
+  // Random triangles and segments of a few sizes in a unit cube, and random queries, some far.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), small(-0.05, 0.05);
+  for (int dim : {2, 3}) {
+    unified::FacetSet set;
+    set.dim = dim;
+    for (int i = 0; i < 400; ++i) {
+      unified::Facet f;
+      const Point c{unit(random), unit(random), dim == 3 ? unit(random) : 0.0};
+      const double scale = i % 3 == 0 ? 4.0 : 1.0;
+      for (int k = 0; k < dim; ++k)
+        f.vertex[k] = {c[0] + scale * small(random), c[1] + scale * small(random),
+                       dim == 3 ? c[2] + scale * small(random) : 0.0};
+      set.facets.push_back(f);
+    }
+    const unified::FacetTree tree(set);
+    int differ = 0;
+    for (int q = 0; q < 300; ++q) {
+      const double reach = q % 4 == 0 ? 3.0 : 1.0;
+      const Point p{reach * unit(random), reach * unit(random), dim == 3 ? reach * unit(random) : 0.0};
+      const unified::Closest fast = tree.nearest(p), every = unified::distance_to(set, p);
+      differ += fast.distance != every.distance || fast.point != every.point;
+
+      unified::Facet g;
+      for (int k = 0; k < dim; ++k)
+        g.vertex[k] = {p[0] + small(random), p[1] + small(random), dim == 3 ? p[2] + small(random) : 0.0};
+      double least = std::numeric_limits<double>::infinity(), found = least;
+      for (const unified::Facet& f : set.facets) least = std::min(least, unified::facet_to_facet(dim, f, g).distance);
+      for (std::size_t i : tree.candidates(g))
+        found = std::min(found, unified::facet_to_facet(dim, set.facets[i], g).distance);
+      differ += found != least;
+    }
+    EXPECT_EQ(differ, 0) << "dim " << dim;
+  }
 }
 
 TEST(Eikonal, DistancesUseTheCurrentCoordinates) {

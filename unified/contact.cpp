@@ -15,7 +15,7 @@
 namespace fsilab::unified {
 
 ValveContact::ValveContact(const Mesh& mesh, ContactSettings settings)
-    : mesh_(&mesh), settings_(std::move(settings)), eikonal_(mesh, settings_.exact_layers) {
+    : mesh_(&mesh), settings_(std::move(settings)), eikonal_(mesh, settings_.exact_layers, settings_.band) {
   if (settings_.leaflets.size() < 2) throw std::invalid_argument("contact: needs at least two leaflets");
   if (!(settings_.threshold > 0.0)) throw std::invalid_argument("contact: the threshold must be positive");
   cells_ = cells_under_surface(mesh, settings_.closing, settings_.under, settings_.solid_cell);
@@ -26,9 +26,12 @@ ValveContact::ValveContact(const Mesh& mesh, ContactSettings settings)
 
 ValveContact::Event ValveContact::after_step(UnifiedContinuum& uc, double t) {
   d_min_ = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < settings_.leaflets.size(); ++i)
+  // One march per leaflet but the last, measured against every later one.
+  for (std::size_t i = 0; i + 1 < settings_.leaflets.size(); ++i) {
+    eikonal_.distance(settings_.leaflets[i]);
     for (std::size_t j = i + 1; j < settings_.leaflets.size(); ++j)
-      d_min_ = std::min(d_min_, eikonal_.minimal_distance(settings_.leaflets[i], settings_.leaflets[j]).distance);
+      d_min_ = std::min(d_min_, eikonal_.nearest(settings_.leaflets[j]).distance);
+  }
   const double T = settings_.cycle_period;
   const long cycle = T > 0.0 ? static_cast<long>(std::floor(t / T + 1e-9)) : 0;
   if (closed_ && T > 0.0 && cycle > closed_cycle_) {

@@ -31,6 +31,7 @@
 #include "unified/eikonal_distance.hpp"
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace fsilab::unified {
@@ -47,6 +48,8 @@ struct ContactSettings {
   /// Cell layers around a leaflet whose distance to it is exact (eikonal_distance.hpp): the
   /// threshold is a few cells, and within the band d_min carries no marching error.
   int exact_layers = 2;
+  /// How far from a leaflet d is marched (eikonal_distance.hpp); beyond, d_min is infinite.
+  double band = std::numeric_limits<double>::infinity();
   bool rigid = true;  ///< the closed cells' vertices are held at rest
 };
 

@@ -47,9 +47,10 @@ MinimalDistance least_over_ranks(const MinimalDistance& local, MPI_Comm comm) {
 
 }  // namespace
 
-EikonalDistance::EikonalDistance(const Mesh& mesh, int exact_layers)
-    : mesh_(mesh), exact_layers_(exact_layers), exchange_(mesh), marching_(mesh) {
+EikonalDistance::EikonalDistance(const Mesh& mesh, int exact_layers, double band)
+    : mesh_(mesh), exact_layers_(exact_layers), band_(band), exchange_(mesh), marching_(mesh) {
   if (exact_layers < 1) throw std::invalid_argument("exact_layers must be at least 1");
+  if (!(band > 0.0)) throw std::invalid_argument("the Eikonal band must be positive");
 }
 
 /// fixed_: the source's vertices and those of the cells within exact_layers_ layers of them,
@@ -76,12 +77,13 @@ void EikonalDistance::mark_band(const std::vector<int>& source_markers) {
   }
   for (int v = 0; v < n; ++v) {
     fixed_[v] = unmarked[v] == 0.0;
-    if (fixed_[v] && d_[v] != 0.0) d_[v] = distance_to(source_, vertex_point(mesh_, v)).distance;
+    if (fixed_[v] && d_[v] != 0.0) d_[v] = source_tree_.nearest(vertex_point(mesh_, v)).distance;
   }
 }
 
 const std::vector<double>& EikonalDistance::distance(const std::vector<int>& source_markers) {
   source_ = gather_facets(mesh_, source_markers, "Eikonal source");
+  source_tree_ = FacetTree(source_);
   const int n = mesh_.num_vertices();
   d_.assign(n, infinity);
   fixed_.assign(n, 0);
@@ -92,18 +94,25 @@ const std::vector<double>& EikonalDistance::distance(const std::vector<int>& sou
   marching_.begin();
   for (rounds_ = 1;; ++rounds_) {
     std::vector<int> lowered;
-    marching_.march(d_, fixed_, start, lowered);
+    marching_.march(d_, fixed_, start, lowered, band_);
     marching_.correct(d_, fixed_, lowered);
     start = exchange_.minimize(d_);
     if (global_sum(static_cast<long long>(start.size()), mesh_.comm) == 0) break;
     if (rounds_ == max_rounds) throw std::logic_error("the Eikonal distance did not settle across the ranks");
   }
+  // The correction may leave upper bounds beyond the band; beyond it nothing is known.
+  for (double& value : d_)
+    if (value > band_) value = infinity;
   return d_;
 }
 
 MinimalDistance EikonalDistance::minimal_distance(const std::vector<int>& source_markers,
                                                   const std::vector<int>& target_markers) {
   distance(source_markers);
+  return nearest(target_markers);
+}
+
+MinimalDistance EikonalDistance::nearest(const std::vector<int>& target_markers) const {
   const int dim = mesh_.dim;
   MinimalDistance best{infinity, {infinity, infinity, infinity}};
   auto consider = [&](const MinimalDistance& candidate) {
@@ -122,15 +131,17 @@ MinimalDistance EikonalDistance::minimal_distance(const std::vector<int>& source
       consider({d_[v], facet.vertex[i]});
     }
     if (!near) continue;
-    for (const Facet& s : source_.facets) {
-      const Closest c = facet_to_facet(dim, s, facet);
+    for (std::size_t s : source_tree_.candidates(facet)) {
+      const Closest c = facet_to_facet(dim, source_.facets[s], facet);
       consider({c.distance, c.point});
     }
   }
   if (global_sum(targets, mesh_.comm) == 0)
     throw std::runtime_error("the Eikonal target facet group(s) with marker(s) " + marker_list(target_markers) +
                              " have no facets");
-  return least_over_ranks(best, mesh_.comm);
+  best = least_over_ranks(best, mesh_.comm);
+  if (best.distance > band_) best = {infinity, {infinity, infinity, infinity}};
+  return best;
 }
 
 MinimalDistance minimal_distance(const Mesh& mesh, const std::vector<int>& source_markers,

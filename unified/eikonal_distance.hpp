@@ -32,12 +32,20 @@
 ///
 /// Cost: O(n log n) for n vertices per rank and round (a few rounds on a few ranks), plus the
 /// exact start, (vertices near the source) x (source facets).
+///
+/// A band: contact needs d only up to a few thresholds, so the march may stop at a distance
+/// `band`; d is infinite beyond it, and so is a d_min that lies beyond. In 3D the rounds on
+/// several ranks grow with how far the front runs along the parts' boundary, and each round
+/// waits on every rank: over the whole root that is tens of rounds per march, within a band of
+/// a few cells a few.
 
 #include "core/mesh.hpp"
 #include "unified/facet_set.hpp"
+#include "unified/facet_tree.hpp"
 #include "unified/fast_marching.hpp"
 #include "unified/vertex_exchange.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace fsilab::unified {
@@ -51,8 +59,11 @@ struct MinimalDistance {
 class EikonalDistance {
  public:
   /// Collective. Keeps a reference to `mesh`, whose coordinates may move between calls (its
-  /// topology may not).
-  explicit EikonalDistance(const Mesh& mesh, int exact_layers = 1);
+  /// topology may not). `band`: how far from the source d is computed (infinity: everywhere).
+  explicit EikonalDistance(const Mesh& mesh, int exact_layers = 1,
+                           double band = std::numeric_limits<double>::infinity());
+  EikonalDistance(const EikonalDistance&) = delete;  // its tree refers to its own source
+  EikonalDistance& operator=(const EikonalDistance&) = delete;
 
   /// Collective: d at every local vertex (owned and ghost) from the facets with the source
   /// markers. Throws on every rank when those groups have no facet.
@@ -63,6 +74,8 @@ class EikonalDistance {
   /// the exactly started band, its exact distance to the source facets (the closest point
   /// may lie inside the facet). Ties resolve to the lexicographically least point.
   MinimalDistance minimal_distance(const std::vector<int>& source_markers, const std::vector<int>& target_markers);
+  /// Collective: the same from the last distance()'s source, without marching again.
+  MinimalDistance nearest(const std::vector<int>& target_markers) const;
 
   /// The marching rounds of the last distance() (1 on one rank).
   int rounds() const { return rounds_; }
@@ -74,9 +87,11 @@ class EikonalDistance {
 
   const Mesh& mesh_;
   int exact_layers_;
+  double band_;
   VertexMinExchange exchange_;
   FastMarching marching_;
   FacetSet source_;  ///< of the last distance()
+  FacetTree source_tree_{source_};
   std::vector<double> d_;
   std::vector<char> fixed_;
   int rounds_ = 0;

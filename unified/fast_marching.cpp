@@ -27,12 +27,22 @@ FastMarching::FastMarching(const Mesh& mesh) : mesh_(mesh), trial_(mesh.num_vert
 }
 
 void FastMarching::march(std::vector<double>& d, const std::vector<char>& fixed, const std::vector<int>& start,
-                         std::vector<int>& lowered) {
+                         std::vector<int>& lowered, double limit) {
   for (int v : start) trial_[v] = 1, heap_.emplace(d[v], v);
   while (!heap_.empty()) {
     const auto [value, a] = heap_.top();
     heap_.pop();
     if (!trial_[a] || value != d[a]) continue;  // accepted already, or a stale entry
+    if (value > limit) {  // the rest lies beyond too: the values come in increasing order
+      heap_.emplace(value, a);
+      for (; !heap_.empty(); heap_.pop()) {
+        const int v = heap_.top().second;
+        if (!trial_[v]) continue;
+        trial_[v] = 0;
+        if (!fixed[v]) d[v] = infinity;
+      }
+      break;
+    }
     trial_[a] = 0;
     lowered.push_back(a);
     update_around(a, d, fixed);

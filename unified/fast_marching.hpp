@@ -20,6 +20,7 @@
 #include "core/mesh.hpp"
 
 #include <functional>
+#include <limits>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -36,9 +37,10 @@ class FastMarching {
 
   /// Marches from the vertices `start` (their values in d); lowers d where the causal updates
   /// do, never at `fixed` vertices, and appends the vertices it lowers to `lowered`. Infinite
-  /// values are unknown.
+  /// values are unknown. The march ends at `limit`: the vertices still in the heap then are
+  /// beyond it and get infinity back, unknown.
   void march(std::vector<double>& d, const std::vector<char>& fixed, const std::vector<int>& start,
-             std::vector<int>& lowered);
+             std::vector<int>& lowered, double limit = std::numeric_limits<double>::infinity());
 
   /// Lowers d where a non-causal update through an obtuse corner does (see above), starting
   /// from the obtuse corners' vertices in the cells around the `lowered` ones: only there can

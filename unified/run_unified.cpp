@@ -83,8 +83,13 @@ class UnifiedStepper final : public TimeStepper {
     const UnifiedStepResult r = uc_.step(t, dt);
     if (windkessel_) windkessel_->end_step(uc_.flow_rate(windkessel_markers_));
     record_.add_phase_seconds("assembly", r.assembly_seconds);
+    // The paper's breakdown: "solve" holds "solve_setup" (factorizations, preconditioner
+    // builds) and "mesh_motion" holds "quality_smoothing"; "contact" is the Eikonal distance, the
+    // switch and the valve's measures.
     record_.add_phase_seconds("solve", r.solve_seconds);
+    record_.add_phase_seconds("solve_setup", r.setup_seconds);
     record_.add_phase_seconds("mesh_motion", r.mesh_seconds);
+    if (r.smoothing_seconds > 0.0) record_.add_phase_seconds("quality_smoothing", r.smoothing_seconds);
     total_nonlinear_ += r.iterations;
     max_nonlinear_ = std::max<long>(max_nonlinear_, r.iterations);
     total_cut_backs_ += r.cut_backs;
@@ -105,7 +110,10 @@ class UnifiedStepper final : public TimeStepper {
     quantities.push_back({"drag", f[0]});
     quantities.push_back({"lift", f[1]});
     if (uc_.dim() == 3) quantities.push_back({"side_force", f[2]});
-    if (valve_) valve_->after_step(uc_, t, quantities);
+    if (valve_) {
+      auto timer = record_.phase("contact");
+      valve_->after_step(uc_, t, quantities);
+    }
     if (windkessel_) {
       quantities.push_back({"p_windkessel", windkessel_->outlet_pressure()});
       quantities.push_back({"Q_windkessel", windkessel_->model().flow_rate()});

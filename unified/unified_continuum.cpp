@@ -1,6 +1,7 @@
 #include "unified/unified_continuum.hpp"
 
 #include "core/run_record.hpp"
+#include "core/stopwatch.hpp"
 #include "fluid/facet_integrals.hpp"
 #include "fluid/nonlinear_measures.hpp"
 #include "unified/elastic_solid_kernel.hpp"
@@ -52,6 +53,8 @@ void add_attempt(UnifiedStepResult& step, const UnifiedStepResult& attempt) {
   step.factorizations += attempt.factorizations;
   step.assembly_seconds += attempt.assembly_seconds;
   step.solve_seconds += attempt.solve_seconds;
+  step.setup_seconds += attempt.setup_seconds;
+  step.smoothing_seconds += attempt.smoothing_seconds;
   step.mesh_seconds += attempt.mesh_seconds;
   step.velocity_increment = attempt.velocity_increment;
   step.pressure_increment = attempt.pressure_increment;
@@ -235,8 +238,10 @@ void UnifiedContinuum::move_mesh(const la::Vector& w_ghosted, const std::vector<
   if (quality_smoother_) motion_->smooth_from(x_old);
   else motion_->smooth();
   if (quality_smoother_ && fluid_min_quality() < settings_.quality_threshold * initial_fluid_quality_) {
+    const auto start = SteadyClock::now();
     quality_smoother_->smooth(settings_.quality_steps);
     ++quality_smoothings_;
+    smoothing_seconds_ += seconds_since(start);
   }
   for (std::size_t i = 0; i < mesh_->x.size(); ++i) mesh_velocity_[i] = (mesh_->x[i] - x_old[i]) / k;
 }
@@ -346,10 +351,12 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   // The split iteration assembles its Jacobian every iteration and factors its own blocks.
   nonlinear::NonlinearSolver newton(solver_, test, {settings_.max_iterations, nonlinear::DirichletPolicy::held},
                                     split_ ? nullptr : &reuse_);
+  const double smoothing_before = smoothing_seconds_;
   const nonlinear::Report report = newton.solve(step_problem(w_ghosted, old_ghosted, x_old, bc, t, k), bc, w);
 
   UnifiedStepResult result = fluid::step_result_of<UnifiedStepResult>(report);
   result.mesh_seconds = report.prepare_seconds;
+  result.smoothing_seconds = smoothing_seconds_ - smoothing_before;
   fluid::throw_unless_converged(report, "unified", t, fmt::format("t = {} (step {:.3e})", t, k), settings_.tolerance);
   accept(w, k);
   return result;

@@ -111,6 +111,8 @@ struct UnifiedStepResult {
   std::vector<std::string> cut_back_causes;  ///< why each failed attempt failed, in order
   double velocity_increment = 0.0, pressure_increment = 0.0, residual_norm = 0.0;
   double assembly_seconds = 0.0, solve_seconds = 0.0, mesh_seconds = 0.0;
+  double setup_seconds = 0.0;      ///< of solve_seconds: the factorizations or preconditioner builds
+  double smoothing_seconds = 0.0;  ///< of mesh_seconds: the quality smoother's pseudo-steps
 };
 
 class UnifiedContinuum {
@@ -274,6 +276,7 @@ class UnifiedContinuum {
   mutable std::unique_ptr<MaterialProbe> probe_;       ///< of the last point asked for
   double initial_fluid_quality_ = 1.0;
   long quality_smoothings_ = 0;
+  double smoothing_seconds_ = 0.0;  ///< in the quality smoother, summed over the run
 };
 
 }  // namespace fsilab::unified

@@ -54,6 +54,7 @@ ValveMonitor::ValveMonitor(const UnifiedContinuum& uc, const json& valve, const 
     s.leaflets = leaflets_;
     s.closing = closing_;
     s.threshold = valve.at("contact_threshold");
+    if (const double band = valve.at("distance_band"); band > 0.0) s.band = band;
     s.cycle_period = valve.at("cycle");
     s.under = direction(valve.at("under"));
     s.rigid = valve.at("closed_state") == "rigid";

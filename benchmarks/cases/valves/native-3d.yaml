@@ -65,6 +65,9 @@ valve:
   # The open leaflets' slit at the commissures is 3.8 mm (beta 110°), so the switch sits below
   # it: 2 mm, about one cell of the root at h_valve 1.6 mm.
   contact_threshold: 2.0e-3
+  # The march stops 10 mm from each leaflet: on 2 ranks over the whole root it took tens of
+  # rounds, each waiting on both ranks (65 s of a step), and the switch needs 2 thresholds.
+  distance_band: 0.01
   closed_state: rigid
   inflow_stop: 0.002
   cycle: 1.124
@@ -78,6 +81,9 @@ unified:
   quality_threshold: 0.75
   quality_steps: 8
   max_cut_backs: 5
+  # The preconditioner (or factorization) and its Jacobian are kept across iterations and
+  # steps while each iteration shrinks the increment by half: a chord iteration.
+  refactor_contraction: 0.5
 
 solver:
   # auto: GMRES + Teko SIMPLEC-AMG on the default mesh (133k rows). In one sitting that took
@@ -85,6 +91,9 @@ solver:
   # GMRES iterations per Newton iteration). Smoothed aggregation stops on these blocks
   # (benchmarks/RESULTS.md, "The native aortic root in 3D").
   type: auto
+  # Newton's steps need not be solved to 1e-8: the increments' test (1e-6) decides, and at 1e-4
+  # the steps take the same iterations with half the GMRES iterations.
+  tolerance: 1.0e-4
 
 output:
   fields: true
