@@ -248,6 +248,22 @@ TEST(Eikonal, ABandKeepsTheDistanceWithinItAndNothingBeyond) {
   EXPECT_GT(test::sum_over(inside), 100);
   EXPECT_LE(banded.rounds(), whole.rounds());
 
+  // Tetrahedra, whose obtuse corners the correction visits: the plane front to x = 0.3
+  // exactly, nothing beyond, and the ranks settle (a correction spreading past the band
+  // once made them trade values without end).
+  Mesh box = distribute(unit_box_mesh(3, 0.1, 0), MPI_COMM_WORLD);
+  unified::EikonalDistance slab(box, 1, 0.3);
+  const auto& e = slab.distance({box.names.facet_tag("left")});
+  double off = 0.0;
+  int beyond = 0;
+  for (int v = 0; v < box.num_vertices(); ++v) {
+    const double x = box.vertex(v)[0];
+    if (x <= 0.3 - 1e-12) off = std::max(off, std::abs(e[v] - x));
+    if (x > 0.3 + 1e-12) beyond += e[v] != std::numeric_limits<double>::infinity();
+  }
+  EXPECT_LT(test::max_over(off), 1e-13);
+  EXPECT_EQ(test::sum_over(beyond), 0);
+
   // Two circles 0.1 apart: their d_min is the whole mesh's within a wider band, infinite
   // beyond a narrower one.
   const double r = 0.15;

@@ -95,14 +95,11 @@ const std::vector<double>& EikonalDistance::distance(const std::vector<int>& sou
   for (rounds_ = 1;; ++rounds_) {
     std::vector<int> lowered;
     marching_.march(d_, fixed_, start, lowered, band_);
-    marching_.correct(d_, fixed_, lowered);
+    marching_.correct(d_, fixed_, lowered, band_);
     start = exchange_.minimize(d_);
     if (global_sum(static_cast<long long>(start.size()), mesh_.comm) == 0) break;
     if (rounds_ == max_rounds) throw std::logic_error("the Eikonal distance did not settle across the ranks");
   }
-  // The correction may leave upper bounds beyond the band; beyond it nothing is known.
-  for (double& value : d_)
-    if (value > band_) value = infinity;
   return d_;
 }
 

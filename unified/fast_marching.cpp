@@ -104,7 +104,8 @@ void FastMarching::begin() {
   }
 }
 
-void FastMarching::correct(std::vector<double>& d, const std::vector<char>& fixed, const std::vector<int>& lowered) {
+void FastMarching::correct(std::vector<double>& d, const std::vector<char>& fixed, const std::vector<int>& lowered,
+                           double limit) {
   std::vector<char> queued(mesh_.num_vertices(), 0);
   std::vector<int> queue;
   auto enqueue_around = [&](int v, bool obtuse_only) {
@@ -123,7 +124,7 @@ void FastMarching::correct(std::vector<double>& d, const std::vector<char>& fixe
     double t = d[v];
     for (int j = cell_offsets_[v]; j < cell_offsets_[v + 1]; ++j)
       t = std::min(t, cell_update(vertex_cells_[j], v, d, false));
-    if (!(t < d[v])) continue;
+    if (!(t < d[v]) || t > limit) continue;
     d[v] = t;
     enqueue_around(v, false);
   }

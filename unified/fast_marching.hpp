@@ -45,7 +45,10 @@ class FastMarching {
   /// Lowers d where a non-causal update through an obtuse corner does (see above), starting
   /// from the obtuse corners' vertices in the cells around the `lowered` ones: only there can
   /// a new value have opened a non-causal update.
-  void correct(std::vector<double>& d, const std::vector<char>& fixed, const std::vector<int>& lowered);
+  /// Values above `limit` are not taken: beyond the march's limit d stays unknown, and a
+  /// correction that spread there would make the ranks trade values the march then drops.
+  void correct(std::vector<double>& d, const std::vector<char>& fixed, const std::vector<int>& lowered,
+               double limit = std::numeric_limits<double>::infinity());
 
  private:
   void update_around(int a, std::vector<double>& d, const std::vector<char>& fixed);
