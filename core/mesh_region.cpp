@@ -1,6 +1,8 @@
 #include "core/mesh_region.hpp"
 
 #include <algorithm>
+#include <array>
+#include <set>
 #include <stdexcept>
 
 namespace fsilab {
@@ -32,12 +34,28 @@ GlobalMesh restrict_to_regions(const GlobalMesh& mesh, const std::vector<std::st
     sub.cell_marker.push_back(mesh.cell_marker[c]);
   }
   if (sub.cells.empty()) throw std::runtime_error("the mesh regions selected have no cells");
-  // A facet stays if all its vertices do; the facets of an interface then become boundary
-  // facets of each region (distribute() checks each is a face of a kept cell).
+  // A facet stays if it is a face of a kept cell; the facets of an interface then become
+  // boundary facets of each region. Its vertices being kept is not enough: the clamped edge
+  // of a thin 3D leaflet is a strip of solid faces whose every vertex the fluid touches too.
+  std::set<std::array<int, 3>> faces;
+  auto face_key = [&](const int* v) {
+    std::array<int, 3> key{-1, -1, -1};
+    std::copy(v, v + d, key.begin());
+    std::sort(key.begin(), key.begin() + d);
+    return key;
+  };
+  for (int c = 0; c < mesh.num_cells(); ++c) {
+    if (std::find(tags.begin(), tags.end(), mesh.cell_marker[c]) == tags.end()) continue;
+    const int* cell = &mesh.cells[static_cast<std::size_t>(c) * vpc];
+    for (int skip = 0; skip < vpc; ++skip) {
+      int face[3];
+      for (int i = 0, k = 0; i < vpc; ++i)
+        if (i != skip) face[k++] = cell[i];
+      faces.insert(face_key(face));
+    }
+  }
   for (int f = 0; f < mesh.num_facets(); ++f) {
-    bool inside = true;
-    for (int i = 0; i < d; ++i) inside = inside && new_index[mesh.facets[f * d + i]] >= 0;
-    if (!inside) continue;
+    if (!faces.count(face_key(&mesh.facets[static_cast<std::size_t>(f) * d]))) continue;
     for (int i = 0; i < d; ++i) sub.facets.push_back(new_index[mesh.facets[f * d + i]]);
     sub.facet_marker.push_back(mesh.facet_marker[f]);
   }

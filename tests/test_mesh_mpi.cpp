@@ -138,3 +138,22 @@ TEST(Mesh, RegionsOfTheTurekHronMeshShareTheInterface) {
   for (int c = 0; c < ms.num_cells(); ++c) area += ms.cell_volume(c);
   EXPECT_NEAR(sum(area), 0.02 * (0.4 - std::sqrt(0.05 * 0.05 - 0.01 * 0.01)), 2e-5);  // arc vs chord
 }
+
+TEST(Mesh, ARegionKeepsOnlyTheFacetsOfItsCells) {
+  // The unit square cut into four triangles at its centre 4, alternately of regions a and b:
+  // the facet 1-2 (x = 1) bounds a b cell only, though both its vertices are a's — the
+  // clamped strip of a thin 3D leaflet, whose every vertex the fluid touches.
+  GlobalMesh square;
+  square.dim = 2;
+  square.x = {0, 0, 1, 0, 1, 1, 0, 1, 0.5, 0.5};
+  square.cells = {0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
+  square.cell_marker = {1, 2, 1, 2};
+  square.names.cell_groups = {{"a", 1}, {"b", 2}};
+  square.facets = {0, 1, 1, 2};
+  square.facet_marker = {5, 6};
+  square.names.facet_groups = {{"bottom", 5}, {"right", 6}};
+  const GlobalMesh a = restrict_to_regions(square, {"a"}), b = restrict_to_regions(square, {"b"});
+  EXPECT_EQ(a.facet_marker, std::vector<int>{5});
+  EXPECT_EQ(b.facet_marker, std::vector<int>{6});
+  EXPECT_EQ(a.num_cells(), 2);
+}

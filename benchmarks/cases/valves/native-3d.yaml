@@ -65,8 +65,8 @@ valve:
   # The open leaflets' slit at the commissures is 3.8 mm (beta 110°), so the switch sits below
   # it: 2 mm, about one cell of the root at h_valve 1.6 mm.
   contact_threshold: 2.0e-3
-  # The march stops 10 mm from each leaflet: on 2 ranks over the whole root it took tens of
-  # rounds, each waiting on both ranks (65 s of a step), and the switch needs 2 thresholds.
+  # The march stops 10 mm from each leaflet: over the whole root it takes tens of rounds on
+  # 2 ranks, each waiting on both, and the switch needs d_min only up to 2 thresholds.
   distance_band: 0.01
   closed_state: rigid
   inflow_stop: 0.002
@@ -86,10 +86,9 @@ unified:
   refactor_contraction: 0.5
 
 solver:
-  # auto: GMRES + Teko SIMPLEC-AMG on the default mesh (133k rows). In one sitting that took
-  # 45 s per step, against 74 s for SIMPLEC with ILU blocks and more for MUMPS (75 against 227
-  # GMRES iterations per Newton iteration). Smoothed aggregation stops on these blocks
-  # (benchmarks/RESULTS.md, "The native aortic root in 3D").
+  # auto: GMRES + Teko SIMPLEC-AMG on the default mesh (133k rows), MUMPS on the quick one;
+  # smoothed aggregation stops on these blocks (benchmarks/RESULTS.md, "The native aortic root
+  # in 3D").
   type: auto
   # Newton's steps need not be solved to 1e-8: the increments' test (1e-6) decides, and at 1e-4
   # the steps take the same iterations with half the GMRES iterations.
