@@ -62,9 +62,10 @@ coupling:
 valve:
   leaflets: [leaflet_1, leaflet_2, leaflet_3]
   closing: [closing]
-  # The open leaflets' slit at the commissures is 3.8 mm (beta 110°), so the switch sits below
-  # it: 2 mm, about one cell of the root at h_valve 1.6 mm.
-  contact_threshold: 2.0e-3
+  # The open leaflets' slit at the commissures is 3.7 mm (beta 110°) and stays above 2.8 mm, and
+  # the switch arms only once d_min exceeds twice the threshold (contact.hpp): 1.5 mm, about
+  # one cell of the root at h_valve 1.6 mm, arms it from the start (2 mm never would).
+  contact_threshold: 1.5e-3
   # The march stops 10 mm from each leaflet: over the whole root it takes tens of rounds on
   # 2 ranks, each waiting on both, and the switch needs d_min only up to 2 thresholds.
   distance_band: 0.01
