@@ -1,7 +1,8 @@
 // `fsilab run [CASE] [options]`: load and validate the case, run its problem, record the run
 // (without a case: the quick comparison of quick_command.cpp).
 // Every way a run can end leaves a summary.json: completed, diverged, or failed with a reason
-// (bad input included, so that a sweep over many runs sees every one of them).
+// (bad input included, so that a sweep over many runs sees every one of them). Where even the
+// summary cannot be written (a full disk), the provisional one stays: status "failed".
 #include "app/child_process.hpp"
 #include "app/commands.hpp"
 #include "app/problems.hpp"
@@ -84,6 +85,18 @@ std::string resume_command(const RunOptions& o, int ranks, const Interrupted& e)
   for (const std::string& s : o.sets) add("--set", s);
   add("--set", e.restart_key() + "=" + e.checkpoint());
   return command;
+}
+
+// Ends the record of a run that stopped (interrupted, diverged); false when its summary
+// cannot be written (a full disk), which is reported: the run then ends as failed.
+bool ended(RunRecord& record, RunStatus status, const std::string& reason) {
+  try {
+    record.finish(status, reason);
+    return true;
+  } catch (const std::exception& e) {
+    report_error(e.what());
+    return false;
+  }
 }
 
 int exit_code(RunStatus status) {
@@ -172,18 +185,22 @@ int run_case(const RunOptions& o) {
     MPI_Comm_free(&failure_comm);
     const std::string command = resume_command(o, size, e);
     record->set_resume(e.checkpoint(), command);
-    record->finish(RunStatus::interrupted, e.what());
+    if (!ended(*record, RunStatus::interrupted, e.what())) return exit_failed;
     if (rank == 0)
       std::cerr << "fsilab: interrupted: " << e.what() << "\nfsilab: resume with: " << command << std::endl;
     return 128 + e.signal();
   } catch (const Diverged& e) {
     MPI_Comm_free(&failure_comm);
-    record->finish(RunStatus::diverged, e.what());
+    if (!ended(*record, RunStatus::diverged, e.what())) return exit_failed;
     if (rank == 0) std::cerr << "fsilab: diverged: " << e.what() << std::endl;
     return exit_diverged;
   } catch (const std::exception& e) {
-    record->fail(e.what());
     if (rank == 0) std::cerr << "fsilab: error: " << e.what() << std::endl;
+    try {
+      record->fail(e.what());
+    } catch (const std::exception& summary) {  // a full disk: the summary there before stays
+      std::cerr << "fsilab: error: " << summary.what() << std::endl;
+    }
     if (size > 1 && !all_ranks_failed(failure_comm, 10.0)) {
       // The other ranks wait in a collective this rank will never join: end them all.
       if (rank != 0) std::cerr << fmt::format("fsilab: error (rank {}): {}", rank, e.what()) << std::endl;

@@ -243,7 +243,7 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
   broadcast(metadata, comm);
 
   const std::string partial = path + ".partial";
-  {
+  try {
     Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, partial, "make a file access list");
     H5Pset_fapl_mpio(access, comm, MPI_INFO_NULL);
     Handle file(H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access), H5Fclose, partial,
@@ -289,7 +289,12 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const Checkpoin
                                                          static_cast<std::size_t>(nc), a.components);
       write_checksum(object, partial, "checksum", integrity::summed(sum, comm));
     }
-  }  // closed (collectively) before it takes the final name
+    // Closed (collectively) before it takes the final name; its metadata is written here.
+    throw_on_every_rank(comm, file.close() ? "" : partial + ": HDF5 could not close the file (its last writes failed)");
+  } catch (const std::runtime_error& e) {  // a full disk: the previous checkpoint stays, no .partial fills it more
+    if (mesh.rank() == 0) std::remove(partial.c_str());
+    throw std::runtime_error(fmt::format("write_checkpoint: {} (the checkpoint {} is not replaced)", e.what(), path));
+  }
 
   // Only a complete file takes the name: a process killed before this leaves the previous
   // checkpoint, and at most a stale .partial the next write truncates.

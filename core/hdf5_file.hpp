@@ -34,7 +34,16 @@ class Handle {
   Handle(hid_t id, Closer close, const std::string& file, const std::string& what) : id_(id), close_(close) {
     if (id_ < 0) throw std::runtime_error(file + ": HDF5 could not " + what);
   }
-  ~Handle() { close_(id_); }
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  /// Closes now and returns whether that succeeded: a file's last writes (its metadata) happen
+  /// in its close, which the destructor cannot report.
+  bool close() {
+    const bool closed = close_(id_) >= 0;
+    id_ = -1;
+    return closed;
+  }
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
   operator hid_t() const { return id_; }
@@ -67,9 +76,18 @@ hid_t file_type() {
   else return H5T_STD_I64LE;
 }
 
+/// Collective: before `bytes` more are written to `file` (its path `path`), the disk space to
+/// the end of its allocation, those bytes and their metadata's room, reserved (posix_fallocate
+/// on rank 0); throws on every rank, naming the file and the cause, when the disk lacks it
+/// (full). So HDF5 itself never meets a full disk: a write that fails inside HDF5 1.10 leaves
+/// a file whose close fails, and whose id the library closes again at exit, which crashes
+/// the process (a segmentation fault in MPI_Finalize) after the run's error was reported.
+void reserve(hid_t file, const std::string& path, hsize_t bytes);
+
 /// Collective: creates dataset `name` (intermediate groups too) of global_rows x columns
 /// (one-dimensional when columns == 1) and writes this rank's `local` rows (row-major) at row
-/// `offset`. Every rank must call it, also one with no rows. `path` is for messages only.
+/// `offset`, its room reserved first. Every rank must call it, also one with no rows. `path`
+/// is the file's (for the reservation and the messages).
 /// T is one of is_stored_type (instantiated in hdf5_file.cpp).
 template <class T>
 void write_rows(hid_t file, const std::string& path, const std::string& name, GlobalIndex global_rows, int columns,

@@ -1,5 +1,7 @@
 #include "core/run_record.hpp"
 
+#include "core/collective.hpp"
+
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -54,9 +56,22 @@ void write_atomically(const fs::path& target, const std::string& text) {
       std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 && fsync(fileno(f)) == 0;
   const int saved_errno = errno;
   std::fclose(f);
-  if (!written)
+  if (!written) {
+    std::remove(temporary.c_str());  // the file it would have replaced stays as it was
     throw std::runtime_error(fmt::format("cannot write {}: {}", temporary.string(), std::strerror(saved_errno)));
+  }
   fs::rename(temporary, target);
+}
+
+/// At the end of a resumed run that wrote no row of its own (it stopped in its first step): the
+/// rows it resumed after (header, rows) stay the history.
+void keep_earlier_history(const fs::path& directory, const std::pair<std::string, std::vector<std::string>>& rows) {
+  if (rows.first.empty()) return;
+  std::string text = rows.first + "\n";
+  for (const std::string& line : rows.second) text += line + "\n";
+  write_atomically(directory / "history.csv", text);
+  std::error_code ec;
+  fs::remove(directory / "history.csv.earlier", ec);
 }
 
 void check_column_name(const std::string& name) {
@@ -162,7 +177,16 @@ void RunRecord::end_step(const StepReport& report) {
   nonlinear_.add(report.iterations.nonlinear);
   linear_.add(report.iterations.linear);
   coupling_.add(report.iterations.coupling);
-  if (rank_ == 0) write_history_row(report);
+  // A row that cannot be written (a full disk) stops the run on every rank, not rank 0 alone.
+  std::string error;
+  if (rank_ == 0) {
+    try {
+      write_history_row(report);
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+  }
+  throw_on_every_rank(comm_, error);
 }
 
 void RunRecord::keep_earlier_rows(long step) {
@@ -191,9 +215,10 @@ void RunRecord::write_history_row(const StepReport& report) {
       throw std::runtime_error(fmt::format("cannot write {}: {}", file.string(), std::strerror(errno)));
     std::string header = "step,time,nonlinear_iterations,linear_iterations,coupling_iterations,wall_seconds";
     for (const std::string& c : columns_) header += "," + c;
-    std::fprintf(history_, "%s\n", header.c_str());
+    std::string head = header + "\n";
     if (earlier_rows_.first == header)
-      for (const std::string& line : earlier_rows_.second) std::fprintf(history_, "%s\n", line.c_str());
+      for (const std::string& line : earlier_rows_.second) head += line + "\n";
+    append_to_history(head, "its header");
     std::error_code ec;
     fs::remove(directory_ / "history.csv.earlier", ec);
   }
@@ -211,8 +236,24 @@ void RunRecord::write_history_row(const StepReport& report) {
         std::find_if(report.values.begin(), report.values.end(), [&](const auto& v) { return v.first == c; });
     if (it != report.values.end()) row += fmt::format("{}", it->second);
   }
-  std::fprintf(history_, "%s\n", row.c_str());
-  std::fflush(history_);  // a run that dies later keeps every step it finished
+  append_to_history(row + "\n", fmt::format("the row of step {}", report.step));
+}
+
+void RunRecord::append_to_history(const std::string& text, const std::string& what) {
+  // Flushed at once, so that a run that dies later keeps every step it finished. A write that
+  // fails part-way (a full disk) is cut back to the rows before it: the file never ends in
+  // half a row.
+  const bool written = std::fwrite(text.data(), 1, text.size(), history_) == text.size() && std::fflush(history_) == 0;
+  if (written) {
+    history_bytes_ += static_cast<long>(text.size());
+    return;
+  }
+  const int saved_errno = errno;
+  std::clearerr(history_);
+  const bool cut = ftruncate(fileno(history_), history_bytes_) == 0;
+  throw std::runtime_error(fmt::format("cannot write {} to {}: {}{}", what, (directory_ / "history.csv").string(),
+                                       std::strerror(saved_errno),
+                                       cut ? " (the rows before it are complete)" : ""));
 }
 
 RunRecord::Cost RunRecord::local_cost() const {
@@ -338,6 +379,7 @@ json RunRecord::make_summary(RunStatus status, const std::string& reason, const 
       {"quantities", quantities_},
       {"resumed", resumed_after_ < 0 ? json(nullptr) : json{{"after_step", resumed_after_}, {"whole_run", whole_run_}}},
       {"resume", resume_},
+      {"last_good", last_good_},
   };
 }
 
@@ -354,13 +396,21 @@ void RunRecord::finish(RunStatus status, const std::string& reason) {
   const Cost cost = with_earlier(reduced_cost());
   finished_ = true;
   status_ = status;
-  write_summary(make_summary(status, reason, cost));
+  std::string error;
+  try {
+    if (rank_ == 0 && history_ == nullptr) keep_earlier_history(directory_, earlier_rows_);
+    write_summary(make_summary(status, reason, cost));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  throw_on_every_rank(comm_, error);
 }
 
 void RunRecord::fail(const std::string& reason) {
   if (finished_) return;
   finished_ = true;
   status_ = RunStatus::failed;
+  if (rank_ == 0 && history_ == nullptr) keep_earlier_history(directory_, earlier_rows_);
   write_summary(make_summary(RunStatus::failed, reason, with_earlier(local_cost())));
 }
 

@@ -112,11 +112,17 @@ class RunRecord {
     resume_ = {{"checkpoint", checkpoint}, {"command", command}};
   }
 
+  /// After a divergence: the last accepted step and where its state was kept (summary.json
+  /// "last_good": step, time, checkpoint or null, and an error where writing it failed).
+  void set_last_good(nlohmann::json last_good) { last_good_ = std::move(last_good); }
+
   /// Ends the run: reduces the cost figures over the ranks and writes summary.json.
-  /// Collective: call it on every rank.
+  /// Collective: call it on every rank. A summary that cannot be written (a full disk) throws
+  /// std::runtime_error naming the file on every rank; the one there before stays.
   void finish(RunStatus status, const std::string& reason = "");
   /// Ends the run as failed without any communication, for the error path, where the other
-  /// ranks may not be able to take part. The cost figures are this rank's own.
+  /// ranks may not be able to take part. The cost figures are this rank's own. Throws as
+  /// finish() does, on rank 0 only.
   void fail(const std::string& reason);
 
   bool finished() const { return finished_; }
@@ -149,6 +155,9 @@ class RunRecord {
   nlohmann::json make_summary(RunStatus status, const std::string& reason, const Cost& cost) const;
   void write_summary(const nlohmann::json& summary) const;
   void write_history_row(const StepReport& report);
+  /// Appends `text` (`what`: "the row of step 12") to history.csv and flushes it; throws
+  /// std::runtime_error naming the file and the cause when it cannot.
+  void append_to_history(const std::string& text, const std::string& what);
   /// The rows of an earlier history.csv in this directory up to `step`, which a resumed run's
   /// history begins with (rank 0).
   void keep_earlier_rows(long step);
@@ -173,8 +182,10 @@ class RunRecord {
   long resumed_after_ = -1;          ///< the checkpoint's step, -1: not resumed
   bool whole_run_ = true;            ///< the counters and cost cover the steps before it too
   nlohmann::json resume_;            ///< set_resume's, null unless interrupted
+  nlohmann::json last_good_;         ///< set_last_good's, null unless diverged
 
   std::FILE* history_ = nullptr;
+  long history_bytes_ = 0;  ///< written to history.csv so far, every row complete
   std::vector<std::string> columns_;                               ///< the extra columns, fixed by the first row
   std::pair<std::string, std::vector<std::string>> earlier_rows_;  ///< header and rows resumed
 };

@@ -147,8 +147,9 @@ class Loop {
     try {
       stepper_.advance(n, t, settings_.dt, row, quantities);
     } catch (const Diverged& e) {
-      stepper_.on_diverged(t - settings_.dt);
-      throw Diverged(fmt::format("step {} (t = {}): {}", n, t, e.what()));
+      const std::string cause = fmt::format("step {} (t = {}): {}", n, t, e.what());
+      keep_last_good(n - 1);
+      throw Diverged(cause);
     }
     series_.add(t, quantities);
     row.values.insert(row.values.begin(), quantities.begin(), quantities.end());
@@ -158,6 +159,29 @@ class Loop {
   }
 
   std::string checkpoint_path() const { return (record_.directory() / "checkpoint.h5").string(); }
+
+  /// After step n + 1 diverged: step n's fields and checkpoint, and where they are in the
+  /// summary. A failure to write them is recorded there too; the divergence stays the cause.
+  void keep_last_good(long n) {
+    json last_good = {{"step", n}, {"time", clock_.time_of(n)}, {"checkpoint", nullptr}};
+    try {
+      if (stepper_.on_diverged(clock_.time_of(n))) {
+        write_checkpoint(n);
+        last_good["checkpoint"] = checkpoint_path();
+        last_good["resume"] = fmt::format("--set {}.restart={} (with another step: --dt K --set {}.restart_new_dt=true)",
+                                          settings_.section, checkpoint_path(), settings_.section);
+      }
+    } catch (const std::exception& e) {
+      last_good["error"] = e.what();
+    }
+    if (record_.rank() == 0) {
+      std::string where = last_good.contains("error") ? ": not written, " + last_good["error"].get<std::string>()
+                          : last_good["checkpoint"].is_null() ? ""
+                                                              : ": its checkpoint is " + checkpoint_path();
+      std::cout << fmt::format("  last good step {} (t = {}){}\n", n, clock_.time_of(n), where);
+    }
+    record_.set_last_good(std::move(last_good));
+  }
 
   void write_checkpoint(long n) {
     auto timer = record_.phase("checkpoint");

@@ -11,7 +11,11 @@
 ///  * SIGINT and SIGTERM (core/interrupt.hpp): the step under way is finished, a checkpoint
 ///    of it written, and Interrupted thrown, which the command line turns into the status
 ///    `interrupted`, the command that resumes, and exit 128 + signal;
-///  * at the end: a last checkpoint, and each quantity's statistics against its reference.
+///  * at the end: a last checkpoint, and each quantity's statistics against its reference;
+///  * a step that diverges: the last accepted step's fields and a checkpoint of it (where the
+///    stepper can put its state back, TimeStepper::on_diverged), named in summary.json
+///    "last_good" beside the status and the cause, for the post-mortem or a resume with
+///    another time step.
 /// What a checkpoint carries for the loop is the metadata object `run` — the series, the
 /// stepper's totals, the record's counters — which the stepper stores beside its own state
 /// and hands back on resume, so that the resumed run's summary covers the whole run.
@@ -50,8 +54,10 @@ class TimeStepper {
   virtual void advance(long n, double t, double dt, StepReport& row, StepQuantities& quantities) = 0;
   /// After the row of step n is recorded: field output at its interval, and the like.
   virtual void after_step(long /*n*/, double /*t*/) {}
-  /// The last accepted state at t, for the post-mortem of a step that diverged.
-  virtual void on_diverged(double /*t*/) {}
+  /// After a step diverged: puts the state back to the last accepted step's (at t) and writes
+  /// its fields where the stepper writes fields, for the post-mortem. Returns whether the state
+  /// is that step's, so that a checkpoint of it may be written (collective).
+  virtual bool on_diverged(double /*t*/) { return false; }
 
   /// Counters the stepper sums over the run, carried through checkpoints.
   virtual nlohmann::json totals() const = 0;

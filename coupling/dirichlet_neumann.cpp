@@ -7,9 +7,13 @@ void DirichletNeumann::begin_step(long n, double t, double dt) {
   structure_->begin_step(n, t, dt);
 }
 
-void DirichletNeumann::apply(const InterfaceVector& x, InterfaceVector& x_tilde) {
+void DirichletNeumann::rewind() {
   flow_->redo_step();
   structure_->redo_step();
+}
+
+void DirichletNeumann::apply(const InterfaceVector& x, InterfaceVector& x_tilde) {
+  rewind();
   flow_->set_interface_motion(x);
   flow_->solve();
   flow_->interface_load(load_);

@@ -16,6 +16,8 @@ class DirichletNeumann {
 
   /// Step n from t - dt to t starts from the participants' current states.
   void begin_step(long n, double t, double dt);
+  /// Both participants back to the states begin_step kept (a step that failed).
+  void rewind();
   /// x̃ = H(x) for the step begun.
   void apply(const InterfaceVector& x, InterfaceVector& x_tilde);
   /// H as the schemes call it; refers to this object.

@@ -2,6 +2,7 @@
 
 #include "core/quantity.hpp"
 #include "core/time_series.hpp"
+#include "fluid/mesh_quality.hpp"
 
 #include <fmt/format.h>
 
@@ -30,6 +31,7 @@ PartitionedStepper::PartitionedStepper(PartitionedProblem& problem, RunRecord& r
 
 void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, StepQuantities& quantities) {
   PartitionedProblem& p = *problem_;
+  scheme_at_step_start_ = p.scheme->carried_state();
   coupling_.begin_step(n, t, dt);
   InterfaceVector x = p.predictor->predict();
   const fixed_point::IterationReport report = p.scheme->solve_step(coupling_.map(), x, p.criteria);
@@ -68,6 +70,7 @@ void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, S
       p.scheme->reset();
     }
   }
+  row.values.push_back({"min_quality", fluid::mesh_quality(p.fluid_mesh).min_quality});
   row.values.push_back({"fluid_newton", static_cast<double>(flow.iterations)});
   row.values.push_back({"solid_newton", static_cast<double>(structure.iterations)});
   row.values.push_back({"coupling_residual", report.residual_norms.empty() ? 0.0 : report.residual_norms.back()});
@@ -75,6 +78,12 @@ void PartitionedStepper::advance(long n, double t, double dt, StepReport& row, S
   row.values.push_back({"fluid_seconds", flow.seconds_in("fluid")});
   row.values.push_back({"solid_seconds", structure.seconds_in("solid")});
   row.values.push_back({"mesh_motion_seconds", flow.seconds_in("mesh_motion")});
+}
+
+bool PartitionedStepper::on_diverged(double) {
+  coupling_.rewind();
+  problem_->scheme->restore(scheme_at_step_start_);
+  return true;
 }
 
 void PartitionedStepper::measure(const InterfaceVector& x, StepQuantities& quantities) {

@@ -7,9 +7,12 @@
 /// given; drag and lift, in 3D side_force, the z part, where fluid.body is; Q_<group> per
 /// fluid.flow_rate group; and always the largest interface displacement u_interface_max with
 /// the reference x of its vertex, x_interface_max; for a valve the quantities of
-/// partitioned_valve.hpp), then fluid_newton, solid_newton, coupling_residual, Aitken's last
-/// omega (for a scheme that has one), and the wall seconds of fluid, solid and mesh motion.
-/// A step whose coupling does not converge ends the run as diverged.
+/// partitioned_valve.hpp), then min_quality (the fluid mesh's), fluid_newton, solid_newton,
+/// coupling_residual, Aitken's last omega (for a scheme that has one), and the wall seconds of
+/// fluid, solid and mesh motion.
+/// A step whose coupling does not converge ends the run as diverged; on_diverged puts the
+/// last accepted state back (the participants' step-start states and the scheme's carried
+/// state, IQN-ILS's columns, as the step began), which the time loop checkpoints.
 /// Each quantity's summary entry: a periodic reference ([mean, amplitude, frequency]: FSI2,
 /// FSI3) is met by the last full period's statistics, as the unified solver reports, anything
 /// else by the end value; with the extremes of the whole run beside it (a transient such as
@@ -37,6 +40,8 @@ class PartitionedStepper final : public TimeStepper {
   PartitionedStepper(PartitionedProblem& problem, RunRecord& record);
 
   void advance(long n, double t, double dt, StepReport& row, StepQuantities& quantities) override;
+  /// The fluid, the solid and the scheme back to the step's start: the last accepted state.
+  bool on_diverged(double t) override;
   nlohmann::json totals() const override;
   void restore_totals(const nlohmann::json& totals) override;
   void write_checkpoint(const std::string& path, long step, double time, const nlohmann::json& run) override;
@@ -58,6 +63,7 @@ class PartitionedStepper final : public TimeStepper {
   PartitionedCheckpoint checkpoint_;
   la::Vector solid_ghosted_;  ///< the solid displacement with ghosts, for the probe
   RunTotals totals_;
+  fixed_point::CarriedState scheme_at_step_start_;  ///< what a failed step's iterations changed
   std::unique_ptr<PartitionedValve> valve_;  ///< for a valve case
 };
 

@@ -22,11 +22,11 @@ void SolidParticipant::set_interface_load(const InterfaceLoad& load) {
 }
 
 void SolidParticipant::solve() {
+  stepped_ = true;  // also a step that fails: its half-iterated state is undone by redo_step
   const solid::NewtonReport r = [&] {
     const auto timer = report_.time("solid");
     return solid_->step(dt_);
   }();
-  stepped_ = true;
   report_.iterations += r.iterations;
   report_.linear_iterations += r.linear_iterations;
 }

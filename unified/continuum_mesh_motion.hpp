@@ -39,6 +39,8 @@ class ContinuumMeshMotion {
   void smooth_from(const std::vector<double>& base);
 
   const std::vector<double>& reference() const { return reference_; }
+  /// The P1 vector space of the displacement (on the mesh).
+  const FunctionSpace& space() const { return space_; }
 
  private:
   Mesh* mesh_;

@@ -114,7 +114,7 @@ class UnifiedStepper final : public TimeStepper {
     row.values.push_back({"residual", r.residual_norm});
     row.values.push_back({"cut_backs", static_cast<double>(r.cut_backs)});
     row.values.push_back({"min_quality", fluid_quality});
-    row.values.push_back({"quality_smoothings", static_cast<double>(uc_.quality_smoothings())});
+    row.values.push_back({"quality_smoothings", static_cast<double>(quality_smoothings())});
   }
 
   void set_hinges(std::unique_ptr<HingeConstraint> hinges) { hinges_ = std::move(hinges); }
@@ -125,22 +125,26 @@ class UnifiedStepper final : public TimeStepper {
       output_->write(t);
     }
   }
-  void on_diverged(double t) override {
+  /// The step controller has put the state back to the step's start (step_controller.hpp).
+  bool on_diverged(double t) override {
     if (output_) output_->write(t);       // the last accepted state, for the post-mortem
     if (valve_) valve_->finish(record_);  // the phases and events as far as the run got
+    return true;
   }
 
   json totals() const override {
     return {{"total_nonlinear", total_nonlinear_},
             {"max_nonlinear", max_nonlinear_},
             {"total_cut_backs", total_cut_backs_},
-            {"total_factorizations", total_factorizations_}};
+            {"total_factorizations", total_factorizations_},
+            {"quality_smoothings", quality_smoothings()}};
   }
   void restore_totals(const json& m) override {
     total_nonlinear_ = m.at("total_nonlinear");
     max_nonlinear_ = m.at("max_nonlinear");
     total_cut_backs_ = m.at("total_cut_backs");
     total_factorizations_ = m.at("total_factorizations");
+    earlier_quality_smoothings_ = m.value("quality_smoothings", 0L);
   }
 
   void write_checkpoint(const std::string& path, long step, double time, const json& run) override {
@@ -186,7 +190,7 @@ class UnifiedStepper final : public TimeStepper {
     record.set_quantity("cut_backs", {{"total", total_cut_backs_}});
     if (settings_.refactor_contraction > 0.0)  // Newton's equals the nonlinear iterations
       record.set_quantity("factorizations", {{"total", total_factorizations_}});
-    record.set_quantity("quality_smoothings", {{"total", uc_.quality_smoothings()}});
+    record.set_quantity("quality_smoothings", {{"total", quality_smoothings()}});
     if (valve_) valve_->finish(record);
     if (hinges_) record.set_quantity("hinge_events", hinges_->events());
     record.set_quantity("stress_state_drift", {{"value", uc_.stress_state_drift()}});
@@ -213,6 +217,10 @@ class UnifiedStepper final : public TimeStepper {
   std::vector<int> windkessel_markers_;
   std::unique_ptr<HingeConstraint> hinges_;  ///< the bileaflet valve's model (a), hinge_constraint.hpp
   long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
+  long earlier_quality_smoothings_ = 0;  ///< by the processes before a restart
+
+  /// The quality smoother's runs over the whole run, those before a restart included.
+  long quality_smoothings() const { return earlier_quality_smoothings_ + uc_.quality_smoothings(); }
 };
 
 /// The inflow scaled by the valve's factor: zero once the valve has closed (valve_monitor.hpp).

@@ -406,44 +406,4 @@ std::array<double, 3> UnifiedContinuum::displacement_at(const std::array<double,
   return probe_->displacement();
 }
 
-void UnifiedContinuum::write_checkpoint(const std::string& path, const CheckpointState& state) const {
-  std::vector<double> F, tau, phase, G0_inv, h0, carries;
-  solid_state_.to_arrays(F, tau);
-  solid_state_.references_to_arrays(G0_inv, h0, carries);
-  for (int c = 0; c < mesh_->num_cells(); ++c) phase.push_back(static_cast<double>(phase_[c]));
-  fsilab::write_checkpoint(path, *mesh_, state, {{"solution", &space_, solution_.get()}},
-                           {{"deformation_gradient", &F, 9},
-                            {"solid_stress", &tau, 9},
-                            {"phase", &phase, 1},
-                            {"reference_inverse", &G0_inv, 9},
-                            {"reference_diameter", &h0, 1},
-                            {"carries_state", &carries, 1}});
-}
-
-CheckpointState UnifiedContinuum::read_checkpoint(const std::string& path) {
-  std::vector<double> F, tau, phase, G0_inv, h0, carries;
-  const CheckpointState state = fsilab::read_checkpoint(path, *mesh_, {{"solution", &space_, solution_.get()}},
-                                                        {{"deformation_gradient", &F, 9},
-                                                         {"solid_stress", &tau, 9},
-                                                         {"phase", &phase, 1},
-                                                         {"reference_inverse", &G0_inv, 9},
-                                                         {"reference_diameter", &h0, 1},
-                                                         {"carries_state", &carries, 1}});
-  // The leaflets must be this case's; only contact may have closed fluid cells since.
-  bool same_solid = true, changed = false;
-  for (int c = 0; c < mesh_->num_cells(); ++c) {
-    const Phase written = static_cast<Phase>(static_cast<int>(phase[c]));
-    same_solid = same_solid && (written == Phase::elastic_solid) == (phase_[c] == Phase::elastic_solid);
-    changed = changed || written != phase_[c];
-    phase_[c] = written;
-  }
-  if (any_rank(!same_solid, mesh_->comm))
-    throw std::runtime_error(path + ": the checkpoint's phase (fluid/solid cells) is not this case's");
-  solid_state_.from_arrays(F, tau);
-  solid_state_.references_from_arrays(G0_inv, h0, carries);
-  if (any_rank(changed, mesh_->comm)) follow_phases();
-  std::fill(mesh_velocity_.begin(), mesh_velocity_.end(), 0.0);  // recomputed by the next step's first move
-  return state;
-}
-
 }  // namespace fsilab::unified

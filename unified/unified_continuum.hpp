@@ -199,11 +199,13 @@ class UnifiedContinuum {
   std::string solver_description() const { return solver_.description(); }
 
   /// Everything a step needs (DESIGN §7): U and P, the mesh coordinates, F per cell, the
-  /// phase; `state` carries time, step and the caller's counters. The reference coordinates
-  /// are the mesh this solver was built on, so a restart builds it from the same case first.
+  /// phase, and the mesh motion's reference (the mesh as it stood at the last phase change: a
+  /// contact, a release; the mesh this solver was built on before any); `state` carries time,
+  /// step and the caller's counters (unified_checkpoint.cpp). A restart builds the solver from
+  /// the same case first.
   void write_checkpoint(const std::string& path, const CheckpointState& state) const;
-  /// Restores what write_checkpoint saved (on any rank count); throws naming the file if its
-  /// phase is not this case's.
+  /// Restores what write_checkpoint saved (on any rank count), the mesh motion rebuilt on its
+  /// reference; throws naming the file if its phase is not this case's.
   CheckpointState read_checkpoint(const std::string& path);
 
   /// Times the nonlinear smoother ran (over all iterations of all steps so far).
