@@ -252,8 +252,7 @@ void RunRecord::append_to_history(const std::string& text, const std::string& wh
   std::clearerr(history_);
   const bool cut = ftruncate(fileno(history_), history_bytes_) == 0;
   throw std::runtime_error(fmt::format("cannot write {} to {}: {}{}", what, (directory_ / "history.csv").string(),
-                                       std::strerror(saved_errno),
-                                       cut ? " (the rows before it are complete)" : ""));
+                                       std::strerror(saved_errno), cut ? " (the rows before it are complete)" : ""));
 }
 
 RunRecord::Cost RunRecord::local_cost() const {

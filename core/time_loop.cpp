@@ -168,8 +168,9 @@ class Loop {
       if (stepper_.on_diverged(clock_.time_of(n))) {
         write_checkpoint(n);
         last_good["checkpoint"] = checkpoint_path();
-        last_good["resume"] = fmt::format("--set {}.restart={} (with another step: --dt K --set {}.restart_new_dt=true)",
-                                          settings_.section, checkpoint_path(), settings_.section);
+        last_good["resume"] =
+            fmt::format("--set {}.restart={} (with another step: --dt K --set {}.restart_new_dt=true)",
+                        settings_.section, checkpoint_path(), settings_.section);
       }
     } catch (const std::exception& e) {
       last_good["error"] = e.what();

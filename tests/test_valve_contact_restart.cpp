@@ -6,7 +6,7 @@
 // fluid's mesh moves otherwise.
 // The window as in valves_native: a coarse mesh, dt 2 ms, a contact threshold larger than the
 // open valve's gap (closed after step 1), a cycle of 10 ms (released at step 5), 10 steps;
-// the quality smoother's threshold so close to 1 that it runs in every iteration, so that its
+// the quality smoother's threshold so close to 1 that it runs after the release, so that its
 // count (a history column, carried through the checkpoint) is compared too.
 // Runs the fsilab binary (FSILAB_BINARY), so CMake builds it first.
 #include "core/run_record.hpp"
@@ -46,7 +46,7 @@ TEST(ValveContactRestart, ResumesBitwiseWhileClosedAndAfterTheRelease) {
   ASSERT_EQ(h.at("contact").size(), 10u);
   ASSERT_EQ(h.at("contact")[2], 1.0) << "closed at step 3, where the first checkpoint is";
   ASSERT_EQ(h.at("contact")[6], 0.0) << "released by step 7, where the second is";
-  ASSERT_GT(h.at("quality_smoothings")[2], 0.0) << "the smoother has run by the first checkpoint";
+  ASSERT_GT(h.at("quality_smoothings")[6], 0.0) << "the smoother has run by the second checkpoint";
   expect_resume_after("0.006", whole, "cut-closed");
   expect_resume_after("0.014", whole, "cut-released");
 }

@@ -1,8 +1,8 @@
 // One case window run by the fsilab binary on 1, 2 and 3 ranks (3 oversubscribed where the
 // machine has fewer cores), and the histories compared row by row (issue 22): every quantity
 // column of the 2- and 3-rank runs within the solver tolerance of the 1-rank run, relative to
-// the column's largest magnitude over the window, and the same nonlinear and coupling
-// iterations in every step.
+// the column's largest magnitude over the window, and (unless the window says otherwise, below)
+// the same nonlinear and coupling iterations in every step.
 //
 // Why the solver tolerance and not round-off: the partitions sum the cells' contributions in
 // other orders, so the iterations see other round-off and may stop one increment apart; each
@@ -23,6 +23,11 @@ struct RankWindow {
   std::string tag;        ///< the scratch directory's prefix
   std::string arguments;  ///< after "fsilab run", without -o
   std::vector<std::string> quantities;
+  /// A partitioned window: its coupling stops once the interface displacement's residual is
+  /// under the tolerance, so a step whose residual lands at the threshold may take one more
+  /// iteration on another rank count; the quantities then are the interface displacements,
+  /// which the criterion bounds (the forces respond to the last correction more steeply).
+  bool same_iterations = true;
   double tolerance = 1e-6;
 };
 
@@ -43,7 +48,7 @@ inline void expect_ranks_agree(const RankWindow& w) {
     const auto many = run_on_ranks(w, ranks);
     ASSERT_EQ(many.at("step").size(), one.at("step").size()) << ranks << " ranks";
     for (const char* iterations : {"nonlinear_iterations", "coupling_iterations"})
-      EXPECT_EQ(many.at(iterations), one.at(iterations)) << iterations << " on " << ranks << " ranks";
+      if (w.same_iterations) EXPECT_EQ(many.at(iterations), one.at(iterations)) << iterations << " on " << ranks;
     for (const std::string& q : w.quantities) {
       ASSERT_TRUE(one.count(q) && many.count(q)) << "no column " << q;
       const std::vector<double>&a = many.at(q), &b = one.at(q);
