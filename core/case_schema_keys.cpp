@@ -63,6 +63,12 @@ void add_time_keys(Schema& s) {
   s.number("time.dt").require().greater_than(0).in_unit("s").describe("time step");
   s.number("time.end").require().at_least(0).in_unit("s").describe("end time");
   s.integer("time.steps").at_least(1).describe("stop after this many steps even if 'end' is not reached (optional)");
+  s.boolean("time.steady")
+      .only_when("problem", {"fsi"})
+      .default_to(false)
+      .describe(
+          "solve the steady state at time.end directly (Newton on the unified continuum's steady system, or the "
+          "steady fluid and the static solid coupled by the scheme) instead of marching to it; one 'step'");
 }
 
 /// The verification problems' exact solution and discretisation, and the linear solver.

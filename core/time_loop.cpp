@@ -28,6 +28,13 @@ TimeLoopSettings time_loop_settings(const json& case_settings, const std::string
   loop.dt = time.at("dt");
   loop.end_time = time.at("end");
   loop.max_steps = time.value("steps", 0L);
+  // A steady solve is one step over the whole window: the steppers drop the time derivative,
+  // and the loop's start, checkpoint, history and summary stay those of any run.
+  if (time.value("steady", false)) {
+    if (!(loop.end_time > 0.0))
+      throw std::runtime_error("time.steady: time.end must be > 0, the time whose boundary data the steady state has");
+    loop.dt = loop.end_time;
+  }
   loop.checkpoint_interval = s.at("checkpoint_interval");
   loop.checkpoint_minutes = case_settings.at("output").at("checkpoint_minutes");
   loop.identity = case_identity(case_settings);

@@ -90,7 +90,8 @@ struct TimeLoopSettings {
 /// Diverged from a failed step (with the step and time), Interrupted on SIGINT/SIGTERM.
 void run_time_loop(TimeStepper& stepper, const TimeLoopSettings& settings, RunRecord& record);
 
-/// The loop's settings from a case: time.dt, time.end, time.max_steps, output.checkpoint_minutes,
+/// The loop's settings from a case: time.dt, time.end (with time.steady one step, dt = end: the
+/// steppers then solve the steady state at time.end), time.max_steps, output.checkpoint_minutes,
 /// the section's checkpoint_interval, restart, restart_new_dt; coupling.reference and
 /// reference_source; the case's identity.
 TimeLoopSettings time_loop_settings(const nlohmann::json& case_settings, const std::string& section);

@@ -91,7 +91,7 @@ void FluidParticipant::begin_step(long n, double t, double dt) {
 
 void FluidParticipant::redo_step() {
   mesh_->x = x_old_;
-  fluid_->solution().assign(u_old_);
+  if (!steady_) fluid_->solution().assign(u_old_);  // steady: Newton goes on from the last solution
 }
 
 void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
@@ -102,6 +102,7 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
   if (!quality_smoother_) {  // the mesh a function of the interface alone
     smoother_.move_to(t_, dt_, fluid_->mesh_velocity());
     hold_in_place();
+    if (steady_) std::fill(fluid_->mesh_velocity().begin(), fluid_->mesh_velocity().end(), 0.0);
     if (any_inverted(*mesh_, cell, at))
       throw Diverged(fmt::format("step {}: fluid cell {} (original number, at {}) inverted by the mesh motion", step_,
                                  cell, point_text(at, mesh_->dim)));
@@ -128,7 +129,8 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
     }
     if (!inverted) {
       // M from the final positions, so that the sum of k M stays the displacement.
-      for (std::size_t i = 0; i < mesh_->x.size(); ++i) fluid_->mesh_velocity()[i] = (mesh_->x[i] - x_old_[i]) / dt_;
+      for (std::size_t i = 0; i < mesh_->x.size(); ++i)
+        fluid_->mesh_velocity()[i] = steady_ ? 0.0 : (mesh_->x[i] - x_old_[i]) / dt_;
       return;
     }
   }
@@ -150,7 +152,7 @@ void FluidParticipant::hold_in_place() {
 void FluidParticipant::solve() {
   const fluid::StepResult r = [&] {
     const auto timer = report_.time("fluid");
-    return fluid_->step(t_, dt_);
+    return steady_ ? fluid_->solve_steady(t_) : fluid_->step(t_, dt_);
   }();
   report_.iterations += r.iterations;
   report_.factorizations += r.factorizations;

@@ -58,6 +58,11 @@ class FluidParticipant final : public Participant {
   /// velocity Ū and its end value U^n are both zero. An empty list releases them.
   void hold_at_rest(const std::vector<int>& vertices);
 
+  /// The steady coupling (time.steady): solve() is the steady Navier–Stokes solve on the mesh
+  /// the interface's displacement gives, with the mesh and the interface at rest (M = 0), and a
+  /// redone step starts it from the last solution rather than from the step's start.
+  void set_steady(bool steady) { steady_ = steady; }
+
   /// The quality smoother after the linear one (paper §3.5.2, as the unified continuum's):
   /// once the fluid's worst cell falls below `threshold` times its quality as built, `steps`
   /// pseudo-steps, the interface and the `fixed` facets held. The linear move then starts from
@@ -84,6 +89,7 @@ class FluidParticipant final : public Participant {
   la::Vector u_old_;                   ///< (U, P) at t^{n-1}
   long step_ = 0;
   double t_ = 0.0, dt_ = 0.0;
+  bool steady_ = false;
   ParticipantReport report_;
 };
 

@@ -152,6 +152,8 @@ void HingedStepper::finish(RunRecord& record, long steps) {
 }
 
 void run_hinged_fsi(const CaseFile& case_file, RunRecord& record) {
+  if (case_file.settings.at("time").value("steady", false))
+    throw std::runtime_error("time.steady: the case has a hinges section, whose leaflets need a march in time");
   HingedProblem problem(case_file.settings, record);
   HingedStepper stepper(problem, record);
   run_time_loop(stepper, time_loop_settings(case_file.settings, "coupling"), record);

@@ -111,6 +111,16 @@ PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) 
     flow->smooth_quality(threshold, cs.at("quality_steps"),
                          tags_of(fluid_mesh, cs.at("fixed").get<std::vector<std::string>>()));
   structure = std::make_unique<SolidParticipant>(*solid, *interface);
+  if (settings.at("time").value("steady", false)) {
+    if (strategy == "explicit")
+      throw std::runtime_error(
+          "time.steady: the explicit scheme makes one pass, which does not couple the steady state; pick aitken, "
+          "iqn-ils, anderson or constant");
+    if (settings.contains("valve"))
+      throw std::runtime_error("time.steady: the case has a valve section, which needs a march in time");
+    flow->set_steady(true);
+    structure->set_steady(true);
+  }
 
   const long long n_interface = static_cast<long long>(interface->global_size()) * d;
   record.set_mesh(fluid_mesh.num_global_cells + solid_mesh.num_global_cells,

@@ -12,7 +12,7 @@ void SolidParticipant::begin_step(long, double, double dt) {
 }
 
 void SolidParticipant::redo_step() {
-  if (stepped_) solid_->restore();
+  if (stepped_ && !steady_) solid_->restore();  // steady: Newton goes on from the last equilibrium
   stepped_ = false;
 }
 
@@ -24,7 +24,7 @@ void SolidParticipant::set_interface_load(const InterfaceLoad& load) {
 void SolidParticipant::solve() {
   const solid::NewtonReport r = [&] {
     const auto timer = report_.time("solid");
-    return solid_->step(dt_);
+    return steady_ ? solid_->equilibrium() : solid_->step(dt_);
   }();
   stepped_ = true;
   report_.iterations += r.iterations;

@@ -23,6 +23,10 @@ class SolidParticipant final : public Participant {
   void interface_motion(InterfaceVector& x) const override;
   const ParticipantReport& report() const override { return report_; }
 
+  /// The steady coupling (time.steady): a solve is the static equilibrium under the load
+  /// (solid::CouplingInterface::equilibrium), and a redone step starts it from the last one.
+  void set_steady(bool steady) { steady_ = steady; }
+
   /// Holds the owned solid nodes `nodes` where they stand, at rest (a valve's leaflet tips at
   /// contact: solid::CouplingInterface::hold, every component); an empty list releases them.
   void hold_nodes(const std::vector<int>& nodes);
@@ -32,6 +36,7 @@ class SolidParticipant final : public Participant {
   const InterfaceMap* interface_;
   la::Vector traction_;
   bool stepped_ = false;  ///< whether a solve of this step has moved the solid on
+  bool steady_ = false;
   double dt_ = 0.0;
   ParticipantReport report_;
 };

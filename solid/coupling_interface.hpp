@@ -28,6 +28,9 @@ class CouplingInterface {
   void set_interface_traction(const la::Vector& traction);
   /// One step of dt from the last accepted state; throws fsilab::Diverged.
   NewtonReport step(double dt);
+  /// The static equilibrium under the present traction, from the present displacement
+  /// (Dynamics::equilibrium); throws fsilab::Diverged.
+  NewtonReport equilibrium() { return dynamics_->equilibrium(); }
   /// Back to the state before the last step() (a coupling iteration redoes the step).
   void restore() { dynamics_->restore(); }
   /// Continue from a saved u, v, a at time t (restart; Dynamics::resume).

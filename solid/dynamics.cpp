@@ -122,6 +122,28 @@ NewtonReport Dynamics::step(double dt) {
   return report;
 }
 
+NewtonReport Dynamics::equilibrium() {
+  u_old_->update(1.0, *u_, 0.0);
+  v_old_->update(1.0, *v_, 0.0);
+  a_old_->update(1.0, *a_, 0.0);
+  time_old_ = time_;
+  const auto f_ext = op_->external_force();
+  NonlinearProblem problem;
+  problem.residual = [&](const la::Vector& u) {
+    auto r = op_->internal_force(u);
+    r->update(-1.0, *f_ext, 1.0);
+    return r;
+  };
+  problem.jacobian = [&](const la::Vector& u) -> Teuchos::RCP<la::CrsMatrix> { return op_->tangent(u, 1.0, 0.0); };
+  NewtonReport report = newton_solve(problem, *u_, clamped_, *solver_, newton_);
+  if (!report.converged)
+    throw Diverged(fmt::format("solid: Newton failed in the static equilibrium: {}; residuals {}", report.message,
+                               residual_history(report)));
+  v_->putScalar(0.0);
+  a_->putScalar(0.0);
+  return report;
+}
+
 double Dynamics::kinetic_energy() const {
   la::Vector Mv(v_->getMap());
   mass_->apply(*v_, Mv);

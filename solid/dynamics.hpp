@@ -25,6 +25,10 @@ class Dynamics {
   /// Advances by dt. Throws fsilab::Diverged (with the residual history) if Newton fails.
   NewtonReport step(double dt);
 
+  /// The static equilibrium f_int(u) = f_ext under the loads held now, by Newton from the
+  /// present displacement (a steady coupling's solid: no inertia, no time); at rest after it.
+  /// restore() returns to the state before it. Throws fsilab::Diverged if Newton fails.
+  NewtonReport equilibrium();
   /// The state before the last step() (for coupling iterations that redo a step).
   void restore();
   /// Continue from a saved state (restart): u, v and a at time t, taken as they are (a is not

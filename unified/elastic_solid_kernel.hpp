@@ -20,8 +20,9 @@ template <int D>
 class ElasticSolidKernel final : public PhaseKernel<D> {
  public:
   static constexpr int N = PhaseKernel<D>::N;
-  ElasticSolidKernel(const ElasticSolidParameters& parameters, const SolidState& state, double k)
-      : p_(parameters), state_(state), k_(k) {
+  /// `steady`: the static balance of the steady solve (solid_cell.hpp); the law's stress only.
+  ElasticSolidKernel(const ElasticSolidParameters& parameters, const SolidState& state, double k, bool steady = false)
+      : p_(parameters), state_(state), k_(k), steady_(steady) {
     for (int a = 0; a < D && a < static_cast<int>(p_.gravity.size()); ++a) gravity_[a] = p_.gravity[a];
   }
 
@@ -32,7 +33,7 @@ class ElasticSolidKernel final : public PhaseKernel<D> {
     const SolidStressResponse<D> response =
         p_.rate_form ? rate_form_response<D>(data, state_.tau(c).template topLeftCorner<D, D>(), p_.shear_modulus, k_)
                      : hyperelastic_response<D>(data, p_.law, k_);
-    add_solid_cell<D>(data, response, p_.rho, k_, gravity_, Ae, minus_r);
+    add_solid_cell<D>(data, response, p_.rho, k_, gravity_, Ae, minus_r, steady_);
     if (p_.prestress) add_prestress(data, (*p_.prestress)[c].template topLeftCorner<D, D>(), minus_r);
     if (p_.incompressible)
       add_solid_pressure<D>(data, pressures(cell.w, cell.dofs), pressures(cell.old, cell.dofs), k_,
@@ -75,6 +76,7 @@ class ElasticSolidKernel final : public PhaseKernel<D> {
   const ElasticSolidParameters& p_;
   const SolidState& state_;
   double k_;
+  bool steady_;
   Eigen::Matrix<double, D, 1> gravity_ = Eigen::Matrix<double, D, 1>::Zero();
 };
 

@@ -54,12 +54,14 @@ UnifiedSettings unified_settings(const json& u) {
 /// and the body's drag and lift (in 3D also uz_A and the side force, the body force's z part).
 class UnifiedStepper final : public TimeStepper {
  public:
-  UnifiedStepper(UnifiedContinuum& uc, RunRecord& record, const UnifiedSettings& settings,
+  /// `steady`: the one step is the steady solve at its end time (time.steady).
+  UnifiedStepper(UnifiedContinuum& uc, RunRecord& record, const UnifiedSettings& settings, bool steady,
                  const std::vector<double>& probe, std::vector<int> body, std::unique_ptr<FieldOutput> output,
                  int output_interval, std::unique_ptr<ValveMonitor> valve)
       : uc_(uc),
         record_(record),
         settings_(settings),
+        steady_(steady),
         has_probe_(!probe.empty()),
         body_(std::move(body)),
         output_(std::move(output)),
@@ -80,7 +82,7 @@ class UnifiedStepper final : public TimeStepper {
       windkessel_->begin_step(t, dt);
       uc_.set_boundary_pressure(windkessel_markers_, windkessel_->applied_pressure());
     }
-    const UnifiedStepResult r = uc_.step(t, dt);
+    const UnifiedStepResult r = steady_ ? uc_.solve_steady(t) : uc_.step(t, dt);
     if (windkessel_) windkessel_->end_step(uc_.flow_rate(windkessel_markers_));
     record_.add_phase_seconds("assembly", r.assembly_seconds);
     record_.add_phase_seconds("solve", r.solve_seconds);
@@ -203,6 +205,7 @@ class UnifiedStepper final : public TimeStepper {
   UnifiedContinuum& uc_;
   RunRecord& record_;
   const UnifiedSettings& settings_;
+  bool steady_;
   bool has_probe_;
   std::array<double, 3> probe_{0, 0, 0};
   std::vector<int> body_;
@@ -214,6 +217,18 @@ class UnifiedStepper final : public TimeStepper {
   std::unique_ptr<HingeConstraint> hinges_;  ///< the bileaflet valve's model (a), hinge_constraint.hpp
   long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
 };
+
+/// The steady solve has no valve, hinge or Windkessel: each of them is a process in time.
+void refuse_steady_unless_plain(const json& settings) {
+  for (const char* section : {"valve", "hinges"})
+    if (settings.contains(section))
+      throw std::runtime_error(fmt::format("time.steady: the case has a {} section, which needs a march in time "
+                                           "(set time.steady: false)",
+                                           section));
+  if (settings.at("fluid").contains("windkessel"))
+    throw std::runtime_error(
+        "time.steady: fluid.windkessel's outlet needs a march in time (set time.steady: false)");
+}
 
 /// The inflow scaled by the valve's factor: zero once the valve has closed (valve_monitor.hpp).
 fluid::VelocityCondition gated_by(fluid::VelocityCondition inflow, const ValveMonitor& valve) {
@@ -282,6 +297,8 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   const Teuchos::ParameterList solver_list = solver_parameters_from_json(settings.value("solver", json::object()));
   const std::vector<int> fixed = fluid::facet_tags(mesh, cs.at("fixed").get<std::vector<std::string>>());
   const UnifiedSettings continuum_settings = unified_settings(settings.at("unified"));
+  const bool steady = settings.at("time").value("steady", false);
+  if (steady) refuse_steady_unless_plain(settings);
   if (settings.contains("valve") && settings.at("valve").at("start_stress").get<double>() > 0.0) {
     auto timer = record.phase("starting_configuration");
     bend_to_starting_configuration(mesh, solid_cell, fp, {sc.material, sc.density, sc.gravity}, continuum_settings,
@@ -321,7 +338,7 @@ void run_unified(const CaseFile& case_file, RunRecord& record) {
   std::unique_ptr<FieldOutput> output;
   if (settings.at("output").at("fields").get<bool>())
     output = std::make_unique<FieldOutput>(uc, reference_x, record.directory().string());
-  UnifiedStepper stepper(uc, record, continuum_settings, sc.probe, body, std::move(output),
+  UnifiedStepper stepper(uc, record, continuum_settings, steady, sc.probe, body, std::move(output),
                          settings.at("output").at("interval"), std::move(valve));
   if (!fp.windkessel.boundaries.empty())
     stepper.close_outlet(fluid::facet_tags(mesh, fp.windkessel.boundaries), fp.windkessel);

@@ -15,6 +15,10 @@
 ///   r_i = rho_s (U^n - U^{n-1})/k (phi_i)_K0 + |K_0| P̄ grad_X phi_i,
 /// and its Newton tangent in Ū,  2 rho_s/k M_0 + k/2 |K_0| grad_X phi_i : A(F^n) : grad_X phi_j.
 ///
+/// In the steady solve (`steady`) the same cell is the static balance |K_0| P(F^n) grad_X phi_i
+/// = weight: no inertia, the stress the new one, and Ū read as the displacement of the solve
+/// over k (x^n = x^{n-1} + k Ū); its tangent k |K_0| grad_X phi_i : A(F^n) : grad_X phi_j.
+///
 /// The volumetric response is the law's own (the Turek–Hron St. Venant–Kirchhoff with
 /// nu_s = 0.4 is modelled as it is); the continuum's pressure belongs to the fluid. With an
 /// incompressible solid the law passed here is a deviatoric one and solid_pressure.hpp adds
@@ -71,15 +75,16 @@ SolidStressResponse<D> hyperelastic_response(const SolidCellData<D>& cell, const
 template <int D>
 void add_solid_cell(const SolidCellData<D>& cell, const SolidStressResponse<D>& response, double rho, double k,
                     const Eigen::Matrix<double, D, 1>& gravity, ElementMatrix<(D + 1) * (D + 1)>& Ae,
-                    ElementVector<(D + 1) * (D + 1)>& be) {
+                    ElementVector<(D + 1) * (D + 1)>& be, bool steady = false) {
   constexpr int Nodes = D + 1, C = D + 1;
   const auto& A = response.A;
-  const Eigen::Matrix<double, D, D> P_mean = 0.5 * (response.P_old + response.P_new);
+  const double new_weight = steady ? 1.0 : 0.5;  // of P(F^n) in the step's stress
+  const Eigen::Matrix<double, D, D> P_mean = new_weight * response.P_new + (1.0 - new_weight) * response.P_old;
   const auto& G0 = cell.G0;
   const double V0 = cell.volume0;
   // The P1 mass matrix of a simplex: |K| (1 + delta_ij) / ((D+1)(D+2)).
   const double m_diag = 2.0 * V0 / ((D + 1) * (D + 2)), m_off = V0 / ((D + 1) * (D + 2));
-  const double inertia = 2.0 * rho / k;  // rho (U^n - U^{n-1})/k = 2 rho/k (Ū - U^{n-1})
+  const double inertia = steady ? 0.0 : 2.0 * rho / k;  // rho (U^n - U^{n-1})/k = 2 rho/k (Ū - U^{n-1})
   const Eigen::Matrix<double, Nodes, D> dw = cell.w - cell.u_old;
   const Eigen::Matrix<double, 1, D> dw_sum = dw.colwise().sum();
   const Eigen::Matrix<double, Nodes, D> stress_force = V0 * G0 * P_mean.transpose();  // row i: P̄ grad_X phi_i
@@ -98,7 +103,7 @@ void add_solid_cell(const SolidCellData<D>& cell, const SolidStressResponse<D>& 
           double s = 0.0;
           for (int J = 0; J < D; ++J)
             for (int L = 0; L < D; ++L) s += G0(i, J) * A(solid::flat<D>(a, J), solid::flat<D>(b, L)) * G0(j, L);
-          Ae(i * C + a, j * C + b) += 0.5 * k * V0 * s;
+          Ae(i * C + a, j * C + b) += new_weight * k * V0 * s;
         }
       }
     }

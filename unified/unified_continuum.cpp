@@ -205,12 +205,12 @@ void UnifiedContinuum::place_solid(const std::vector<int>& vertices, const std::
 }
 
 DirichletBC UnifiedContinuum::dirichlet(double t, double k) const {
-  std::map<int, double> values = conditions_.values(space_, t, k, false);
+  std::map<int, double> values = conditions_.values(space_, t, k, steady_);
   // The unknown is the step's mean velocity (cG(1)): a held vertex ends the step at rest when
   // its mean is half its velocity at the step's start, and stays there.
   const auto u_old = solution_->getData(0);
   for (const auto& [by, dofs] : held_velocity_dofs_)
-    for (int dof : dofs) values[dof] = 0.5 * u_old[dof];
+    for (int dof : dofs) values[dof] = steady_ ? 0.0 : 0.5 * u_old[dof];
   for (int dof : solid_pressure_dofs_) values[dof] = 0.0;
   DirichletBC bc;
   for (const auto& [dof, g] : values) bc.dofs.push_back(dof), bc.values.push_back(g);
@@ -238,16 +238,16 @@ void UnifiedContinuum::move_mesh(const la::Vector& w_ghosted, const std::vector<
     quality_smoother_->smooth(settings_.quality_steps);
     ++quality_smoothings_;
   }
-  for (std::size_t i = 0; i < mesh_->x.size(); ++i) mesh_velocity_[i] = (mesh_->x[i] - x_old[i]) / k;
+  for (std::size_t i = 0; i < mesh_->x.size(); ++i) mesh_velocity_[i] = steady_ ? 0.0 : (mesh_->x[i] - x_old[i]) / k;
 }
 
 template <int D>
 bool UnifiedContinuum::assemble(la::FECrsMatrix* J, la::FEMultiVector& rhs, la::FEMultiVector& fluid_residual,
                                 const la::Vector& w_ghosted, const la::Vector& old_ghosted, double k) const {
   constexpr int N = PhaseKernel<D>::N;
-  const FluidKernel<D> fluid(*mesh_, fluid_, mesh_velocity_, k, J != nullptr);
-  const ElasticSolidKernel<D> solid(solid_, solid_state_, k);
-  const ElasticSolidKernel<D> closed(closed_, solid_state_, k);                            // contact.hpp
+  const FluidKernel<D> fluid(*mesh_, fluid_, mesh_velocity_, k, J != nullptr, steady_ ? &solid_vertex_ : nullptr);
+  const ElasticSolidKernel<D> solid(solid_, solid_state_, k, steady_);
+  const ElasticSolidKernel<D> closed(closed_, solid_state_, k, steady_);                   // contact.hpp
   const std::array<const PhaseKernel<D>*, num_phases> kernel_of{&fluid, &solid, &closed};  // indexed by Phase
   const auto w_values = w_ghosted.getData(0);
   const auto old_values = old_ghosted.getData(0);
@@ -312,14 +312,15 @@ nonlinear::Problem UnifiedContinuum::step_problem(la::Vector& w_ghosted, const l
   problem.increments = [this](const la::Vector&, const la::Vector& w_new, const la::Vector* dw) {
     const fluid::RelativeIncrements inc = fluid::relative_increments(
         *dw, w_new, dim(), fluid_.rho, static_cast<double>(space_.num_global_nodes()), mesh_->comm);
+    if (steady_) return std::vector<double>{inc.velocity, inc.pressure, solid_displacement_increment(*dw, w_new)};
     return std::vector<double>{inc.velocity, inc.pressure};
   };
   if (split_)
     problem.linear_step = [this, &bc](const la::CrsMatrix& J, const la::Vector& rhs, la::Vector& dw) {
       return split_->solve(J, rhs, bc.dofs, outflow_pressure_dofs_, dw);
     };
-  if (split_relaxation_)
-    problem.update = [this](const la::Vector& dw, la::Vector& w) { split_relaxation_->update(w, dw); };
+  if (SplitRelaxation* relaxation = steady_ ? steady_acceleration_.get() : split_relaxation_.get())
+    problem.update = [relaxation](const la::Vector& dw, la::Vector& w) { relaxation->update(w, dw); };
   return problem;
 }
 
@@ -339,8 +340,9 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
     auto wv = w.getDataNonConst(0);
     for (std::size_t i = 0; i < bc.dofs.size(); ++i) wv[bc.dofs[i]] = bc.values[i];
   }
-  if (split_relaxation_) split_relaxation_->begin_step(w);
-  reuse_.begin_step(k);
+  if (SplitRelaxation* relaxation = steady_ ? steady_acceleration_.get() : split_relaxation_.get())
+    relaxation->begin_step(w);
+  reuse_.begin_step(steady_ ? 0.0 : k);
 
   nonlinear::IncrementTest test(settings_.tolerance);
   // The split iteration assembles its Jacobian every iteration and factors its own blocks.
@@ -350,7 +352,10 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
 
   UnifiedStepResult result = fluid::step_result_of<UnifiedStepResult>(report);
   result.mesh_seconds = report.prepare_seconds;
-  fluid::throw_unless_converged(report, "unified", t, fmt::format("t = {} (step {:.3e})", t, k), settings_.tolerance);
+  fluid::throw_unless_converged(report, "unified", t,
+                                steady_ ? fmt::format("the steady solve at t = {}", t)
+                                        : fmt::format("t = {} (step {:.3e})", t, k),
+                                settings_.tolerance);
   accept(w, k);
   return result;
 }
@@ -362,6 +367,7 @@ void UnifiedContinuum::accept(const la::Vector& w, double k) {
   const int nc = dim() + 1;
   auto u = solution_->getDataNonConst(0);
   auto wv = w.getData(0);
+  if (steady_) return accept_steady(wv.getRawPtr());
   for (int i = 0; i < space_.num_owned_dofs(); ++i) u[i] = i % nc == dim() ? wv[i] : 2.0 * wv[i] - u[i];
 }
 

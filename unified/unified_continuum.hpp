@@ -165,6 +165,9 @@ class UnifiedContinuum {
 
   /// Advances from t - k to t, cutting the step back if it must. Throws Diverged.
   UnifiedStepResult step(double t, double k);
+  /// The steady state with the boundary data of time t, from the present state: one Newton
+  /// iteration on the steady system (steady_state.cpp). Throws Diverged.
+  UnifiedStepResult solve_steady(double t);
 
   /// The cells (local indices) become `to` in their present configuration, between steps:
   /// a cell that turns solid starts stress-free with the material of its phase, a released one
@@ -235,6 +238,10 @@ class UnifiedContinuum {
   void move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k);
   /// The converged iterate becomes the state at t^n: U^n = 2 Ū - U^{n-1}, P^n, F^n and tau^n.
   void accept(const la::Vector& w, double k);
+  /// The steady solve's U and P from its iterate (owned values): the solid at rest.
+  void accept_steady(const double* w);
+  /// The steady solve's relative increment of the solid's displacement (collective).
+  double solid_displacement_increment(const la::Vector& dw, const la::Vector& w) const;
   /// The vertex sets that follow the phases: the solid vertices, the mesh motion and the
   /// quality smoother that hold them, the pressure dofs with no fluid cell.
   void follow_phases();
@@ -271,7 +278,9 @@ class UnifiedContinuum {
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
   std::unique_ptr<SplitIteration> split_;              ///< when settings_.split
   std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split
+  std::unique_ptr<SplitRelaxation> steady_acceleration_;  ///< of the steady solve's Newton map (steady_state.cpp)
   mutable std::unique_ptr<MaterialProbe> probe_;       ///< of the last point asked for
+  bool steady_ = false;  ///< within solve_steady: the kernels, conditions and acceptance of the steady system
   double initial_fluid_quality_ = 1.0;
   long quality_smoothings_ = 0;
 };

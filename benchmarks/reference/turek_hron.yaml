@@ -21,3 +21,12 @@ CFD3: {rho_f: 1000, nu_f: 1.0e-3, Ubar: 2.0, Re: 200, drag: [439.45, 5.6183, 4.3
 FSI1: {ux_A: 0.0227e-3, uy_A: 0.8209e-3, drag: 14.295, lift: 0.7638}
 FSI2: {ux_A: [-14.58e-3, 12.44e-3, 3.8], uy_A: [1.23e-3, 80.6e-3, 2.0], drag: [208.83, 73.75, 3.8], lift: [0.88, 234.2, 2.0]}
 FSI3: {ux_A: [-2.69e-3, 2.53e-3, 10.9], uy_A: [1.48e-3, 34.38e-3, 5.3], drag: [457.3, 22.66, 10.9], lift: [2.22, 149.78, 5.3]}
+# Refined values (the targets from issue 21 on; the 2006 values above stay for comparison): the
+# featflow benchmark tables (TU Dortmund, "FSI tests"), level 4+0 (304 128 dofs; FSI3 dt 2.5e-4,
+# FSI2 dt 5e-4) and FSI1 level 7+0 (19.3M dofs), which the page lists as its results; copied
+# from ../shared/reference/turek_hron.yaml, which says where they were read and how far the
+# reference itself moves between its levels.
+refined:
+  FSI1: {ux_A: 2.270493e-5, uy_A: 8.208773e-4, drag: 14.29426, lift: 0.763746}
+  FSI2: {ux_A: [-14.85e-3, 12.70e-3, 3.86], uy_A: [1.30e-3, 81.6e-3, 1.93], drag: [215.06, 77.65, 3.86], lift: [0.61, 237.8, 1.93]}
+  FSI3: {ux_A: [-2.88e-3, 2.72e-3, 10.93], uy_A: [1.47e-3, 34.99e-3, 5.46], drag: [460.5, 27.74, 10.93], lift: [2.50, 153.91, 5.46]}
