@@ -3,12 +3,14 @@
 // * the unified continuum's steady Newton solve is the state its time march settles to: the
 //   march with dt = 0.25 s to t = 12 s (48 steps; the ramp ends at 2 s) against the steady
 //   solve whose delta1 takes the same step (fluid.steady_k = 0.25). What is left between them
-//   is the march's own distance from its limit at t = 12, hence the tolerances below;
+//   is the march's own distance from its limit at t = 12, hence the tolerances below
+//   (measured: drag 2e-6, lift 5e-5, ux_A 4e-4, uy_A 1.5e-4);
 // * the steady solve takes a handful of Newton iterations, not 48 steps of them;
 // * the partitioned steady coupling — the steady fluid and the static solid under IQN-ILS and
 //   under Aitken, one "step" — reaches the unified steady state, as the marching strategies
 //   reach each other's (test_unified_fsi1_mpi.cpp): to the coupling tolerance and the
-//   partitioned solver's lumped interface traction;
+//   partitioned solver's lumped interface traction (measured: drag 6e-9, lift 2.5e-4, ux_A 7e-6,
+//   uy_A 1.6e-3, as far apart as the two marches are);
 // * the explicit scheme, which makes one pass, is refused for a steady coupling.
 #include "core/case_file.hpp"
 #include "support/strategy_run.hpp"

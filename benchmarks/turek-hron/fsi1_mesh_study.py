@@ -32,6 +32,13 @@ MESHES = {
     "h20-cyl2-flag2-wake5": {"h": 0.02, "h_cylinder": 0.002, "h_flag": 0.002, "h_wake": 0.005},
     "h30-cyl2-flag1.5-wake6": {"h": 0.03, "h_cylinder": 0.002, "h_flag": 0.0015, "h_wake": 0.006},
     "h20-cyl1-flag1-wake5": {"h": 0.02, "h_cylinder": 0.001, "h_flag": 0.001, "h_wake": 0.005},
+    "h20-cyl1-flag2": {"h": 0.02, "h_cylinder": 0.001, "h_flag": 0.002},
+    "h20-cyl1-flag1.5": {"h": 0.02, "h_cylinder": 0.001, "h_flag": 0.0015},
+    "h20-body1.5mm": {"h": 0.02, "h_body": 0.0015},
+    "h20-body1mm-d05": {"h": 0.02, "h_body": 0.001, "body_distance": 0.05},
+    "h30-body1mm": {"h": 0.03, "h_body": 0.001},
+    "h40-body1mm": {"h": 0.04, "h_body": 0.001},
+    "h20-body1mm-level1": {"h": 0.02, "h_body": 0.001, "level": 1},
 }
 
 
