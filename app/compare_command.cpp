@@ -99,7 +99,10 @@ std::vector<Run> expand_grid(const CompareOptions& o, const fs::path& case_file)
         run.label = run.settings.value("strategy", "?");
         if (run.settings.contains("geometry"))  // the added-mass model has no mesh
           run.label += fmt::format(" level {}", run.settings["geometry"].value("level", 0));
-        if (run.settings.contains("time")) run.label += fmt::format(" dt {}", run.settings["time"]["dt"].dump());
+        if (run.settings.contains("time"))
+          run.label += run.settings["time"].value("steady", false)
+                           ? std::string(" steady")
+                           : fmt::format(" dt {}", run.settings["time"]["dt"].dump());
         grid.push_back(std::move(run));
       }
   return grid;

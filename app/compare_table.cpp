@@ -140,7 +140,8 @@ Row make_row(const RunFiles& run, const std::set<std::string>& keys) {
   row["case"] = settings.is_object() ? settings["name"] : lookup(run.request, {"case"});
   row["strategy"] = lookup(settings, {"strategy"});
   row["level"] = lookup(settings, {"geometry", "level"});
-  row["dt"] = lookup(settings, {"time", "dt"});
+  // A steady solve (time.steady) takes no time step: the case's dt is not its.
+  row["dt"] = lookup(settings, {"time", "steady"}) == json(true) ? json() : lookup(settings, {"time", "dt"});
   std::string variant;
   for (const std::string& key : keys) {
     std::string pointer = "/" + key;

@@ -1,8 +1,10 @@
-// `fsilab run` without a case: the comparison a newcomer watches first (issue 7). Turek-Hron
-// FSI1, the monolithic unified solver against the partitioned Aitken coupling, small enough for
-// two cores in about two minutes. It is an `fsilab compare` sweep like any other, so its runs
-// land in DIR/runs/<hash>, are reused on a rerun, and a finer level run into the same DIR adds
-// to the same table and chart.
+// `fsilab run` without a case: the comparison a newcomer watches first (issues 7, 21).
+// Turek-Hron FSI1 solved for its steady state (time.steady), the monolithic unified solver
+// against the partitioned IQN-ILS coupling, on the case's graded mesh, where both are within
+// 1 % of the refined reference in every quantity, in well under a minute. It is an `fsilab
+// compare` sweep like any other, so its runs land in DIR/runs/<hash>, are reused on a rerun,
+// and a finer level run into the same DIR adds to the same table and chart. --dt or --end
+// march in time instead (to time.end, 12 s unless given), as the comparison did before.
 #include <fmt/format.h>
 #include <mpi.h>
 
@@ -23,6 +25,9 @@ namespace {
 const char* const quick_case = "turek-hron/fsi1";
 const char* const quick_output = "out/quick-compare";
 
+// The comparison marches in time when a step or an end is given; else it solves the steady state.
+bool marching(const RunOptions& o) { return !o.dt.empty() || !o.end.empty(); }
+
 // Both strategies with a P1 solid: the unified solver is P1 throughout, so the two then
 // discretize the same equations and any difference between them is the coupling's.
 compare::Options quick_options(const RunOptions& o) {
@@ -33,7 +38,7 @@ compare::Options quick_options(const RunOptions& o) {
   c.print_table = false;
   c.charts_log = true;  // a line per chart drawn would bury the one this command is about
   if (o.strategy.empty()) {
-    c.strategies = {"unified", "aitken"};
+    c.strategies = {"unified", "iqn-ils"};
   } else {
     for (std::size_t at = 0; at <= o.strategy.size();) {
       const std::size_t comma = std::min(o.strategy.find(',', at), o.strategy.size());
@@ -42,8 +47,12 @@ compare::Options quick_options(const RunOptions& o) {
     }
   }
   c.levels = {o.level.empty() ? "0" : o.level};
-  c.dts = {o.dt.empty() ? "0.25" : o.dt};
-  c.sets = {"fem.degree=1", "time.end=" + (o.end.empty() ? std::string("12") : o.end)};
+  if (marching(o)) {
+    c.dts = {o.dt.empty() ? "0.25" : o.dt};
+    c.sets = {"fem.degree=1", "time.steady=false", "time.end=" + (o.end.empty() ? std::string("12") : o.end)};
+  } else {
+    c.sets = {"fem.degree=1", "time.steady=true"};
+  }
   c.sets.insert(c.sets.end(), o.sets.begin(), o.sets.end());
   return c;
 }
@@ -109,16 +118,19 @@ int run_quick_comparison(const RunOptions& o) {
   std::string strategies;
   if (o.strategy.empty()) {
     strategies =
-        "the monolithic unified solver and the partitioned Aitken Dirichlet-Neumann "
-        "coupling";
+        "the monolithic unified solver and the partitioned Dirichlet-Neumann coupling with "
+        "IQN-ILS";
   } else {
     for (const std::string& s : options.strategies) strategies += (strategies.empty() ? "the strategies " : ", ") + s;
   }
+  const std::string how =
+      marching(o) ? fmt::format("marched with dt {} s to t = {} s", options.dts.front(), o.end.empty() ? "12" : o.end)
+                  : "solved for its steady state directly";
   std::cout << wrapped(fmt::format("fsilab run: no case given, so the quick comparison. Turek-Hron FSI1 (steady "
-                                   "flow past a cylinder with an elastic flag) on mesh level {}, dt {} s to t = "
-                                   "{} s, under {}, one run at a time. ('fsilab run CASE' runs a single case; "
-                                   "'fsilab cases' lists them.)",
-                                   level, options.dts.front(), o.end.empty() ? "12" : o.end, strategies))
+                                   "flow past a cylinder with an elastic flag) on the case's graded mesh (h = 0.02 m, "
+                                   "1 mm on the cylinder and the flag), level {}, {}, under {}, one run at a time. "
+                                   "('fsilab run CASE' runs a single case; 'fsilab cases' lists them.)",
+                                   level, how, strategies))
             << "\n";
 
   compare::Sweep sweep;
@@ -139,15 +151,14 @@ int run_quick_comparison(const RunOptions& o) {
   std::cout << "\n" << table << "\n";
   std::cout << wrapped(
       "ux_A, uy_A: the flag tip's displacement [m]; drag, lift: the force on cylinder and flag "
-      "[N/m]; in brackets, the error against Turek & Hron's FSI1 reference. Iterations are means "
-      "per time step: Newton iterations on the whole system (unified), or the fluid's and "
-      "solid's summed over the coupling iterations (partitioned).");
-  if (level == 0)
-    std::cout << wrapped(
-        "Level 0 is a coarse mesh (h = 0.04 m), and the errors are large there: its wake even "
-        "bends the flag the wrong way (uy_A of the wrong sign). Both strategies solve the same "
-        "discrete equations, so they agree with each other far better than with the "
-        "reference.");
+      "[N/m]; in brackets, the error against the refined FSI1 reference (featflow level 7+0). "
+      "Iterations are means per step (the steady solve is one): Newton iterations on the whole "
+      "system (unified), or the fluid's and solid's summed over the coupling iterations "
+      "(partitioned). Both strategies solve the same discrete equations with a P1 solid, so they "
+      "agree with each other far better than with the reference. uy_A, the flag's bend of less "
+      "than a millimetre, comes from the flow's small asymmetry about the cylinder and is the "
+      "hardest quantity to get: with 8 mm cells on the body (the old first run) the flag bends the "
+      "wrong way (benchmarks/RESULTS.md, issue 21).");
   std::cout << fmt::format(
       "For a finer run (adds level {} to this table and chart; the runs above are reused):\n"
       "  {}\n",

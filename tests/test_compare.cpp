@@ -238,29 +238,40 @@ TEST(Compare, BadArgumentsFailBeforeAnyRun) {
   fails("verification/poisson-2d -j 0", "bad_jobs", {"--jobs", "at least 1"});
 }
 
-// `fsilab run` without a case, the README's first command, cut to one time step (its full
-// two minutes are too long for the suite): the FSI1 sweep of both strategies, the short table,
-// the warning about the coarse mesh, the chart, and the runs reused on a second call.
+// `fsilab run` without a case, the README's first command, whole: the steady FSI1 solve on the
+// case's graded mesh under both strategies, the short table, the chart, the runs reused on a
+// second call — and the numbers the README promises: each strategy within 2 % of the refined
+// reference in all four quantities, the two within 1 % of each other.
 TEST(Compare, RunWithoutACaseIsTheQuickComparison) {
   const fs::path dir = output_dir / "quick";
   fs::remove_all(dir);
-  const Result r = fsilab("run --end 0.25 -o quick", "quick");
+  const Result r = fsilab("run -o quick", "quick");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  expect_contains(
-      r.out, {"quick comparison", "reused 0 of 2 runs, ran 2", "| strategy | level | dt | status | steps |",
-              "| unified | 0 | 0.25 |", "| aitken | 0 | 0.25 |", "coupling its/step", "uy_A (error)", "drag (error)",
-              "Level 0 is a coarse mesh", "run --level 1 --end 0.25", "accuracy_vs_cost.png"});
+  expect_contains(r.out, {"quick comparison", "steady state", "reused 0 of 2 runs, ran 2",
+                          "| strategy | level | status | steps |", "| unified | 0 | completed | 1 |",
+                          "| iqn-ils | 0 | completed | 1 |", "coupling its/step", "uy_A (error)", "drag (error)",
+                          "run --level 1", "accuracy_vs_cost.png"});
   const Table rows = read_csv(dir / "table.csv");
   ASSERT_EQ(rows.size(), 2u);
+  std::map<std::string, std::map<std::string, double>> value;
   for (const auto& row : rows) {
-    EXPECT_EQ(row.at("status"), "completed") << row.at("strategy");
+    const std::string strategy = row.at("strategy");
+    EXPECT_EQ(row.at("status"), "completed") << strategy;
     EXPECT_EQ(row.at("case"), "fsi1");
     EXPECT_EQ(row.at("steps"), "1");
-    EXPECT_EQ(row.at("variant"), "fem.degree=1 time.end=0.25");
+    EXPECT_EQ(row.at("dt"), "") << "a steady solve has no time step";
+    EXPECT_EQ(row.at("variant"), "fem.degree=1 time.steady=true");
+    for (const char* q : {"ux_A", "uy_A", "drag", "lift"}) {
+      const double error = std::stod(row.at(std::string(q) + ".value.rel_error"));
+      std::printf("  %s %s: error %+.3f %%\n", strategy.c_str(), q, 100.0 * error);
+      EXPECT_LT(std::abs(error), 0.02) << strategy << " " << q;
+      value[q][strategy] = std::stod(row.at(std::string(q) + ".value"));
+    }
   }
+  for (auto& [q, by] : value) EXPECT_NEAR(by["iqn-ils"], by["unified"], 0.01 * std::abs(by["unified"])) << q;
   EXPECT_TRUE(is_png(dir / "accuracy_vs_cost.png"));
 
-  const Result again = fsilab("run --end 0.25 -o quick", "quick_again");
+  const Result again = fsilab("run -o quick", "quick_again");
   ASSERT_EQ(again.code, 0) << again.err;
   expect_contains(again.out, {"reused 2 of 2 runs, ran 0"});
 }

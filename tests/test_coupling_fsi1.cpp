@@ -7,6 +7,7 @@
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
 
+#include "support/fsi1_coarse.hpp"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,12 +18,14 @@ namespace {
 
 nlohmann::json run(const std::string& strategy) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/fsi1-" + strategy;
-  const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml",
-                               {{"strategy", strategy, "test"},
-                                {"time.end", "0.5", "test"},
-                                {"coupling.convergence.relative_tolerance", "1e-9", "test"},
-                                {"output.fields", "false", "test"},
-                                {"output.directory", dir, "test"}});
+  std::vector<Override> overrides = test::fsi1_coarse_march();
+  overrides.insert(overrides.end(), {{"strategy", strategy, "test"},
+                                     {"time.end", "0.5", "test"},
+                                     {"coupling.convergence.relative_tolerance", "1e-9", "test"},
+                                     {"output.fields", "false", "test"},
+                                     {"output.directory", dir, "test"}});
+  const CaseFile c =
+      load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);
   RunRecord record(MPI_COMM_WORLD, dir);
   coupling::run_fsi(c, record);
   nlohmann::json q = record.summary(RunStatus::completed, "")["quantities"];

@@ -17,6 +17,7 @@
 #include "core/run_record.hpp"
 #include "coupling/interface_map.hpp"
 #include "coupling/partitioned_fsi.hpp"
+#include "support/fsi1_coarse.hpp"
 #include "support/fsi_regions.hpp"
 #include "support/world.hpp"
 
@@ -38,7 +39,11 @@ namespace {
 
 const std::string case_file = std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml";
 
-void split_fsi1(Regions& r, MPI_Comm comm) { split_regions(case_file, r, comm); }
+void split_fsi1(Regions& r, MPI_Comm comm) {
+  std::vector<std::pair<std::string, std::string>> coarse;
+  for (const Override& o : test::fsi1_coarse_march()) coarse.push_back({o.path, o.value});
+  split_regions(case_file, r, comm, coarse);
+}
 
 /// A smooth field that no two interface vertices share.
 double field(const double* x, int k) { return k == 0 ? std::sin(7.0 * x[0]) + x[1] : std::cos(5.0 * x[1]) * x[0]; }
@@ -146,12 +151,14 @@ namespace {
 
 nlohmann::json run_fsi1(MPI_Comm comm, const std::string& tag) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/fsi1-aitken-" + tag;
-  const CaseFile c = load_case(case_file, {{"strategy", "aitken", "test"},
-                                           {"time.dt", "0.25", "test"},
-                                           {"time.end", "0.5", "test"},
-                                           {"fem.degree", "2", "test"},
-                                           {"output.fields", "false", "test"},
-                                           {"output.directory", dir, "test"}});
+  std::vector<Override> overrides = test::fsi1_coarse_march();
+  overrides.insert(overrides.end(), {{"strategy", "aitken", "test"},
+                                     {"time.dt", "0.25", "test"},
+                                     {"time.end", "0.5", "test"},
+                                     {"fem.degree", "2", "test"},
+                                     {"output.fields", "false", "test"},
+                                     {"output.directory", dir, "test"}});
+  const CaseFile c = load_case(case_file, overrides);
   RunRecord record(comm, dir);
   coupling::run_fsi(c, record);
   nlohmann::json q = record.summary(RunStatus::completed, "")["quantities"];

@@ -15,6 +15,7 @@
 #include "core/checkpoint_integrity.hpp"
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
+#include "support/fsi1_coarse.hpp"
 #include "support/world.hpp"
 
 #include <gtest/gtest.h>
@@ -58,7 +59,8 @@ std::map<long, long> coupling_per_step(const std::string& dir) {
 Result run(MPI_Comm comm, const std::string& tag, const std::string& strategy, const std::string& end,
            const std::string& restart = "", const std::string& level = "0", const std::vector<Override>& more = {}) {
   const std::string dir = directory(tag);
-  std::vector<Override> overrides = {{"strategy", strategy, "test"},
+  std::vector<Override> overrides = test::fsi1_coarse_march();
+  overrides.insert(overrides.end(), {{"strategy", strategy, "test"},
                                      {"time.dt", "0.25", "test"},
                                      {"time.end", end, "test"},
                                      {"fem.degree", "1", "test"},
@@ -66,7 +68,7 @@ Result run(MPI_Comm comm, const std::string& tag, const std::string& strategy, c
                                      {"coupling.iqn-ils.reused_steps", "2", "test"},
                                      {"coupling.aitken.first_omega", "previous", "test"},
                                      {"output.fields", "false", "test"},
-                                     {"output.directory", dir, "test"}};
+                                     {"output.directory", dir, "test"}});
   if (!restart.empty()) overrides.push_back({"coupling.restart", restart, "test"});
   overrides.insert(overrides.end(), more.begin(), more.end());  // later entries win
   RunRecord record(comm, dir);

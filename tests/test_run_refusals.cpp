@@ -2,6 +2,7 @@
 // message naming the file and what does not match: a checkpoint of another case (another
 // material, another mesh level, another strategy) or a damaged one, and an output directory
 // that cannot be written. Runs the fsilab binary (FSILAB_BINARY), so CMake builds it first.
+#include "support/fsi1_coarse.hpp"
 #include "support/json_file.hpp"
 
 #include <fmt/format.h>
@@ -42,7 +43,8 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-const std::string fsi1_any = "run turek-hron/fsi1 --dt 0.25 --set output.fields=false";
+const std::string fsi1_any =
+    "run turek-hron/fsi1 --dt 0.25 --set output.fields=false " + fsilab::test::fsi1_coarse_march_sets();
 const std::string fsi1 = fsi1_any + " --level 0 --strategy unified";
 
 /// A two-step run's checkpoint, made once for the tests below.

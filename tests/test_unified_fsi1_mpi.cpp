@@ -19,6 +19,7 @@
 #include "core/run_record.hpp"
 #include "coupling/partitioned_fsi.hpp"
 #include "unified/run_unified.hpp"
+#include "support/fsi1_coarse.hpp"
 #include "support/strategy_run.hpp"
 #include "support/world.hpp"
 
@@ -34,10 +35,13 @@ namespace {
 nlohmann::json run(const std::string& strategy, MPI_Comm comm, const std::string& tag,
                    const std::vector<Override>& extra = {{"time.end", "12", "test"}}) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/fsi1-" + strategy + "-" + tag;
-  std::vector<Override> overrides = {
-      {"strategy", strategy, "test"},     {"time.dt", "0.25", "test"},
-      {"fem.degree", "1", "test"},        {"coupling.convergence.relative_tolerance", "1e-7", "test"},
-      {"output.fields", "false", "test"}, {"output.directory", dir, "test"}};
+  std::vector<Override> overrides = test::fsi1_coarse_march();
+  overrides.insert(overrides.end(), {{"strategy", strategy, "test"},
+                                     {"time.dt", "0.25", "test"},
+                                     {"fem.degree", "1", "test"},
+                                     {"coupling.convergence.relative_tolerance", "1e-7", "test"},
+                                     {"output.fields", "false", "test"},
+                                     {"output.directory", dir, "test"}});
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);
   return test::run_strategy(c, strategy, comm, dir);

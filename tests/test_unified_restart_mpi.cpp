@@ -8,6 +8,7 @@
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "unified/run_unified.hpp"
+#include "support/fsi1_coarse.hpp"
 #include "support/json_file.hpp"
 #include "support/world.hpp"
 
@@ -29,11 +30,12 @@ const std::vector<Override> rate_form = {{"unified.solid_incompressible", "true"
 std::vector<double> run(const std::string& tag, const std::string& end, MPI_Comm comm, const std::string& restart = "",
                         const std::vector<Override>& extra = {}) {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag;
-  std::vector<Override> overrides = {{"strategy", "unified", "test"},
+  std::vector<Override> overrides = test::fsi1_coarse_march();
+  overrides.insert(overrides.end(), {{"strategy", "unified", "test"},
                                      {"time.dt", "0.25", "test"},
                                      {"time.end", end, "test"},
                                      {"output.fields", "false", "test"},
-                                     {"output.directory", dir, "test"}};
+                                     {"output.directory", dir, "test"}});
   if (!restart.empty()) overrides.push_back({"unified.restart", restart, "test"});
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);

@@ -6,6 +6,7 @@
 #include "core/run_record.hpp"
 #include "unified/run_unified.hpp"
 
+#include "support/fsi1_coarse.hpp"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,10 +17,11 @@ using namespace fsilab;
 namespace {
 
 CaseFile fsi1(const std::string& dir, std::vector<Override> more) {
-  std::vector<Override> o = {{"strategy", "unified", "test"},
-                             {"time.dt", "0.5", "test"},
-                             {"time.end", "3", "test"},
-                             {"output.directory", dir, "test"}};
+  std::vector<Override> o = test::fsi1_coarse_march();
+  o.insert(o.end(), {{"strategy", "unified", "test"},
+                     {"time.dt", "0.5", "test"},
+                     {"time.end", "3", "test"},
+                     {"output.directory", dir, "test"}});
   o.insert(o.end(), more.begin(), more.end());
   return load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", o);
 }

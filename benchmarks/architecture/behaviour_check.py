@@ -19,7 +19,9 @@ from pathlib import Path
 # The issue-18 set: FSI1 level 0 under every strategy, FSI3 level 1 for 0.2 s (unified,
 # IQN-ILS), CFD3 level 0 for 0.5 s, CSM3 for 1 s, the added-mass model.
 RUNS = {
-    **{f"fsi1-{s}": f"turek-hron/fsi1 --level 0 --strategy {s}"
+    # FSI1 as issue 18 ran it: the coarse mesh, marched (the case solves it steady since issue 21).
+    **{f"fsi1-{s}": f"turek-hron/fsi1 --level 0 --strategy {s} --set time.steady=false "
+                    "--set geometry.parameters.h=0.04 --set geometry.parameters.h_body=0.008"
        for s in ["unified", "explicit", "constant", "aitken", "iqn-ils", "anderson"]},
     "fsi3-unified": "turek-hron/fsi3 --level 1 --strategy unified --end 0.2",
     "fsi3-iqn-ils": "turek-hron/fsi3 --level 1 --strategy iqn-ils --end 0.2",

@@ -5,6 +5,7 @@
 // processes, sent at whatever step the run has reached, on 1 and 2 ranks, for the unified
 // solver and the partitioned coupling.
 #pragma once
+#include "support/fsi1_coarse.hpp"
 #include "support/json_file.hpp"
 
 #include <fmt/format.h>
@@ -40,8 +41,8 @@ inline std::string launcher(int ranks) {
 }
 
 inline std::string arguments(const Setup& s, const fs::path& dir) {
-  return fmt::format("run turek-hron/fsi1 --level 0 --strategy {} --dt {} --end {} --set output.fields=false -o {}",
-                     s.strategy, s.dt, s.end, dir.string());
+  return fmt::format("run turek-hron/fsi1 --level 0 --strategy {} --dt {} --end {} --set output.fields=false {} -o {}",
+                     s.strategy, s.dt, s.end, fsi1_coarse_march_sets(), dir.string());
 }
 
 inline fs::path scratch(const std::string& tag) {

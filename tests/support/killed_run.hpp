@@ -8,6 +8,7 @@
 // already differ at round-off (FSI3 level 0: drag 2e-15 by step 4, uy_A 1e-12 by step 160) and
 // no restart could equal either bitwise. UMFPACK on 2 ranks repeats itself bit for bit.
 #pragma once
+#include "support/fsi1_coarse.hpp"
 #include "support/interrupted_run.hpp"
 
 #include <regex>
@@ -38,8 +39,8 @@ inline std::string killed_arguments(const KilledSetup& s, const fs::path& case_f
   const std::string section = s.strategy == "unified" ? "unified" : "coupling";
   return fmt::format(
       "run {} --level 0 --strategy {} --dt {} --end {} --set output.fields=false --set {}.checkpoint_interval={} "
-      "--set output.checkpoint_minutes=0.0005 -o {}",
-      case_file.string(), s.strategy, s.dt, s.end, section, s.interval, dir.string());
+      "--set output.checkpoint_minutes=0.0005 {} -o {}",
+      case_file.string(), s.strategy, s.dt, s.end, section, s.interval, fsi1_coarse_march_sets(), dir.string());
 }
 
 /// Starts the run, SIGKILLs it (its ranks) once `after` rows are written; returns the status.
