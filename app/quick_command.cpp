@@ -1,7 +1,7 @@
 // `fsilab run` without a case: the comparison a newcomer watches first (issues 7, 21).
 // Turek-Hron FSI1 solved for its steady state (time.steady), the monolithic unified solver
 // against the partitioned IQN-ILS coupling, on the case's graded mesh, where both are within
-// 1 % of the refined reference in every quantity, in well under a minute. It is an `fsilab
+// 1 % of the refined reference in every quantity, in about 17 CPU seconds. It is an `fsilab
 // compare` sweep like any other, so its runs land in DIR/runs/<hash>, are reused on a rerun,
 // and a finer level run into the same DIR adds to the same table and chart. --dt or --end
 // march in time instead (to time.end, 12 s unless given), as the comparison did before.
@@ -94,6 +94,27 @@ std::string wrapped(const std::string& text, std::size_t width = 92) {
   return out + line + "\n";
 }
 
+// What the comparison runs, before it starts.
+std::string introduction(const RunOptions& o, const compare::Options& options, int level) {
+  std::string strategies;
+  if (o.strategy.empty()) {
+    strategies =
+        "the monolithic unified solver and the partitioned Dirichlet-Neumann coupling with "
+        "IQN-ILS";
+  } else {
+    for (const std::string& s : options.strategies) strategies += (strategies.empty() ? "the strategies " : ", ") + s;
+  }
+  const std::string how =
+      marching(o) ? fmt::format("marched with dt {} s to t = {} s", options.dts.front(), o.end.empty() ? "12" : o.end)
+                  : "solved for its steady state directly";
+  return wrapped(
+      fmt::format("fsilab run: no case given, so the quick comparison. Turek-Hron FSI1 (steady "
+                  "flow past a cylinder with an elastic flag) on the case's graded mesh (h = 0.02 m, "
+                  "1 mm on the cylinder and the flag), level {}, {}, under {}, one run at a time. "
+                  "('fsilab run CASE' runs a single case; 'fsilab cases' lists them.)",
+                  level, how, strategies));
+}
+
 }  // namespace
 
 int run_quick_comparison(const RunOptions& o) {
@@ -115,23 +136,7 @@ int run_quick_comparison(const RunOptions& o) {
     level = std::stoi(o.level);
   }
   const compare::Options options = quick_options(o);
-  std::string strategies;
-  if (o.strategy.empty()) {
-    strategies =
-        "the monolithic unified solver and the partitioned Dirichlet-Neumann coupling with "
-        "IQN-ILS";
-  } else {
-    for (const std::string& s : options.strategies) strategies += (strategies.empty() ? "the strategies " : ", ") + s;
-  }
-  const std::string how =
-      marching(o) ? fmt::format("marched with dt {} s to t = {} s", options.dts.front(), o.end.empty() ? "12" : o.end)
-                  : "solved for its steady state directly";
-  std::cout << wrapped(fmt::format("fsilab run: no case given, so the quick comparison. Turek-Hron FSI1 (steady "
-                                   "flow past a cylinder with an elastic flag) on the case's graded mesh (h = 0.02 m, "
-                                   "1 mm on the cylinder and the flag), level {}, {}, under {}, one run at a time. "
-                                   "('fsilab run CASE' runs a single case; 'fsilab cases' lists them.)",
-                                   level, how, strategies))
-            << "\n";
+  std::cout << introduction(o, options, level) << "\n";
 
   compare::Sweep sweep;
   try {

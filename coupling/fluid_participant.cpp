@@ -125,7 +125,8 @@ void FluidParticipant::set_interface_motion(const InterfaceVector& x) {
       smoother_.move_to(t_, dt_, fluid_->mesh_velocity(), fluid::LinearSmoother::Start::current);
       hold_in_place();
       inverted = any_inverted(*mesh_, cell, at);
-      if (!inverted && fluid::mesh_quality(*mesh_).min_quality < quality_floor_) quality_smoother_->smooth(quality_steps_);
+      if (!inverted && fluid::mesh_quality(*mesh_).min_quality < quality_floor_)
+        quality_smoother_->smooth(quality_steps_);
     }
     if (!inverted) {
       // M from the final positions, so that the sum of k M stays the displacement.

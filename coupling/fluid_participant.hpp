@@ -79,10 +79,10 @@ class FluidParticipant final : public Participant {
   std::vector<double> interface_displacement_;  ///< by vertex, Mesh::x layout; set at interface vertices
   fluid::LinearSmoother smoother_;
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;  ///< smooth_quality, or null
-  double quality_floor_ = 0.0;                               ///< threshold x the quality as built
+  double quality_floor_ = 0.0;                                ///< threshold x the quality as built
   int quality_steps_ = 0;
   std::vector<int> interface_tags_;
-  std::vector<int> quality_fixed_;  ///< the facets the quality smoother holds: fixed and interface
+  std::vector<int> quality_fixed_;     ///< the facets the quality smoother holds: fixed and interface
   std::vector<double> x_old_;          ///< the mesh at t^{n-1}
   std::vector<int> held_;              ///< vertices held at rest (hold_at_rest)
   std::vector<double> held_position_;  ///< their positions, dim per vertex

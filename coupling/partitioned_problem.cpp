@@ -56,6 +56,18 @@ Regions split_regions(const json& settings, MPI_Comm comm) {
   return r;
 }
 
+/// The steady coupling (time.steady): the participants' steady solves under a scheme that iterates.
+void couple_steady(const json& settings, FluidParticipant& flow, SolidParticipant& structure) {
+  if (settings.at("strategy") == "explicit")
+    throw std::runtime_error(
+        "time.steady: the explicit scheme makes one pass, which does not couple the steady state; pick aitken, "
+        "iqn-ils, anderson or constant");
+  if (settings.contains("valve"))
+    throw std::runtime_error("time.steady: the case has a valve section, which needs a march in time");
+  flow.set_steady(true);
+  structure.set_steady(true);
+}
+
 }  // namespace
 
 PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) {
@@ -111,16 +123,7 @@ PartitionedProblem::PartitionedProblem(const json& settings, RunRecord& record) 
     flow->smooth_quality(threshold, cs.at("quality_steps"),
                          tags_of(fluid_mesh, cs.at("fixed").get<std::vector<std::string>>()));
   structure = std::make_unique<SolidParticipant>(*solid, *interface);
-  if (settings.at("time").value("steady", false)) {
-    if (strategy == "explicit")
-      throw std::runtime_error(
-          "time.steady: the explicit scheme makes one pass, which does not couple the steady state; pick aitken, "
-          "iqn-ils, anderson or constant");
-    if (settings.contains("valve"))
-      throw std::runtime_error("time.steady: the case has a valve section, which needs a march in time");
-    flow->set_steady(true);
-    structure->set_steady(true);
-  }
+  if (settings.at("time").value("steady", false)) couple_steady(settings, *flow, *structure);
 
   const long long n_interface = static_cast<long long>(interface->global_size()) * d;
   record.set_mesh(fluid_mesh.num_global_cells + solid_mesh.num_global_cells,

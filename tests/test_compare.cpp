@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -247,10 +248,10 @@ TEST(Compare, RunWithoutACaseIsTheQuickComparison) {
   fs::remove_all(dir);
   const Result r = fsilab("run -o quick", "quick");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  expect_contains(r.out, {"quick comparison", "steady state", "reused 0 of 2 runs, ran 2",
-                          "| strategy | level | status | steps |", "| unified | 0 | completed | 1 |",
-                          "| iqn-ils | 0 | completed | 1 |", "coupling its/step", "uy_A (error)", "drag (error)",
-                          "run --level 1", "accuracy_vs_cost.png"});
+  expect_contains(
+      r.out, {"quick comparison", "steady state", "reused 0 of 2 runs, ran 2", "| strategy | level | status | steps |",
+              "| unified | 0 | completed | 1 |", "| iqn-ils | 0 | completed | 1 |", "coupling its/step", "uy_A (error)",
+              "drag (error)", "run --level 1", "accuracy_vs_cost.png"});
   const Table rows = read_csv(dir / "table.csv");
   ASSERT_EQ(rows.size(), 2u);
   std::map<std::string, std::map<std::string, double>> value;

@@ -24,8 +24,7 @@ nlohmann::json run(const std::string& strategy) {
                                      {"coupling.convergence.relative_tolerance", "1e-9", "test"},
                                      {"output.fields", "false", "test"},
                                      {"output.directory", dir, "test"}});
-  const CaseFile c =
-      load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);
+  const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi1.yaml", overrides);
   RunRecord record(MPI_COMM_WORLD, dir);
   coupling::run_fsi(c, record);
   nlohmann::json q = record.summary(RunStatus::completed, "")["quantities"];

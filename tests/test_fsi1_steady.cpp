@@ -57,9 +57,8 @@ void expect_close(const nlohmann::json& a, const char* a_name, const nlohmann::j
 
 TEST(Fsi1Steady, UnifiedSteadySolveIsTheLimitOfItsMarch) {
   const auto solved = run("unified", "steady", steady);
-  const auto marched = run("unified", "march", {{"time.steady", "false", "test"},
-                                                {"time.dt", "0.25", "test"},
-                                                {"time.end", "12", "test"}});
+  const auto marched = run("unified", "march",
+                           {{"time.steady", "false", "test"}, {"time.dt", "0.25", "test"}, {"time.end", "12", "test"}});
   expect_close(solved, "steady", marched, "march", {{"drag", 1e-5}, {"lift", 1e-4}, {"ux_A", 1e-3}, {"uy_A", 1e-3}});
   const int newton = solved["nonlinear_iterations"]["total"];
   std::printf("  Newton iterations: steady %d, march %d\n", newton,

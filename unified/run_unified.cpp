@@ -222,12 +222,12 @@ class UnifiedStepper final : public TimeStepper {
 void refuse_steady_unless_plain(const json& settings) {
   for (const char* section : {"valve", "hinges"})
     if (settings.contains(section))
-      throw std::runtime_error(fmt::format("time.steady: the case has a {} section, which needs a march in time "
-                                           "(set time.steady: false)",
-                                           section));
+      throw std::runtime_error(
+          fmt::format("time.steady: the case has a {} section, which needs a march in time "
+                      "(set time.steady: false)",
+                      section));
   if (settings.at("fluid").contains("windkessel"))
-    throw std::runtime_error(
-        "time.steady: fluid.windkessel's outlet needs a march in time (set time.steady: false)");
+    throw std::runtime_error("time.steady: fluid.windkessel's outlet needs a march in time (set time.steady: false)");
 }
 
 /// The inflow scaled by the valve's factor: zero once the valve has closed (valve_monitor.hpp).

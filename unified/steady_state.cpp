@@ -46,8 +46,8 @@ UnifiedStepResult UnifiedContinuum::solve_steady(double t) {
         "time.steady: the steady solve takes the solid's law at F (unified.solid_stress: deformation-gradient, "
         "unified.solid_incompressible: false)");
   if (!steady_acceleration_)
-    steady_acceleration_ = std::make_unique<SplitRelaxation>(SplitRelaxationSettings{"iqn-ils", 1.0}, dim(),
-                                                             fluid_.rho, mesh_->comm);
+    steady_acceleration_ =
+        std::make_unique<SplitRelaxation>(SplitRelaxationSettings{"iqn-ils", 1.0}, dim(), fluid_.rho, mesh_->comm);
   steady_ = true;
   struct Marching {  // back to the march however the solve ends
     bool& steady;

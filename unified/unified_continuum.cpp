@@ -352,10 +352,10 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
 
   UnifiedStepResult result = fluid::step_result_of<UnifiedStepResult>(report);
   result.mesh_seconds = report.prepare_seconds;
-  fluid::throw_unless_converged(report, "unified", t,
-                                steady_ ? fmt::format("the steady solve at t = {}", t)
-                                        : fmt::format("t = {} (step {:.3e})", t, k),
-                                settings_.tolerance);
+  fluid::throw_unless_converged(
+      report, "unified", t,
+      steady_ ? fmt::format("the steady solve at t = {}", t) : fmt::format("t = {} (step {:.3e})", t, k),
+      settings_.tolerance);
   accept(w, k);
   return result;
 }

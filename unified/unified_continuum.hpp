@@ -276,10 +276,10 @@ class UnifiedContinuum {
   fluid::BackflowStabilization backflow_;
   std::vector<int> dirichlet_dofs_;  ///< the last step's, to see a condition switch  ///< hold_velocity, by holder
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;
-  std::unique_ptr<SplitIteration> split_;              ///< when settings_.split
-  std::unique_ptr<SplitRelaxation> split_relaxation_;  ///< when settings_.split
+  std::unique_ptr<SplitIteration> split_;                 ///< when settings_.split
+  std::unique_ptr<SplitRelaxation> split_relaxation_;     ///< when settings_.split
   std::unique_ptr<SplitRelaxation> steady_acceleration_;  ///< of the steady solve's Newton map (steady_state.cpp)
-  mutable std::unique_ptr<MaterialProbe> probe_;       ///< of the last point asked for
+  mutable std::unique_ptr<MaterialProbe> probe_;          ///< of the last point asked for
   bool steady_ = false;  ///< within solve_steady: the kernels, conditions and acceptance of the steady system
   double initial_fluid_quality_ = 1.0;
   long quality_smoothings_ = 0;

@@ -4,9 +4,9 @@
 // wall clock, so the kill may land between steps or in a checkpoint's write.
 //
 // On 2 ranks the case factors with UMFPACK (gathered on rank 0), named here although it is also
-// solver.type auto's choice in 2D, because MUMPS would not do: it schedules its parallel factorization dynamically, so two uninterrupted 2-rank runs
-// already differ at round-off (FSI3 level 0: drag 2e-15 by step 4, uy_A 1e-12 by step 160) and
-// no restart could equal either bitwise. UMFPACK on 2 ranks repeats itself bit for bit.
+// solver.type auto's choice in 2D, because MUMPS would not do: it schedules its parallel factorization dynamically, so
+// two uninterrupted 2-rank runs already differ at round-off (FSI3 level 0: drag 2e-15 by step 4, uy_A 1e-12 by step
+// 160) and no restart could equal either bitwise. UMFPACK on 2 ranks repeats itself bit for bit.
 #pragma once
 #include "support/fsi1_coarse.hpp"
 #include "support/interrupted_run.hpp"
