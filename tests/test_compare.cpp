@@ -260,7 +260,7 @@ TEST(Compare, RunWithoutACaseIsTheQuickComparison) {
     EXPECT_EQ(row.at("status"), "completed") << strategy;
     EXPECT_EQ(row.at("case"), "fsi1");
     EXPECT_EQ(row.at("steps"), "1");
-    EXPECT_EQ(row.at("dt"), "") << "a steady solve has no time step";
+    EXPECT_EQ(row.count("dt"), 0u) << "a steady solve has no time step";
     EXPECT_EQ(row.at("variant"), "fem.degree=1 time.steady=true");
     for (const char* q : {"ux_A", "uy_A", "drag", "lift"}) {
       const double error = std::stod(row.at(std::string(q) + ".value.rel_error"));
