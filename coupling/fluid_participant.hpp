@@ -58,6 +58,11 @@ class FluidParticipant final : public Participant {
   /// velocity Ū and its end value U^n are both zero. An empty list releases them.
   void hold_at_rest(const std::vector<int>& vertices);
 
+  /// The steady coupling (time.steady): solve() is the steady Navier–Stokes solve on the mesh
+  /// the interface's displacement gives, with the mesh and the interface at rest (M = 0), and a
+  /// redone step starts it from the last solution rather than from the step's start.
+  void set_steady(bool steady) { steady_ = steady; }
+
   /// The quality smoother after the linear one (paper §3.5.2, as the unified continuum's):
   /// once the fluid's worst cell falls below `threshold` times its quality as built, `steps`
   /// pseudo-steps, the interface and the `fixed` facets held. The linear move then starts from
@@ -74,16 +79,17 @@ class FluidParticipant final : public Participant {
   std::vector<double> interface_displacement_;  ///< by vertex, Mesh::x layout; set at interface vertices
   fluid::LinearSmoother smoother_;
   std::unique_ptr<fluid::QualitySmoother> quality_smoother_;  ///< smooth_quality, or null
-  double quality_floor_ = 0.0;                               ///< threshold x the quality as built
+  double quality_floor_ = 0.0;                                ///< threshold x the quality as built
   int quality_steps_ = 0;
   std::vector<int> interface_tags_;
-  std::vector<int> quality_fixed_;  ///< the facets the quality smoother holds: fixed and interface
+  std::vector<int> quality_fixed_;     ///< the facets the quality smoother holds: fixed and interface
   std::vector<double> x_old_;          ///< the mesh at t^{n-1}
   std::vector<int> held_;              ///< vertices held at rest (hold_at_rest)
   std::vector<double> held_position_;  ///< their positions, dim per vertex
   la::Vector u_old_;                   ///< (U, P) at t^{n-1}
   long step_ = 0;
   double t_ = 0.0, dt_ = 0.0;
+  bool steady_ = false;
   ParticipantReport report_;
 };
 

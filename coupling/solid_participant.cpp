@@ -12,7 +12,7 @@ void SolidParticipant::begin_step(long, double, double dt) {
 }
 
 void SolidParticipant::redo_step() {
-  if (stepped_) solid_->restore();
+  if (stepped_ && !steady_) solid_->restore();  // steady: Newton goes on from the last equilibrium
   stepped_ = false;
 }
 
@@ -25,7 +25,7 @@ void SolidParticipant::solve() {
   stepped_ = true;  // also a step that fails: its half-iterated state is undone by redo_step
   const solid::NewtonReport r = [&] {
     const auto timer = report_.time("solid");
-    return solid_->step(dt_);
+    return steady_ ? solid_->equilibrium() : solid_->step(dt_);
   }();
   report_.iterations += r.iterations;
   report_.linear_iterations += r.linear_iterations;
