@@ -1,4 +1,4 @@
-// The case-file keys of hinged leaflets (a bileaflet mechanical valve, issue 19 D): the hinges,
+// The case-file keys of hinged leaflets (a bileaflet mechanical valve, issues 19 D and 23): the hinges,
 // their stops and the paper's §4.2.3 rules, read by coupling/hinged_problem.cpp (the rigid
 // partitioned model) and unified/hinge_constraint.cpp (the stiff elastic plates). Angles are the plate's angle from the
 // valve plane in degrees, as benchmarks/geometry/bmhv_2d.geo draws them.
@@ -16,10 +16,16 @@ void add_hinge_keys(Schema& s) {
           "fluid region through their facet groups; under strategy unified the solid region's very stiff plates, "
           "held at a mesh vertex on each hinge point, with the same stops and rules");
   s.string_list("hinges.leaflets").require().describe("facet groups of the plates' boundaries, one per leaflet");
-  s.number_list("hinges.points").require().in_unit("m").describe("hinge points, x and y per leaflet");
+  s.number_list("hinges.points")
+      .require()
+      .in_unit("m")
+      .describe("hinge points, x and y per leaflet (2D: each turns about the z line through it); x, y, z in 3D");
+  s.number_list("hinges.axes").describe(
+      "3D only: each leaflet's hinge axis through its point, a direction x, y, z per leaflet (default z); "
+      "opening_sense +1 turns the leaflet counterclockwise about it when it opens");
   s.number_list("hinges.opening_sense")
       .require()
-      .describe("per leaflet: +1 when opening turns it counterclockwise, -1 clockwise");
+      .describe("per leaflet: +1 when opening turns it counterclockwise (about z, or its axis in 3D), -1 clockwise");
   s.number("hinges.mesh_angle")
       .require()
       .in_unit("deg")
@@ -38,7 +44,8 @@ void add_hinge_keys(Schema& s) {
           "rule); 0: when the moment pulls it open");
   s.number_list("hinges.inertia")
       .in_unit("kg m^2/m")
-      .describe("per leaflet, about its hinge; default: solid.rho times the second moment of its plate cells");
+      .describe("per leaflet, about its hinge (kg m^2 in 3D); default: solid.rho times the second moment of its "
+                "plate cells");
   s.number("hinges.relative_tolerance").greater_than(0).default_to(1e-8).describe("ARKODE's relative tolerance");
   s.number("hinges.absolute_tolerance")
       .greater_than(0)

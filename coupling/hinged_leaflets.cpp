@@ -8,8 +8,6 @@ namespace fsilab::coupling {
 
 namespace {
 
-constexpr int kDim = 2;  // the rigid leaflet turns in the plane
-
 /// Each of `slots` slots in exactly one part's list.
 void check_cover(const std::vector<LeafletPart>& parts, int slots, bool motion) {
   std::vector<int> owner(static_cast<std::size_t>(slots), -1);
@@ -41,6 +39,7 @@ HingedLeaflets::HingedLeaflets(MPI_Comm comm, std::vector<LeafletPart> parts, in
   check_cover(parts_, load_slots, false);
   for (LeafletPart& p : parts_) {
     p.geometry.follower_load = true;
+    p.geometry.dim = fluid.dim;
     leaflets_.push_back(std::make_unique<RigidLeafletParticipant>(comm, p.settings, p.geometry, p.angle0, 0.0, t0));
   }
 }
@@ -55,16 +54,17 @@ void HingedLeaflets::redo_step() {
 }
 
 void HingedLeaflets::set_interface_load(const InterfaceLoad& load) {
-  if (load.size() != Eigen::Index{load_slots_} * kDim)
+  const int dim = fluid_->dim;
+  if (load.size() != Eigen::Index{load_slots_} * dim)
     throw std::invalid_argument("hinged leaflets: the load has another length than the interface");
   for (std::size_t k = 0; k < leaflets_.size(); ++k) {  // every rank calls every leaflet: it reduces
     const std::vector<int>& slots = parts_[k].load_vertices;
-    InterfaceLoad mine(static_cast<Eigen::Index>(slots.size()) * kDim);
-    std::vector<double> points(slots.size() * kDim);
+    InterfaceLoad mine(static_cast<Eigen::Index>(slots.size()) * dim);
+    std::vector<double> points(slots.size() * dim);
     for (std::size_t i = 0; i < slots.size(); ++i)
-      for (int a = 0; a < kDim; ++a) {
-        mine[static_cast<Eigen::Index>(i) * kDim + a] = load[slots[i] * kDim + a];
-        points[i * kDim + a] = fluid_->vertex(load_vertices_[slots[i]])[a];
+      for (int a = 0; a < dim; ++a) {
+        mine[static_cast<Eigen::Index>(i) * dim + a] = load[slots[i] * dim + a];
+        points[i * dim + a] = fluid_->vertex(load_vertices_[slots[i]])[a];
       }
     leaflets_[k]->set_load_points(std::move(points));
     leaflets_[k]->set_interface_load(mine);
@@ -77,15 +77,16 @@ void HingedLeaflets::solve() {
 }
 
 void HingedLeaflets::interface_motion(InterfaceVector& x) const {
+  const int dim = fluid_->dim;
   Eigen::VectorXd& d = x.local();
-  if (d.size() != Eigen::Index{motion_slots_} * kDim)
+  if (d.size() != Eigen::Index{motion_slots_} * dim)
     throw std::invalid_argument("hinged leaflets: the motion vector has another length than the interface");
   for (std::size_t k = 0; k < leaflets_.size(); ++k) {
     const std::vector<int>& slots = parts_[k].motion_vertices;
-    InterfaceVector mine(comm_, static_cast<Eigen::Index>(slots.size()) * kDim);
+    InterfaceVector mine(comm_, static_cast<Eigen::Index>(slots.size()) * dim);
     leaflets_[k]->interface_motion(mine);
     for (std::size_t i = 0; i < slots.size(); ++i)
-      for (int a = 0; a < kDim; ++a) d[slots[i] * kDim + a] = mine.local()[static_cast<Eigen::Index>(i) * kDim + a];
+      for (int a = 0; a < dim; ++a) d[slots[i] * dim + a] = mine.local()[static_cast<Eigen::Index>(i) * dim + a];
   }
 }
 

@@ -5,12 +5,12 @@
 /// and assembles their motions into the one interface vector the coupling iterates on. The
 /// leaflets do not interact except through the flow.
 ///
-/// Which leaflet an interface vertex belongs to: the nearest hinge, in the reference
+/// Which leaflet an interface vertex belongs to: the nearest hinge (axis, in 3D), in the reference
 /// configuration — the plates of a valve each lie next to their own hinge (checked by the
 /// setup, hinged_problem.cpp), and a geometric rule gives the same answer on any partition.
 /// The load follows the plate (RigidLeafletGeometry::follower_load): the flow's pressure and
 /// shear act on the plate as it stands, so the moment of a step is that of the forces about the
-/// hinge in the configuration the flow computed them in, the fluid mesh's current one — at
+/// hinge axis in the configuration the flow computed them in, the fluid mesh's current one — at
 /// convergence the step's end, where the moment balance I θ'' = M closes. (Forces held fixed in
 /// space while the lever turns would add −sin φ Σ r·F, and the pressure on the plate's ends,
 /// along its lever, makes that term large.)

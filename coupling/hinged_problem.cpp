@@ -5,6 +5,7 @@
 #include "core/mesh_source.hpp"
 #include "core/partition.hpp"
 #include "fixed_point/factory.hpp"
+#include "solid/hinge_axis.hpp"
 #include "fluid/boundary_conditions.hpp"
 
 #include <fmt/format.h>
@@ -20,43 +21,20 @@ namespace fsilab::coupling {
 namespace {
 
 using nlohmann::json;
-using Point = std::array<double, 2>;
+using solid::HingeAxis;
 
 constexpr double kDegree = M_PI / 180.0;
 const char* const kInterface = "leaflets";
 
-std::vector<Point> hinge_points(const json& hinges) {
-  const auto xy = hinges.at("points").get<std::vector<double>>();
-  const std::size_t n = hinges.at("leaflets").size();
-  if (xy.size() != 2 * n)
-    throw std::runtime_error(fmt::format(
-        "hinges.points: expected x, y for each of the {} leaflets ({} numbers), got {}", n, 2 * n, xy.size()));
-  std::vector<Point> p;
-  for (std::size_t k = 0; k < n; ++k) p.push_back({xy[2 * k], xy[2 * k + 1]});
-  return p;
-}
-
-/// The hinge nearest to (x, y); -1 on a tie, where the rule cannot decide.
-int nearest_hinge(const std::vector<Point>& hinges, const double* x) {
-  int best = -1;
-  double best_d = 0.0;
-  bool tie = false;
-  for (std::size_t k = 0; k < hinges.size(); ++k) {
-    const double d = std::hypot(x[0] - hinges[k][0], x[1] - hinges[k][1]);
-    if (best < 0 || d < best_d) {
-      tie = best >= 0 && d > best_d * (1.0 - 1e-12);
-      best = static_cast<int>(k);
-      best_d = d;
-    } else if (d < best_d * (1.0 + 1e-12)) {
-      tie = true;
-    }
-  }
-  return tie ? -1 : best;
+/// A point of `dim` coordinates for a message.
+std::string point_text(const double* x, int dim) {
+  return dim == 2 ? fmt::format("({}, {})", x[0], x[1]) : fmt::format("({}, {}, {})", x[0], x[1], x[2]);
 }
 
 /// The leaflets' facet groups become one tag, after checking that every vertex of leaflet k
 /// is nearest to hinge k (the rule by which the composite participant splits the interface).
-void merge_leaflet_groups(GlobalMesh& mesh, const std::vector<std::string>& names, const std::vector<Point>& hinges) {
+void merge_leaflet_groups(GlobalMesh& mesh, const std::vector<std::string>& names, const json& hinges_section) {
+  const std::vector<HingeAxis> hinges = solid::hinge_axes_from_json(hinges_section, mesh.dim);
   int merged = 0;
   for (const auto& [name, tag] : mesh.names.facet_groups) merged = std::max(merged, tag + 1);
   for (std::size_t k = 0; k < names.size(); ++k) {
@@ -65,11 +43,11 @@ void merge_leaflet_groups(GlobalMesh& mesh, const std::vector<std::string>& name
       if (mesh.facet_marker[f] != tag) continue;
       for (int a = 0; a < mesh.dim; ++a) {
         const double* x = &mesh.x[static_cast<std::size_t>(mesh.facets[f * mesh.dim + a]) * mesh.dim];
-        if (nearest_hinge(hinges, x) != static_cast<int>(k))
+        if (solid::nearest_axis(hinges, x, mesh.dim) != static_cast<int>(k))
           throw std::runtime_error(fmt::format(
-              "hinges.points: the vertex ({}, {}) of {} is not nearest to its own hinge ({}, {}); each plate "
+              "hinges.points: the vertex {} of {} is not nearest to its own hinge {}; each plate "
               "must lie nearer its hinge than any other",
-              x[0], x[1], names[k], hinges[k][0], hinges[k][1]));
+              point_text(x, mesh.dim), names[k], point_text(hinges[k].point.data(), mesh.dim)));
       }
       mesh.facet_marker[f] = merged;
     }
@@ -96,7 +74,7 @@ Regions split_regions(const json& settings, MPI_Comm comm) {
   MPI_Comm_rank(comm, &rank);
   if (rank == 0) try {
       GlobalMesh whole = build_global_mesh(geometry, comm);
-      merge_leaflet_groups(whole, hinges.at("leaflets").get<std::vector<std::string>>(), hinge_points(hinges));
+      merge_leaflet_groups(whole, hinges.at("leaflets").get<std::vector<std::string>>(), hinges);
       fg = restrict_to_regions(whole, cs.at("fluid_regions").get<std::vector<std::string>>(), &r.fluid_parent);
       sg = restrict_to_regions(whole, cs.at("solid_regions").get<std::vector<std::string>>(), &r.solid_parent);
     } catch (const std::exception& e) {
@@ -108,23 +86,48 @@ Regions split_regions(const json& settings, MPI_Comm comm) {
   return r;
 }
 
-/// rho ∫ |x - h|^2 dA over the plate cells nearest each hinge, over all ranks.
-std::vector<double> plate_inertia(const Mesh& solid, const std::vector<Point>& hinges, double rho) {
+/// rho ∫ |x - h|^2 dA over the plate cells nearest each hinge, over all ranks (2D).
+std::vector<double> plate_inertia_2d(const Mesh& solid, const std::vector<HingeAxis>& hinges, double rho) {
   std::vector<double> I(hinges.size(), 0.0);
   for (int c = 0; c < solid.num_cells(); ++c) {
     const int* v = solid.cell_vertices(c);
     double centroid[2] = {0.0, 0.0};
     for (int a = 0; a < 3; ++a)
       for (int i = 0; i < 2; ++i) centroid[i] += solid.vertex(v[a])[i] / 3.0;
-    const int k = nearest_hinge(hinges, centroid);
+    const int k = solid::nearest_axis(hinges, centroid, 2);
     if (k < 0) continue;  // merge_leaflet_groups has ruled out plates that reach a tie
     double second_moment = 0.0;
     for (int a = 0; a < 3; ++a) {
       const double* p = solid.vertex(v[a]);
       const double* q = solid.vertex(v[(a + 1) % 3]);
-      const double mx = 0.5 * (p[0] + q[0]) - hinges[k][0], my = 0.5 * (p[1] + q[1]) - hinges[k][1];
+      const double mx = 0.5 * (p[0] + q[0]) - hinges[k].point[0], my = 0.5 * (p[1] + q[1]) - hinges[k].point[1];
       second_moment += (mx * mx + my * my) / 3.0;
     }
+    I[k] += rho * std::abs(solid.cell_volume(c)) * second_moment;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, I.data(), static_cast<int>(I.size()), MPI_DOUBLE, MPI_SUM, solid.comm);
+  return I;
+}
+
+/// rho ∫ |r⊥|^2 dV over the disc cells nearest each axis, over all ranks (3D), r⊥ the lever
+/// across the axis: a quadratic, integrated exactly on a tetrahedron of volume V with corners
+/// q_a by ∫ q_i q_j dV = V/20 (Σ_a q_ai q_aj + Σ_a q_ai Σ_b q_bj).
+std::vector<double> plate_inertia_3d(const Mesh& solid, const std::vector<HingeAxis>& hinges, double rho) {
+  std::vector<double> I(hinges.size(), 0.0);
+  for (int c = 0; c < solid.num_cells(); ++c) {
+    const int* v = solid.cell_vertices(c);
+    double centroid[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 3; ++i) centroid[i] += solid.vertex(v[a])[i] / 4.0;
+    const int k = solid::nearest_axis(hinges, centroid, 3);
+    if (k < 0) continue;
+    double squares = 0.0;
+    solid::Vector3 sum{0.0, 0.0, 0.0};
+    for (int a = 0; a < 4; ++a) {
+      const solid::Vector3 q = hinges[k].across(hinges[k].lever(solid.vertex(v[a]), 3));
+      for (int i = 0; i < 3; ++i) squares += q[i] * q[i], sum[i] += q[i];
+    }
+    const double second_moment = (squares + sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]) / 20.0;
     I[k] += rho * std::abs(solid.cell_volume(c)) * second_moment;
   }
   MPI_Allreduce(MPI_IN_PLACE, I.data(), static_cast<int>(I.size()), MPI_DOUBLE, MPI_SUM, solid.comm);
@@ -134,7 +137,8 @@ std::vector<double> plate_inertia(const Mesh& solid, const std::vector<Point>& h
 /// Leaflet k's interface slots and their reference points, from the map's entry orders.
 std::vector<LeafletPart> leaflet_parts(const json& hinges, const std::vector<double>& inertia, const Mesh& fluid,
                                        const Mesh& solid, const InterfaceMap& map) {
-  const std::vector<Point> points = hinge_points(hinges);
+  const int dim = fluid.dim;
+  const std::vector<HingeAxis> points = solid::hinge_axes_from_json(hinges, dim);
   const auto sense = hinges.at("opening_sense").get<std::vector<double>>();
   if (sense.size() != points.size())
     throw std::runtime_error(fmt::format("hinges.opening_sense: expected one value (+1 or -1) per leaflet ({}), got {}",
@@ -142,7 +146,8 @@ std::vector<LeafletPart> leaflet_parts(const json& hinges, const std::vector<dou
   std::vector<LeafletPart> parts(points.size());
   for (std::size_t k = 0; k < parts.size(); ++k) {
     parts[k].settings = hinge_settings_from_json(hinges, inertia[k]);
-    parts[k].geometry.hinge = points[k];
+    parts[k].geometry.hinge = points[k].point;
+    parts[k].geometry.axis = points[k].direction;
     parts[k].geometry.reference_angle = hinges.at("mesh_angle").get<double>() * kDegree;
     parts[k].geometry.opening_sense = static_cast<int>(sense[k]);
     parts[k].angle0 = hinges.value("initial_angle", hinges.at("mesh_angle").get<double>()) * kDegree;
@@ -150,13 +155,14 @@ std::vector<LeafletPart> leaflet_parts(const json& hinges, const std::vector<dou
   auto assign = [&](const Mesh& mesh, const std::vector<int>& vertices, bool motion) {
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       const double* x = mesh.vertex(vertices[i]);
-      const int k = nearest_hinge(points, x);
+      const int k = solid::nearest_axis(points, x, dim);
       if (k < 0)
-        throw std::runtime_error(fmt::format("hinges.points: ({}, {}) is as near one hinge as another", x[0], x[1]));
+        throw std::runtime_error(
+            fmt::format("hinges.points: {} is as near one hinge as another", point_text(x, dim)));
       LeafletPart& p = parts[static_cast<std::size_t>(k)];
       (motion ? p.motion_vertices : p.load_vertices).push_back(static_cast<int>(i));
       std::vector<double>& xy = motion ? p.geometry.motion_points : p.geometry.load_points;
-      xy.insert(xy.end(), {x[0], x[1]});
+      xy.insert(xy.end(), x, x + dim);
     }
   };
   assign(solid, map.solid_vertices(), true);
@@ -224,7 +230,7 @@ HingedProblem::HingedProblem(const json& settings, RunRecord& record) {
     fluid_parent = std::move(regions.fluid_parent);
     solid_parent = std::move(regions.solid_parent);
   }
-  if (fluid_mesh.dim != 2) throw std::runtime_error("hinged leaflets: the rigid leaflets turn in 2D only");
+  const int dim = fluid_mesh.dim;
 
   fluid_parameters = fluid::fluid_parameters_from_json(settings.at("fluid"));
   const Teuchos::ParameterList solver_list = solver_parameters_from_json(settings.value("solver", json::object()));
@@ -233,7 +239,7 @@ HingedProblem::HingedProblem(const json& settings, RunRecord& record) {
   for (const std::string& g : fluid_parameters.flow_rate)
     flow_rates.push_back({"Q_" + g, {fluid_mesh.names.facet_tag(g)}});
 
-  solid_space = std::make_unique<FunctionSpace>(solid_mesh, 1, 2);
+  solid_space = std::make_unique<FunctionSpace>(solid_mesh, 1, dim);
   const int fluid_tag = fluid_mesh.names.facet_tag(kInterface);
   interface =
       std::make_unique<InterfaceMap>(fluid_mesh, std::move(fluid_parent), fluid_tag, solid_mesh,
@@ -243,9 +249,11 @@ HingedProblem::HingedProblem(const json& settings, RunRecord& record) {
     fixed.push_back(fluid_mesh.names.facet_tag(g));
   flow = std::make_unique<FluidParticipant>(*fluid, fluid_mesh, *interface, fluid_tag, fixed, solver_list);
 
-  const std::vector<Point> points = hinge_points(hinges);
+  const std::vector<HingeAxis> points = solid::hinge_axes_from_json(hinges, dim);
+  const double rho_s = settings.at("solid").at("rho");
   inertia = hinges.contains("inertia") ? hinges.at("inertia").get<std::vector<double>>()
-                                       : plate_inertia(solid_mesh, points, settings.at("solid").at("rho"));
+            : dim == 2                 ? plate_inertia_2d(solid_mesh, points, rho_s)
+                                       : plate_inertia_3d(solid_mesh, points, rho_s);
   if (inertia.size() != points.size())
     throw std::runtime_error(
         fmt::format("hinges.inertia: expected one value per leaflet ({}), got {}", points.size(), inertia.size()));
@@ -267,10 +275,10 @@ HingedProblem::HingedProblem(const json& settings, RunRecord& record) {
 
   record.set_mesh(fluid_mesh.num_global_cells + solid_mesh.num_global_cells,
                   fluid_mesh.num_global_vertices + solid_mesh.num_global_vertices - interface->global_size(),
-                  {{"u", fluid_mesh.num_global_vertices * 2},
+                  {{"u", fluid_mesh.num_global_vertices * dim},
                    {"p", fluid_mesh.num_global_vertices},
                    {"angle", static_cast<long long>(points.size())},
-                   {"interface", static_cast<long long>(interface->global_size()) * 2}});
+                   {"interface", static_cast<long long>(interface->global_size()) * dim}});
   scheme = fixed_point::make_acceleration(strategy, cs.value(strategy, json::object()));
   criteria = fixed_point::criteria_from_json(cs.value("convergence", json::object()));
   predictor = std::make_unique<InterfacePredictor>(cs.at("predictor_order").get<int>());
@@ -280,8 +288,8 @@ HingedProblem::HingedProblem(const json& settings, RunRecord& record) {
                              strategy, fluid_mesh.num_global_cells, fluid->space().num_global_dofs(),
                              interface->global_size());
     for (std::size_t k = 0; k < points.size(); ++k)
-      std::cout << fmt::format("  {}: hinge ({}, {}), I = {:.4e} kg m^2/m\n", leaflet_names[k], points[k][0],
-                               points[k][1], inertia[k]);
+      std::cout << fmt::format("  {}: hinge {}, I = {:.4e} {}\n", leaflet_names[k],
+                               point_text(points[k].point.data(), dim), inertia[k], dim == 2 ? "kg m^2/m" : "kg m^2");
   }
 }
 

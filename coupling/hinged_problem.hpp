@@ -9,8 +9,13 @@
 /// smoother and the interface map see one moving boundary. The solid region (the plates'
 /// cells) is not solved; it gives the interface map its numbering and the leaflets their
 /// moment of inertia about the hinge, I = rho_s ∫ |x - h|^2 dA over the plate's cells (exact
-/// for the polygon: the edge-midpoint rule integrates quadratics on triangles), unless
-/// hinges.inertia gives it.
+/// for the polygon: the edge-midpoint rule integrates quadratics on triangles), in 3D
+/// I = rho_s ∫ |r⊥|^2 dV over the disc's tetrahedra with r⊥ the lever across the hinge axis
+/// (exact, the second-moment formula of a tetrahedron), unless hinges.inertia gives it.
+///
+/// 2D or 3D from the mesh: in 2D each leaflet turns about the z line through its hinge point;
+/// in 3D about the axis through hinges.points (x, y, z) along hinges.axes (solid/hinge_axis.hpp),
+/// and a vertex belongs to the leaflet whose axis is nearest.
 ///
 /// Angles: θ as the case states them (hinges.*_angle, degrees, the plate's angle from the
 /// valve plane in benchmarks/geometry/bmhv_2d.geo); the mesh is drawn at hinges.mesh_angle,
@@ -57,9 +62,10 @@ struct HingedProblem {
   std::unique_ptr<InterfaceMap> interface;
   std::unique_ptr<FluidParticipant> flow;
   std::unique_ptr<HingedLeaflets> leaflets;
-  std::vector<double> inertia;  ///< per leaflet [kg m^2 / m]
-  /// Pressure probes across the channel on the lines x = hinges.pressure_lines[0] (upstream)
-  /// and [1] (downstream): their means give the transvalvular pressure drop.
+  std::vector<double> inertia;  ///< per leaflet [kg m^2 / m in 2D, kg m^2 in 3D]
+  /// Pressure probes across the channel (along y, at z = 0 in 3D) on the lines x =
+  /// hinges.pressure_lines[0] (upstream) and [1] (downstream): their means give the
+  /// transvalvular pressure drop.
   std::vector<std::unique_ptr<PointProbe>> upstream, downstream;
   std::unique_ptr<fixed_point::Acceleration> scheme;
   fixed_point::ConvergenceCriteria criteria;

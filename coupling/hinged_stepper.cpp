@@ -146,7 +146,7 @@ void HingedStepper::finish(RunRecord& record, long steps) {
     inertia[name] = p.inertia[static_cast<std::size_t>(k)];
   }
   record.set_quantity("hinge_events", events);
-  record.set_quantity("hinge_inertia", {{"value", inertia}, {"unit", "kg m^2/m"}});
+  record.set_quantity("hinge_inertia", {{"value", inertia}, {"unit", p.fluid_mesh.dim == 2 ? "kg m^2/m" : "kg m^2"}});
   if (p.fluid_mesh.rank() == 0)
     std::cout << fmt::format("  coupling iterations: mean {:.2f}, max {}\n", mean, max_coupling_);
 }

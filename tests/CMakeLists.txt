@@ -15,8 +15,8 @@ set(FSILAB_CASE_TESTS
   cli compare coupling_added_mass_model coupling_fsi1 coupling_fsi1_ranks coupling_pressure_wave
   coupling_restart coupling_plate_3d fluid_cfd1 run_cases solid_csm unified_fsi1 unified_fsi3_window unified_restart
   unified_step_control interrupt_resume_unified interrupt_resume_partitioned kill_resume_unified
-  kill_resume_partitioned run_refusals bad_input_corpus valves_bmhv unified_contact
-  valves_native valves_bmhv_unified valves_native_partitioned valves_native_3d_geometry)
+  kill_resume_partitioned run_refusals bad_input_corpus valves_bmhv unified_contact valves_bmhv_3d_geometry
+  valves_native valves_bmhv_unified valves_native_partitioned valves_native_3d_geometry valves_bmhv_3d)
 set(FSILAB_CONVERGENCE_TESTS convergence fluid_kovasznay solid_manufactured fluid_pipe_3d)
 
 function(fsilab_test_label name out)

@@ -1,11 +1,13 @@
 // The rigid hinged leaflet as a Neumann participant: the moment of a prescribed interface load
 // drives the hinged-leaflet ODE exactly as that moment given directly does, the interface
 // displacement is the exact rotation of the reference vertices, and a redone step repeats
-// itself to the bit.
+// itself to the bit; in 3D, the plane leaflet carried to a tilted axis (with loads along the
+// axis, which have no moment) gives the same moment, angle and carried motion.
 #include "coupling/rigid_leaflet_participant.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace {
@@ -160,6 +162,93 @@ TEST(RigidLeafletParticipant, RefusesAWrongSenseAndTheFluidsRole) {
   RigidLeafletParticipant participant(MPI_COMM_WORLD, free_hinge(), leaflet_geometry(1), kAngle0);
   InterfaceVector x(MPI_COMM_WORLD, 6);
   EXPECT_THROW(participant.set_interface_motion(x), std::logic_error);  // it is the Neumann side
+}
+
+/// The 2D leaflet carried into 3D by the rotation Q (e_z to a tilted unit axis) and moved along
+/// the axis: each point X -> h + Q (X - h) + z_j a, each force F -> Q F + f_j a (a component along
+/// the axis, which has no moment).
+struct Carried {
+  std::array<double, 9> Q{};
+  std::array<double, 3> map(const std::array<double, 3>& v) const {
+    return {Q[0] * v[0] + Q[1] * v[1] + Q[2] * v[2], Q[3] * v[0] + Q[4] * v[1] + Q[5] * v[2],
+            Q[6] * v[0] + Q[7] * v[1] + Q[8] * v[2]};
+  }
+};
+
+Carried tilted() {
+  // Q = rotation by 0.7 rad about the unit vector (1, 2, 2)/3: e_z goes to a tilted axis.
+  const double c = std::cos(0.7), s = std::sin(0.7), u[3] = {1.0 / 3, 2.0 / 3, 2.0 / 3};
+  Carried q;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double cross = i == j ? 0.0 : ((j - i + 3) % 3 == 1 ? -1.0 : 1.0) * u[3 - i - j];
+      q.Q[3 * i + j] = (i == j ? c : 0.0) + (1 - c) * u[i] * u[j] + s * cross;
+    }
+  return q;
+}
+
+RigidLeafletGeometry carried_geometry(const RigidLeafletGeometry& g2, const Carried& q) {
+  RigidLeafletGeometry g;
+  g.dim = 3;
+  g.hinge = {g2.hinge[0], g2.hinge[1], 0.3};
+  g.axis = q.map({0.0, 0.0, 1.0});
+  g.reference_angle = g2.reference_angle;
+  g.opening_sense = g2.opening_sense;
+  auto carry = [&](const std::vector<double>& xy, std::vector<double>& xyz) {
+    for (std::size_t j = 0; 2 * j < xy.size(); ++j) {
+      const auto r = q.map({xy[2 * j] - g2.hinge[0], xy[2 * j + 1] - g2.hinge[1], 0.0});
+      const double along = 0.01 * static_cast<double>(j + 1);  // off the hinge point along the axis
+      for (int a = 0; a < 3; ++a) xyz.push_back(g.hinge[a] + r[a] + along * g.axis[a]);
+    }
+  };
+  carry(g2.motion_points, g.motion_points);
+  carry(g2.load_points, g.load_points);
+  return g;
+}
+
+TEST(RigidLeafletParticipant, InThreeDimensionsIsThePlaneLeafletAboutItsAxis) {
+  const Carried q = tilted();
+  for (int sense : {1, -1}) {
+    const RigidLeafletGeometry g2 = leaflet_geometry(sense), g3 = carried_geometry(g2, q);
+    const InterfaceLoad f2 = leaflet_load();
+    InterfaceLoad f3(6);
+    for (int j = 0; j < 2; ++j) {
+      const auto F = q.map({f2[2 * j], f2[2 * j + 1], 0.0});
+      for (int a = 0; a < 3; ++a) f3[3 * j + a] = F[a] + (j == 0 ? 0.5 : -0.2) * g3.axis[a];
+    }
+    RigidLeafletParticipant plane(MPI_COMM_WORLD, free_hinge(), g2, kAngle0);
+    RigidLeafletParticipant space(MPI_COMM_WORLD, free_hinge(), g3, kAngle0);
+    const double dt = 0.05;
+    for (long n = 1; n <= 3; ++n) {
+      for (RigidLeafletParticipant* p : {&plane, &space}) p->begin_step(n, n * dt, dt);
+      plane.set_interface_load(f2);
+      space.set_interface_load(f3);
+      for (double angle : {kAngle0, 0.0, 1.0})
+        EXPECT_NEAR(space.moment_at(angle), plane.moment_at(angle), 1e-15) << "sense " << sense;
+      plane.solve();
+      space.solve();
+      EXPECT_NEAR(space.leaflet().angle(), plane.leaflet().angle(), 1e-12) << "sense " << sense << " step " << n;
+    }
+    ASSERT_GT(std::abs(space.leaflet().angle() - kAngle0), 1e-3);
+    // The motion: the plane one carried by Q, nothing along the axis.
+    InterfaceVector d2(MPI_COMM_WORLD, 6), d3(MPI_COMM_WORLD, 9);
+    plane.interface_motion(d2);
+    space.interface_motion(d3);
+    for (int i = 0; i < 3; ++i) {
+      const auto expected = q.map({d2.local()[2 * i], d2.local()[2 * i + 1], 0.0});
+      // The angles agree to ARKODE's arithmetic on moments 1e-15 apart; the levers are below 1.
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(d3.local()[3 * i + a], expected[a], 1e-12) << "vertex " << i;
+    }
+  }
+}
+
+TEST(RigidLeafletParticipant, RefusesANonUnitAxisInThreeDimensions) {
+  RigidLeafletGeometry g = carried_geometry(leaflet_geometry(1), tilted());
+  g.axis = {0.0, 0.0, 2.0};
+  EXPECT_THROW(RigidLeafletParticipant(MPI_COMM_WORLD, free_hinge(), g, kAngle0), std::invalid_argument);
+  g.axis = {0.0, 0.0, 1.0};
+  g.motion_points.pop_back();  // no longer x, y, z per vertex
+  EXPECT_THROW(RigidLeafletParticipant(MPI_COMM_WORLD, free_hinge(), g, kAngle0), std::invalid_argument);
 }
 
 }  // namespace

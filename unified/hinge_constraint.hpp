@@ -4,13 +4,19 @@
 /// same stops and rules as the rigid model (solid/hinged_leaflet.hpp), read from the case's
 /// `hinges` section.
 ///
-///  * The axis: zero velocity at the plate's vertex on its hinge point (the geometry embeds
-///    the point in the plate; a vertex farther than 1e-6 of the plate's size is refused).
-///  * The angle: the least-squares rotation of the plate's vertices about the hinge from the
-///    drawn mesh, theta = mesh_angle + sense phi with phi = atan2(sum r0 x r, sum r0 . r); the
-///    angular velocity the least-squares rate sum r x u / sum |r|^2 of the end-of-step velocity;
-///    the moment the fluid's nodal forces (minus the fluid cells' residual) about the hinge. All
-///    three in the opening sense, as the rigid model reports them.
+///  * The axis: in 2D zero velocity at the plate's vertex on its hinge point (the geometry
+///    embeds the point in the plate; a vertex farther than 1e-6 of the plate's size is
+///    refused); in 3D at every vertex of the plate on its hinge axis (hinges.points and
+///    hinges.axes, solid/hinge_axis.hpp: the geometry embeds the hinge chord in the disc, whose
+///    vertices are held — the paper fixes the chord's two end points; a line of them holds the
+///    same axis without point constraints on a stiff solid). A plate with fewer than two apart
+///    is refused.
+///  * The angle: the least-squares rotation of the plate's vertices about the hinge (axis) from
+///    the drawn mesh, theta = mesh_angle + sense phi with phi = atan2(sum a . (r0 x r), sum r0 . r),
+///    r0 and r the levers across the axis (in 2D a = z); the angular velocity the least-squares
+///    rate sum a . (r x u) / sum |r|^2 of the end-of-step velocity; the moment the fluid's nodal
+///    forces (minus the fluid cells' residual) about the axis. All three in the opening sense, as
+///    the rigid model reports them.
 ///  * The start: the plates turned rigidly from mesh_angle to initial_angle before the first
 ///    step (UnifiedContinuum::place_solid), the mesh motion's reference staying the drawn mesh,
 ///    as the partitioned model moves its fluid mesh (the smoother turns the mesh by at most
@@ -30,6 +36,7 @@
 /// _lock (-1 closed, 0 free, +1 open), _moment [N m / m].
 
 #include "core/time_loop.hpp"
+#include "solid/hinge_axis.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -56,10 +63,13 @@ class HingeConstraint {
   double angle(int k) const { return leaflets_[k].angle; }  ///< [deg]
   double rate(int k) const { return leaflets_[k].rate; }    ///< [deg/s]
   int lock(int k) const { return leaflets_[k].stop; }       ///< -1 closed, 0 free, +1 open
-  /// The local vertices of plate k and its hinge vertex (-1 where this rank has none).
+  /// The local vertices of plate k and its hinge vertex (2D; -1 where this rank has none, and
+  /// in 3D), the owned vertices held as its axis (3D).
   const std::vector<int>& vertices(int k) const { return leaflets_[k].vertices; }
   int hinge_vertex(int k) const { return leaflets_[k].hinge_vertex; }
-  const std::array<double, 2>& hinge(int k) const { return leaflets_[k].hinge; }
+  const std::vector<int>& axis_vertices(int k) const { return leaflets_[k].axis_vertices; }
+  const std::array<double, 3>& hinge(int k) const { return leaflets_[k].hinge; }
+  const solid::HingeAxis& axis(int k) const { return leaflets_[k].axis; }
 
   /// Lock and release events per leaflet, as the rigid model's summary writes them.
   nlohmann::json events() const;
@@ -70,7 +80,9 @@ class HingeConstraint {
  private:
   struct Leaflet {
     std::string name;
-    std::array<double, 2> hinge{0.0, 0.0};
+    std::array<double, 3> hinge{0.0, 0.0, 0.0};
+    solid::HingeAxis axis;
+    std::vector<int> axis_vertices;  ///< owned, 3D
     int sense = 1;
     std::vector<int> vertices;  ///< local
     std::vector<double> drawn;  ///< their positions in the drawn mesh
@@ -92,6 +104,10 @@ class HingeConstraint {
   void snap(Leaflet& l, int stop);
   void lock_at(Leaflet& l, int stop, double t);
   void begin_trial(Leaflet& l, double t);
+  /// Turned from the drawn angle to angle0; locked there at a stop.
+  void start(Leaflet& l, double angle0, double t0);
+  /// 3D: the plate's vertices on its axis (refused unless two apart).
+  void find_axis_vertices(Leaflet& l);
   void hold();
 
   UnifiedContinuum* uc_;
