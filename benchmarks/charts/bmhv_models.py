@@ -9,7 +9,8 @@ changes, the same ruler for both), and its cost (wall and CPU seconds per simula
 second, nonlinear and coupling iterations per step). Draws both angle histories, one panel per
 leaflet, to PNG.
 
-Usage: bmhv_models.py RUN_A RUN_B [-o PNG] [--leaflets leaflet_1,leaflet_2]
+Usage: bmhv_models.py RUN_A RUN_B [-o PNG] [--leaflets leaflet_1,leaflet_2] [--title TEXT]
+(2D or 3D: the columns are the same; benchmarks/cases/valves/bmhv-3d.yaml uses it too.)
 """
 import argparse
 import bisect
@@ -68,6 +69,8 @@ def cost(rows, summary):
     return {"status": summary.get("status"), "steps": steps, "t_end": t_end,
             "wall_per_s": c.get("wall_seconds", float("nan")) / t_end,
             "cpu_per_s": c.get("cpu_seconds", float("nan")) / t_end,
+            "wall_per_step": c.get("wall_seconds", float("nan")) / steps,
+            "cpu_per_step": c.get("cpu_seconds", float("nan")) / steps,
             "nonlinear_per_step": mean("nonlinear_iterations"), "coupling_per_step": mean("coupling_iterations")}
 
 
@@ -77,6 +80,7 @@ def main():
     parser.add_argument("run_b")
     parser.add_argument("-o", "--output")
     parser.add_argument("--leaflets", default="leaflet_1,leaflet_2")
+    parser.add_argument("--title", default="", help="the chart's title")
     args = parser.parse_args()
     runs = {"a": read_run(args.run_a), "b": read_run(args.run_b)}
     leaflets = args.leaflets.split(",")
@@ -93,6 +97,8 @@ def main():
         ax.set_ylabel(f"{leaflet} angle [deg]")
         ax.legend(loc="best")
     axes[-1, 0].set_xlabel("t [s]")
+    if args.title:
+        fig.suptitle(args.title)
     for m in "ab":
         rows, summary = runs[m]
         for leaflet in leaflets:
@@ -100,7 +106,8 @@ def main():
             print(f"({m}) {leaflet} events (step ends): {text}")
         c = cost(rows, summary)
         print(f"({m}) {c['status']}, {c['steps']} steps to t = {c['t_end']:.4f} s: {c['wall_per_s']:.0f} wall s and "
-              f"{c['cpu_per_s']:.0f} CPU s per simulated s; {c['nonlinear_per_step']:.2f} nonlinear and "
+              f"{c['cpu_per_s']:.0f} CPU s per simulated s ({c['wall_per_step']:.1f} wall s, "
+              f"{c['cpu_per_step']:.1f} CPU s per step); {c['nonlinear_per_step']:.2f} nonlinear and "
               f"{c['coupling_per_step']:.2f} coupling iterations per step")
     output = args.output or os.path.join(os.path.dirname(os.path.abspath(args.run_a)), "bmhv_models.png")
     fig.tight_layout()
