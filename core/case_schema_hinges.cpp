@@ -52,6 +52,11 @@ void add_hinge_keys(Schema& s) {
       .default_to(1e-10)
       .describe("ARKODE's absolute tolerance on theta [rad] and theta' [rad/s]");
   s.number("hinges.max_step").at_least(0).default_to(0.0).in_unit("s").describe("cap on ARKODE's step (0: none)");
+  s.boolean("hinges.reset_coupling_at_stops")
+      .default_to(false)
+      .describe(
+          "partitioned: after a step in which a leaflet locks or is released, restart the predictor from that "
+          "step's state and forget the coupling scheme's history (the secants of the map before the switch)");
   s.number_list("hinges.pressure_lines")
       .default_to(json::array({-0.025, 0.05}))
       .in_unit("m")

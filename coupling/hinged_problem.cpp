@@ -283,6 +283,7 @@ HingedProblem::HingedProblem(const json& settings, RunRecord& record) {
   criteria = fixed_point::criteria_from_json(cs.value("convergence", json::object()));
   predictor = std::make_unique<InterfacePredictor>(cs.at("predictor_order").get<int>());
   verbose = cs.at("verbose").get<bool>();
+  reset_at_stops = hinges.at("reset_coupling_at_stops").get<bool>();
   if (fluid_mesh.rank() == 0) {
     std::cout << fmt::format("  fsi {} with rigid hinged leaflets: fluid {} cells ({} dofs), {} interface vertices\n",
                              strategy, fluid_mesh.num_global_cells, fluid->space().num_global_dofs(),

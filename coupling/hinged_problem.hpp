@@ -71,6 +71,7 @@ struct HingedProblem {
   fixed_point::ConvergenceCriteria criteria;
   std::unique_ptr<InterfacePredictor> predictor;
   bool verbose = false;
+  bool reset_at_stops = false;  ///< hinges.reset_coupling_at_stops
 };
 
 }  // namespace fsilab::coupling

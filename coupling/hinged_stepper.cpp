@@ -39,6 +39,7 @@ HingedStepper::HingedStepper(HingedProblem& problem, RunRecord& record)
     problem.flow->set_interface_motion(x0);
   }
   problem.predictor->push(x0);
+  for (int k = 0; k < problem.leaflets->size(); ++k) stops_.push_back(problem.leaflets->leaflet(k).leaflet().stop());
 }
 
 void HingedStepper::advance(long n, double t, double dt, StepReport& row, StepQuantities& quantities) {
@@ -60,6 +61,13 @@ void HingedStepper::advance(long n, double t, double dt, StepReport& row, StepQu
   if (!report.converged() && report.status != fixed_point::IterationStatus::single_pass)
     throw Diverged(fmt::format("coupling {}: {}", to_string(report.status), report.reason));
   p.predictor->push(x);
+  if (p.reset_at_stops && stops_changed()) {
+    // A lock or a release changes the interface's motion at once (a disc stops, or is let go):
+    // extrapolated from the steps before, the next first iterate carries the old motion on, and
+    // the scheme's secant history describes the map before the switch.
+    p.predictor->restore({x});
+    p.scheme->reset();
+  }
 
   total_coupling_ += report.iterations;
   max_coupling_ = std::max<long>(max_coupling_, report.iterations);
@@ -75,6 +83,16 @@ void HingedStepper::advance(long n, double t, double dt, StepReport& row, StepQu
   row.values.push_back({"fluid_seconds", flow.seconds_in("fluid")});
   row.values.push_back({"mesh_motion_seconds", flow.seconds_in("mesh_motion")});
   row.values.push_back({"leaflet_seconds", leaflets.seconds_in("leaflet")});
+}
+
+bool HingedStepper::stops_changed() {
+  bool changed = false;
+  for (int k = 0; k < problem_->leaflets->size(); ++k) {
+    const solid::Stop now = problem_->leaflets->leaflet(k).leaflet().stop();
+    changed = changed || now != stops_[static_cast<std::size_t>(k)];
+    stops_[static_cast<std::size_t>(k)] = now;
+  }
+  return changed;
 }
 
 double HingedStepper::mean_pressure(const std::vector<std::unique_ptr<PointProbe>>& line) {

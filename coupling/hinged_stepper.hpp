@@ -11,6 +11,9 @@
 /// hinges.pressure_lines); then min_quality (the fluid mesh's), fluid_newton,
 /// coupling_residual, Aitken's last omega and the wall seconds of fluid, mesh motion, leaflets.
 /// summary.json: each leaflet's lock and release events (hinge_events) and its inertia.
+/// With hinges.reset_coupling_at_stops, a step in which a leaflet locks or is released ends
+/// with the predictor restarted from its state and the scheme's history forgotten, as the
+/// native valve's partitioned run does at a closure or a release.
 ///
 /// Checkpoints are not written yet: a restart of this problem is refused with a message.
 
@@ -39,12 +42,15 @@ class HingedStepper final : public TimeStepper {
  private:
   void measure(StepQuantities& quantities);
   double mean_pressure(const std::vector<std::unique_ptr<PointProbe>>& line);
+  /// Whether a leaflet's stop changed since the last call (a lock or a release in the step).
+  bool stops_changed();
 
   HingedProblem* problem_;
   RunRecord* record_;
   DirichletNeumann coupling_;
   la::Vector ghosted_;  ///< (U, P) with ghosts, for the probes
   long total_coupling_ = 0, max_coupling_ = 0, total_fluid_ = 0;
+  std::vector<solid::Stop> stops_;  ///< each leaflet's stop at the end of the last step
 };
 
 /// The "fsi" problem of a case with a `hinges` section under a coupling scheme.

@@ -76,6 +76,7 @@ hinges:
   open_angle: 85.0
   cycle_period: 1.124
   max_step: 1.0e-4
+  reset_coupling_at_stops: true  # a lock or release restarts the predictor and the scheme (hinged_stepper.hpp)
   pressure_lines: [-0.0125, 0.05]
   pressure_points: 5
 
