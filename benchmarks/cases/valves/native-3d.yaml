@@ -4,9 +4,11 @@ description: >-
   22 mm, h_l 20 mm, h_c 6 mm, t_l 1 mm): three leaflets on the paper's truncated cone, cut by
   the plane P_c and clamped along that cut, in an axisymmetric sinus of Valsalva, with the
   outflow tract below and the ascending aorta above (benchmarks/geometry/native_valve_3d.geo
-  states what is assumed). The physics is the 2D section's (native-2d): blood entering as plug
-  flow with one heart cycle's waveform along the inlet's normal (+z), incompressible
-  neo-Hookean soft tissue (mu_s 1 MPa; the paper's --set solid.mu=3.3e9 --set solid.rho=1000),
+  states what is assumed). The physics is the 2D section's (native-2d) but for a softer
+  tissue: blood entering as plug flow with one heart cycle's waveform along the inlet's normal
+  (+z), incompressible neo-Hookean leaflets of mu_s 100 kPa (the 2D section's 1 MPa leaves
+  the curved 3D leaflets within 2 mm of open; the paper's --set solid.mu=3.3e9 --set
+  solid.rho=1000),
   a closing surface across the orifice at the leaflets' free edges whose upstream cells switch
   to solid at contact (paper §3.6), released at the next systole. The default mesh has about
   33k vertices (the paper's coarsest: 37,631); geometry.parameters h 0.006, h_valve 0.0025,
@@ -47,7 +49,7 @@ fluid:
 solid:
   law: incompressible-neo-hookean
   rho: 1060.0
-  mu: 1.0e6
+  mu: 1.0e5                   # 1 MPa does not close the valve in 3D (benchmarks/RESULTS.md)
   nu: 0.49
   clamped: [annulus]          # the leaflets' attachment, where P_c cuts them
   scheme: generalized-alpha
