@@ -4,8 +4,7 @@ boundary triangles of the groups leaflet_1 and leaflet_2 as gmsh draws them (at 
 angle), each turned rigidly about its hinge axis (the z line through (0, +-hinge_y, 0)) to the
 angle the run's history.csv gives at that instant, with the aorta's wall as a wire frame. The
 discs turn as rigid bodies in both models (the rigid one exactly; the stiff elastic one to
-1e-6), so the turned surface is the disc the run had. The mesh is read in gmsh's version 2
-format, as benchmarks/charts/native_root_3d.py does.
+1e-6), so the turned surface is the disc the run had. The surfaces are read by gmsh_surfaces.py.
 
     /usr/bin/python3 benchmarks/charts/bmhv_3d.py RUN_DIR out.png [--times 0,0.05,0.15,0.3]
         [--drawn 57.5] [--hinge-y 0.007] [gmsh options, e.g. -setnumber h_leaflet 0.001]
@@ -15,10 +14,12 @@ import bisect
 import csv
 import math
 import os
-import subprocess
-import tempfile
+import sys
 
-import matplotlib
+sys.dont_write_bytecode = True  # the source tree may be read-only
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import gmsh_surfaces  # noqa: E402
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -27,35 +28,6 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 GEO = os.path.join(os.path.dirname(__file__), "..", "geometry", "bmhv_3d.geo")
 COLOURS = {"leaflet_1": "#c0392b", "leaflet_2": "#2e86c1"}
 SENSE = {"leaflet_1": 1.0, "leaflet_2": -1.0}  # hinges.opening_sense: counterclockwise about +z opens leaflet_1
-
-
-def surface_mesh(gmsh_args):
-    """Vertices {tag: (x, y, z)} and the triangles of each named physical surface."""
-    with tempfile.TemporaryDirectory() as scratch:
-        msh = os.path.join(scratch, "bmhv.msh")
-        subprocess.run(["gmsh", "-2", GEO, "-format", "msh2", "-o", msh, *gmsh_args], check=True,
-                       stdout=subprocess.DEVNULL)
-        with open(msh) as f:
-            lines = f.read().split("\n")
-    names, vertices, triangles = {}, {}, {}
-    i = 0
-    while i < len(lines):
-        if lines[i] == "$PhysicalNames":
-            for line in lines[i + 2:i + 2 + int(lines[i + 1])]:
-                dim, tag, name = line.split(maxsplit=2)
-                if dim == "2":
-                    names[int(tag)] = name.strip('"')
-        elif lines[i] == "$Nodes":
-            for line in lines[i + 2:i + 2 + int(lines[i + 1])]:
-                tag, x, y, z = line.split()
-                vertices[int(tag)] = (float(x), float(y), float(z))
-        elif lines[i] == "$Elements":
-            for line in lines[i + 2:i + 2 + int(lines[i + 1])]:
-                fields = [int(v) for v in line.split()]
-                if fields[1] == 2 and fields[3] in names:
-                    triangles.setdefault(names[fields[3]], []).append(fields[3 + fields[2]:])
-        i += 1
-    return vertices, triangles
 
 
 def angles_at(history, t):
@@ -95,7 +67,7 @@ def main():
     parser.add_argument("--radius", type=float, default=0.0125)
     parser.add_argument("--title", default="")
     args, gmsh_args = parser.parse_known_args()
-    vertices, triangles = surface_mesh(gmsh_args)
+    vertices, triangles = gmsh_surfaces.surface_mesh(GEO, gmsh_args)
     times = [float(s) for s in args.times.split(",")]
     fig = plt.figure(figsize=(4 * len(times), 8.4))
     views = [(22, -58, "oblique"), (90, -90, "along z: the section's angles")]

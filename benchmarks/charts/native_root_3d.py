@@ -1,16 +1,16 @@
 """The native aortic root's leaflets in 3D as built (benchmarks/geometry/native_valve_3d.geo):
 the boundary triangles of the groups leaflet_1..3 and the closing disc, drawn with matplotlib
-from a mesh that gmsh writes in its version 2 format (one line per element, with its
-physical group), so that no mesh reader beyond the standard library is needed.
+(gmsh_surfaces.py reads them).
 
     /usr/bin/python3 benchmarks/charts/native_root_3d.py out.png [-setnumber h 0.006 ...]
 """
 import os
-import subprocess
 import sys
-import tempfile
 
-import matplotlib
+sys.dont_write_bytecode = True  # the source tree may be read-only
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import gmsh_surfaces  # noqa: E402
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -20,40 +20,10 @@ GEO = os.path.join(os.path.dirname(__file__), "..", "geometry", "native_valve_3d
 COLOURS = {"leaflet_1": "#c0392b", "leaflet_2": "#2e86c1", "leaflet_3": "#28b463", "closing": "#bbbbbb"}
 
 
-def surface_mesh(gmsh_args):
-    """Vertices {tag: (x, y, z)} and the triangles of each named physical surface."""
-    with tempfile.TemporaryDirectory() as scratch:
-        msh = os.path.join(scratch, "root.msh")
-        # The surface mesh is enough for a picture, and takes a fraction of the volume's time.
-        subprocess.run(["gmsh", "-2", GEO, "-format", "msh2", "-o", msh, *gmsh_args], check=True,
-                       stdout=subprocess.DEVNULL)
-        with open(msh) as f:
-            lines = f.read().split("\n")
-    names, vertices, triangles = {}, {}, {}
-    i = 0
-    while i < len(lines):
-        if lines[i] == "$PhysicalNames":
-            for line in lines[i + 2:i + 2 + int(lines[i + 1])]:
-                dim, tag, name = line.split(maxsplit=2)
-                if dim == "2":
-                    names[int(tag)] = name.strip('"')
-        elif lines[i] == "$Nodes":
-            for line in lines[i + 2:i + 2 + int(lines[i + 1])]:
-                tag, x, y, z = line.split()
-                vertices[int(tag)] = (float(x), float(y), float(z))
-        elif lines[i] == "$Elements":
-            for line in lines[i + 2:i + 2 + int(lines[i + 1])]:
-                fields = [int(v) for v in line.split()]
-                if fields[1] == 2 and fields[3] in names:  # a triangle: type 2, then its physical tag
-                    triangles.setdefault(names[fields[3]], []).append(fields[3 + fields[2]:])
-        i += 1
-    return vertices, triangles
-
-
 def main():
     if len(sys.argv) < 2:
         sys.exit("usage: native_root_3d.py out.png [gmsh options, e.g. -setnumber h_leaflet 0.001]")
-    vertices, triangles = surface_mesh(sys.argv[2:])
+    vertices, triangles = gmsh_surfaces.surface_mesh(GEO, sys.argv[2:])
     fig = plt.figure(figsize=(10, 5))
     for panel, (elevation, azimuth, title) in enumerate([(25, -60, "side"), (90, -90, "from the aorta (+z)")]):
         ax = fig.add_subplot(1, 2, panel + 1, projection="3d")
