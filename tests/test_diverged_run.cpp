@@ -12,6 +12,7 @@
 // Runs the fsilab binary (FSILAB_BINARY), so CMake builds it first.
 #include "core/checkpoint.hpp"
 #include "core/run_record.hpp"
+#include "support/fsi1_coarse.hpp"
 #include "support/interrupted_run.hpp"
 
 #include <regex>
@@ -27,9 +28,9 @@ std::string diverging(const std::string& strategy, const fs::path& dir, const st
   const std::string no_cut_backs = strategy == "unified" ? "--set unified.max_cut_backs=0" : "";
   return launcher(1) + FSILAB_BINARY +
          fmt::format(
-             " run turek-hron/fsi1 --level 0 --strategy {} --dt 0.05 --end 2 --set solid.mu=250 "
+             " run turek-hron/fsi1 {} --level 0 --strategy {} --dt 0.05 --end 2 --set solid.mu=250 "
              "--set fluid.inflow.mean_velocity=0.6 {} --set output.fields=true --set output.interval=1000 {} -o {}",
-             strategy, no_cut_backs, extra, dir.string()) +
+             fsi1_coarse_march_sets(), strategy, no_cut_backs, extra, dir.string()) +
          " > " + dir.string() + ".log 2>&1";
 }
 

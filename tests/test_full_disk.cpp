@@ -12,6 +12,7 @@
 // limit used here.
 // Runs the fsilab binary (FSILAB_BINARY), so CMake builds it first.
 #include "core/run_record.hpp"
+#include "support/fsi1_coarse.hpp"
 #include "support/interrupted_run.hpp"
 
 #include <sys/resource.h>
@@ -30,9 +31,9 @@ namespace {
 std::string fsi1_run(const fs::path& dir, const std::string& extra) {
   return launcher(1) + FSILAB_BINARY +
          fmt::format(
-             " run turek-hron/fsi1 --level 0 --strategy unified --dt 0.1 --end 10 "
+             " run turek-hron/fsi1 {} --level 0 --strategy unified --dt 0.1 --end 10 "
              "--set output.checkpoint_minutes=0 {} -o {}",
-             extra, dir.string()) +
+             fsi1_coarse_march_sets(), extra, dir.string()) +
          " > /dev/null 2> " + dir.string() + ".err";
 }
 
