@@ -85,8 +85,9 @@ unified:
   quality_steps: 8
   max_cut_backs: 5
   # The preconditioner (or factorization) and its Jacobian are kept across iterations and
-  # steps while each iteration shrinks the increment by half: a chord iteration.
-  refactor_contraction: 0.5
+  # steps while each iteration shrinks the increment fourfold: a chord iteration, refreshed
+  # before the kept Jacobian's iterations pile up.
+  refactor_contraction: 0.25
 
 solver:
   # auto: GMRES + Teko SIMPLEC-AMG on the default mesh (133k rows), MUMPS on the quick one;
