@@ -42,7 +42,7 @@ geometry:
     h_distance: 0.006         # m: over which the size grows from h_leaflet to h
 
 time:
-  dt: 2.0e-3
+  dt: 1.0e-3                  # at 2 ms the models' angles part by 3.7° in the opening, at 1 ms by 1.9°
   end: 0.3                    # systole of the sine stand-in
 
 fluid:
