@@ -1,9 +1,10 @@
 #include "core/mesh_region.hpp"
 
+#include "core/facet_key.hpp"
+
 #include <algorithm>
-#include <array>
-#include <set>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace fsilab {
 
@@ -28,34 +29,25 @@ GlobalMesh restrict_to_regions(const GlobalMesh& mesh, const std::vector<std::st
     }
     return new_index[v];
   };
-  for (int c = 0; c < mesh.num_cells(); ++c) {
-    if (std::find(tags.begin(), tags.end(), mesh.cell_marker[c]) == tags.end()) continue;
-    for (int i = 0; i < vpc; ++i) sub.cells.push_back(keep_vertex(mesh.cells[c * vpc + i]));
-    sub.cell_marker.push_back(mesh.cell_marker[c]);
-  }
-  if (sub.cells.empty()) throw std::runtime_error("the mesh regions selected have no cells");
   // A facet stays if it is a face of a kept cell; the facets of an interface then become
   // boundary facets of each region. Its vertices being kept is not enough: the clamped edge
   // of a thin 3D leaflet is a strip of solid faces whose every vertex the fluid touches too.
-  std::set<std::array<int, 3>> faces;
-  auto face_key = [&](const int* v) {
-    std::array<int, 3> key{-1, -1, -1};
-    std::copy(v, v + d, key.begin());
-    std::sort(key.begin(), key.begin() + d);
-    return key;
-  };
+  std::unordered_set<FacetKey, FacetKeyHash> faces;
   for (int c = 0; c < mesh.num_cells(); ++c) {
     if (std::find(tags.begin(), tags.end(), mesh.cell_marker[c]) == tags.end()) continue;
     const int* cell = &mesh.cells[static_cast<std::size_t>(c) * vpc];
-    for (int skip = 0; skip < vpc; ++skip) {
+    for (int i = 0; i < vpc; ++i) sub.cells.push_back(keep_vertex(cell[i]));
+    sub.cell_marker.push_back(mesh.cell_marker[c]);
+    for (int opposite = 0; opposite < vpc; ++opposite) {
       int face[3];
       for (int i = 0, k = 0; i < vpc; ++i)
-        if (i != skip) face[k++] = cell[i];
-      faces.insert(face_key(face));
+        if (i != opposite) face[k++] = cell[i];
+      faces.insert(facet_key(face, d));
     }
   }
+  if (sub.cells.empty()) throw std::runtime_error("the mesh regions selected have no cells");
   for (int f = 0; f < mesh.num_facets(); ++f) {
-    if (!faces.count(face_key(&mesh.facets[static_cast<std::size_t>(f) * d]))) continue;
+    if (!faces.count(facet_key(&mesh.facets[static_cast<std::size_t>(f) * d], d))) continue;
     for (int i = 0; i < d; ++i) sub.facets.push_back(new_index[mesh.facets[f * d + i]]);
     sub.facet_marker.push_back(mesh.facet_marker[f]);
   }

@@ -1,5 +1,6 @@
 #include "core/partition.hpp"
 
+#include "core/facet_key.hpp"
 #include "core/lagrange.hpp"
 
 #include <metis.h>
@@ -83,22 +84,6 @@ std::vector<int> owned_then_ghosts(const std::vector<char>& used, const std::vec
   num_owned = static_cast<int>(owned.size());
   owned.insert(owned.end(), ghosts.begin(), ghosts.end());
   return owned;
-}
-
-struct FacetKeyHash {
-  std::size_t operator()(const std::array<int, 3>& k) const {
-    std::size_t h = static_cast<std::size_t>(k[0]);
-    h = h * 1000003u ^ static_cast<std::size_t>(k[1]);
-    h = h * 1000003u ^ static_cast<std::size_t>(k[2]);
-    return h;
-  }
-};
-
-std::array<int, 3> facet_key(const int* v, int n) {
-  if (n == 2) return {std::min(v[0], v[1]), std::max(v[0], v[1]), -1};
-  std::array<int, 3> k = {v[0], v[1], v[2]};
-  std::sort(k.begin(), k.end());
-  return k;
 }
 
 }  // namespace
