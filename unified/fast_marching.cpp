@@ -33,14 +33,14 @@ void FastMarching::march(std::vector<double>& d, const std::vector<char>& fixed,
     const auto [value, a] = heap_.top();
     heap_.pop();
     if (!trial_[a] || value != d[a]) continue;  // accepted already, or a stale entry
-    if (value > limit) {  // the rest lies beyond too: the values come in increasing order
-      heap_.emplace(value, a);
-      for (; !heap_.empty(); heap_.pop()) {
-        const int v = heap_.top().second;
-        if (!trial_[v]) continue;
+    if (value > limit) {  // a and the rest lie beyond: the values come in increasing order
+      auto drop = [&](int v) {
+        if (!trial_[v]) return;
         trial_[v] = 0;
         if (!fixed[v]) d[v] = infinity;
-      }
+      };
+      drop(a);
+      for (; !heap_.empty(); heap_.pop()) drop(heap_.top().second);
       break;
     }
     trial_[a] = 0;
