@@ -7,6 +7,8 @@
 
 #include "core/gmsh_io.hpp"
 
+#include "support/tetrahedra.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,32 +31,16 @@ const GlobalMesh& valve_mesh() {
   return mesh;
 }
 
-using Point = std::array<double, 3>;
-Point vertex(const GlobalMesh& m, int v) { return {m.x[3 * v], m.x[3 * v + 1], m.x[3 * v + 2]}; }
-
-double tet_volume(const GlobalMesh& m, int c) {
-  const Point a = vertex(m, m.cells[4 * c]), b = vertex(m, m.cells[4 * c + 1]), p = vertex(m, m.cells[4 * c + 2]),
-              d = vertex(m, m.cells[4 * c + 3]);
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]},
-               w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return std::abs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-                  u[2] * (v[0] * w[1] - v[1] * w[0])) /
-         6.0;
-}
-
-Point centroid(const GlobalMesh& m, int c) {
-  Point s{0, 0, 0};
-  for (int i = 0; i < 4; ++i)
-    for (int a = 0; a < 3; ++a) s[a] += m.x[3 * m.cells[4 * c + i] + a] / 4.0;
-  return s;
-}
+using Point = test::Point3;
+using test::tet_volume;
+using test::vertex;
 
 /// The vertices of the solid cells in the half y > 0 (disc 1) or y < 0 (disc 2).
 std::vector<int> disc_vertices(const GlobalMesh& m, bool upper) {
   const int solid = m.names.cell_tag("solid");
   std::vector<char> in(static_cast<std::size_t>(m.num_vertices()), 0);
   for (int c = 0; c < m.num_cells(); ++c)
-    if (m.cell_marker[c] == solid && (centroid(m, c)[1] > 0) == upper)
+    if (m.cell_marker[c] == solid && (test::tet_centroid(m, c)[1] > 0) == upper)
       for (int i = 0; i < 4; ++i) in[m.cells[4 * c + i]] = 1;
   std::vector<int> v;
   for (int i = 0; i < m.num_vertices(); ++i)
@@ -81,8 +67,9 @@ TEST(BmhvGeometry3d, HasTheGroupsOfTheValveCase) {
   // Each disc's group wraps its own disc: leaflet_1 above the mirror plane, leaflet_2 below.
   for (int f = 0; f < m.num_facets(); ++f)
     for (const auto& [name, sign] : {std::pair{"leaflet_1", 1.0}, std::pair{"leaflet_2", -1.0}})
-      if (m.facet_marker[f] == m.names.facet_tag(name))
+      if (m.facet_marker[f] == m.names.facet_tag(name)) {
         for (int i = 0; i < 3; ++i) ASSERT_GT(sign * m.x[3 * m.facets[3 * f + i] + 1], 0.0) << name;
+      }
 }
 
 TEST(BmhvGeometry3d, IsMirrorSymmetricAndEachDiscIsAHalfCircle) {
@@ -94,7 +81,7 @@ TEST(BmhvGeometry3d, IsMirrorSymmetricAndEachDiscIsAHalfCircle) {
   std::array<double, 2> disc{0, 0};
   std::array<Point, 2> disc_moment{};
   for (int c = 0; c < m.num_cells(); ++c) {
-    const Point p = centroid(m, c);
+    const Point p = test::tet_centroid(m, c);
     const double v = tet_volume(m, c);
     if (m.cell_marker[c] != solid) {
       fluid += v;

@@ -5,6 +5,8 @@
 
 #include "core/gmsh_io.hpp"
 
+#include "support/tetrahedra.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,17 +30,8 @@ const GlobalMesh& root_mesh() {
   return mesh;
 }
 
-std::array<double, 3> vertex(const GlobalMesh& m, int v) { return {m.x[3 * v], m.x[3 * v + 1], m.x[3 * v + 2]}; }
-
-double tet_volume(const GlobalMesh& m, int c) {
-  const auto a = vertex(m, m.cells[4 * c]), b = vertex(m, m.cells[4 * c + 1]), p = vertex(m, m.cells[4 * c + 2]),
-             d = vertex(m, m.cells[4 * c + 3]);
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]},
-               w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return std::abs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-                  u[2] * (v[0] * w[1] - v[1] * w[0])) /
-         6.0;
-}
+using test::tet_volume;
+using test::vertex;
 
 /// The 120° sector of the cell's centroid, centred on the leaflets' azimuths 0°, 120°, 240°.
 int sector_of(const GlobalMesh& m, int c) {
