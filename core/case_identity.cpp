@@ -17,7 +17,7 @@ json case_identity(const json& settings) {
       for (const char* key : {"reference", "reference_source"}) id[section].erase(key);
   for (const char* section : {"unified", "coupling"})
     if (id.contains(section) && id[section].is_object())
-      for (const char* key : {"checkpoint_interval", "restart", "restart_new_dt"}) id[section].erase(key);
+      for (const char* key : {"checkpoint_interval", "restart", "restart_new_dt", "start"}) id[section].erase(key);
   return id;
 }
 

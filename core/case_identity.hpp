@@ -8,7 +8,8 @@
 /// stepper's to allow, by restart_new_dt), output (where and how often the run writes), solver
 /// (another linear solver reaches the same state to its tolerance), the description, the
 /// references (they grade the statistics and move nothing), and the strategy section's
-/// checkpoint_interval, restart and restart_new_dt.
+/// checkpoint_interval, restart, restart_new_dt and start (where an iteration starts changes
+/// its state by no more than its tolerance).
 
 #include <nlohmann/json.hpp>
 

@@ -47,6 +47,13 @@ void add_unified_keys(Schema& s) {
           "factorization (across iterations and steps of the same dt) while each iteration shrinks the "
           "increment by this factor, refactor when it does not (a restart then equals the whole run to the "
           "iteration's tolerance, not to round-off)");
+  s.string("unified.start")
+      .default_to("constant")
+      .one_of({"constant", "extrapolated"})
+      .describe(
+          "where a step's iteration starts: the last step's velocity and pressure, or their last trend "
+          "extrapolated over the step (closer where the motion is smooth: fewer iterations, the same state to "
+          "the iteration's tolerance)");
   s.number("unified.quality_threshold")
       .default_to(0.0)
       .at_least(0)

@@ -401,8 +401,10 @@ std::string listing(hid_t file, const std::string& parent) {
 void read_vector(hid_t file, const std::string& path, const CheckpointVector& v, MPI_Comm comm) {
   const FunctionSpace& V = *v.space;
   const std::string group = "/vectors/" + v.name;
-  if (!exists(file, group))
+  if (!exists(file, group)) {
+    if (v.optional) return;
     throw std::runtime_error(path + ": has no vector '" + v.name + "' (it has: " + listing(file, "/vectors") + ")");
+  }
   Handle object(H5Oopen(file, group.c_str(), H5P_DEFAULT), H5Oclose, path, "open " + group);
   const long long degree = read_attribute<long long>(object, path, group, "degree");
   const long long components = read_attribute<long long>(object, path, group, "components");

@@ -54,6 +54,8 @@ struct CheckpointVector {
   std::string name;
   const FunctionSpace* space = nullptr;
   la::Vector* values = nullptr;
+  /// Restored only where the file has it (a vector later versions added): else left as it is.
+  bool optional = false;
 };
 
 /// Per-cell data (phase, solid stress state, deformation gradient...): `components` values

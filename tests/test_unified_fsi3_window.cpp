@@ -6,7 +6,8 @@
 // no worse, and the flag's state barely changes (the smoother moves fluid vertices only).
 // Last, the window with the Jacobian's factorization reused while the iteration contracts
 // (unified.refactor_contraction): Newton's state to the iteration's tolerance, with fewer
-// factorizations than half the nonlinear iterations.
+// factorizations than half the nonlinear iterations. And the window started from the
+// extrapolated trend (unified.start): fewer iterations, the same state to the tolerance.
 #include "core/case_file.hpp"
 #include "core/run_record.hpp"
 #include "unified/run_unified.hpp"
@@ -26,7 +27,8 @@ struct Window {
   double min_quality = 1.0, first_quality = 0.0;
 };
 
-Window run(const std::string& tag, const std::string& threshold, const std::string& refactor_contraction = "0") {
+Window run(const std::string& tag, const std::string& threshold, const std::string& refactor_contraction = "0",
+           const std::string& start = "constant") {
   const std::string dir = std::string(FSILAB_TEST_OUTPUT_DIR) + "/" + tag;
   const CaseFile c = load_case(std::string(FSILAB_SOURCE_DIR) + "/benchmarks/cases/turek-hron/fsi3.yaml",
                                {{"strategy", "unified", "test"},
@@ -34,6 +36,7 @@ Window run(const std::string& tag, const std::string& threshold, const std::stri
                                 {"time.end", "0.4", "test"},
                                 {"unified.quality_threshold", threshold, "test"},
                                 {"unified.refactor_contraction", refactor_contraction, "test"},
+                                {"unified.start", start, "test"},
                                 {"output.fields", "false", "test"},
                                 {"output.directory", dir, "test"}});
   RunRecord record(MPI_COMM_WORLD, dir);
@@ -97,5 +100,19 @@ TEST(UnifiedFsi3Window, ReusedFactorizationReachesNewtonsState) {
     const double a = chord.quantities[name]["value"], b = newton.quantities[name]["value"];
     std::printf("  %s: %.10e reuse, %.10e Newton\n", name, a, b);
     EXPECT_NEAR(a, b, 1e-5 * std::abs(b)) << name;
+  }
+}
+
+TEST(UnifiedFsi3Window, ExtrapolatedStartSavesIterationsAndReachesTheSameState) {
+  const Window constant = run("constant", "0"), extrapolated = run("extrapolated", "0", "0", "extrapolated");
+  const long a = constant.quantities["nonlinear_iterations"]["total"];
+  const long b = extrapolated.quantities["nonlinear_iterations"]["total"];
+  std::printf("  nonlinear iterations: constant start %ld, extrapolated %ld\n", a, b);
+  EXPECT_LT(b, a);
+  EXPECT_EQ(extrapolated.quantities["cut_backs"]["total"].get<long>(), 0);
+  for (const char* name : {"ux_A", "uy_A", "drag", "lift"}) {
+    const double x = extrapolated.quantities[name]["value"], y = constant.quantities[name]["value"];
+    std::printf("  %s: %.10e extrapolated, %.10e constant\n", name, x, y);
+    EXPECT_NEAR(x, y, 1e-5 * std::abs(y)) << name;
   }
 }

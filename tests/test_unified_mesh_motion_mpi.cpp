@@ -2,7 +2,8 @@
 // the linear map applied from an intermediate configuration that the map itself produced
 // gives the mesh of the map applied from the reference (the incremental form the quality
 // smoother needs is the total form where nothing else moved the mesh), and a correction of
-// the fluid vertices made between two moves stays, where the total form would undo it.
+// the fluid vertices made between two moves stays, where the total form would undo it. An
+// iterative solve starts from the last move and reaches the cold start's mesh to its tolerance.
 #include "unified/continuum_mesh_motion.hpp"
 
 #include "support/distributed_square.hpp"
@@ -71,4 +72,35 @@ TEST(UnifiedMeshMotion, FromAnIntermediateMeshItIsTheTotalMapAndKeepsCorrections
   displace_solid(mesh, reference, solid, 0.25);
   motion.smooth();  // the total form: the correction is gone
   EXPECT_LT(max_difference(mesh.x, total, mesh.comm), 1e-13);
+}
+
+TEST(UnifiedMeshMotion, AKrylovMoveStartsFromTheLastAndReachesTheColdStartsMesh) {
+  Mesh mesh = test::distributed_square(0.05);
+  const std::vector<double> reference = mesh.x;
+  std::vector<char> solid(mesh.num_vertices(), 0);
+  for (int v = 0; v < mesh.num_vertices(); ++v) solid[v] = reference[2 * v] < 0.35;
+  Teuchos::ParameterList krylov;
+  krylov.set("type", "krylov");
+  krylov.set("method", "CG");
+  krylov.set("preconditioner", "ILU");
+  krylov.set("tolerance", 1e-10);
+  const std::vector<int> fixed{mesh.names.facet_tag("right")};
+
+  unified::ContinuumMeshMotion warm(mesh, solid, fixed, krylov);
+  displace_solid(mesh, reference, solid, 0.2);
+  warm.smooth();
+  const int cold_iterations = warm.last_iterations();
+  ASSERT_GT(cold_iterations, 5);
+  displace_solid(mesh, reference, solid, 0.21);
+  warm.smooth();  // from the 0.2 move's displacement
+  const int warm_iterations = warm.last_iterations();
+  const std::vector<double> warm_mesh = mesh.x;
+
+  mesh.x = reference;
+  unified::ContinuumMeshMotion cold(mesh, solid, fixed, krylov);
+  displace_solid(mesh, reference, solid, 0.21);
+  cold.smooth();
+  EXPECT_LT(warm_iterations, cold.last_iterations());
+  EXPECT_LT(max_difference(warm_mesh, mesh.x, mesh.comm), 1e-8);
+  EXPECT_GT(max_difference(warm_mesh, reference, mesh.comm), 0.02);
 }

@@ -9,6 +9,11 @@
 /// to the solver (a KLU2 factorization, or an AMG hierarchy) once; a move is then the lifting
 /// b = -A g and one solve. A step's nonlinear iteration moves the mesh at every iterate, which
 /// makes this the difference between one factorization per step and one per run.
+///
+/// An iterative solve starts from the last move's displacement: a step's iterates move the
+/// solid by little, and from one step to the next the displacement from the step's start changes
+/// by little too, so the guess is close; the tolerance is relative to ||b||, so a closer guess
+/// means fewer iterations and the same accuracy. A direct solve ignores the guess.
 
 #include "core/assembler.hpp"
 #include "core/dirichlet_elimination.hpp"
@@ -39,6 +44,8 @@ class ContinuumMeshMotion {
   void smooth_from(const std::vector<double>& base);
 
   const std::vector<double>& reference() const { return reference_; }
+  /// The last move's Krylov iterations (0 for a direct solve).
+  int last_iterations() const { return last_iterations_; }
   /// The P1 vector space of the displacement (on the mesh).
   const FunctionSpace& space() const { return space_; }
 
@@ -51,6 +58,8 @@ class ContinuumMeshMotion {
   std::unique_ptr<DirichletElimination> elimination_;  ///< of the solid and the fixed dofs
   LinearSolver solver_;
   std::vector<int> solid_dofs_;  ///< owned dofs
+  la::Vector last_;              ///< the last move's displacement, the next solve's guess
+  int last_iterations_ = 0;
 };
 
 }  // namespace fsilab::unified

@@ -39,6 +39,7 @@ UnifiedSettings unified_settings(const json& u) {
   s.split_relaxation.scheme = u.at("split_relaxation");
   s.split_relaxation.omega = u.at("split_omega");
   s.refactor_contraction = u.at("refactor_contraction");
+  s.extrapolate = u.at("start") == "extrapolated";
   s.solid_incompressible = u.at("solid_incompressible");
   s.rate_form = u.at("solid_stress") == "rate";
   if (s.rate_form && !s.solid_incompressible)

@@ -45,23 +45,27 @@ struct CellTables {
 
 }  // namespace
 
+std::vector<CheckpointVector> UnifiedContinuum::vectors(la::Vector& motion_reference) const {
+  // The extrapolated start's trend, so that a restart starts its first step as the run did;
+  // a checkpoint from before it was kept restarts from the constant start once.
+  return {{"solution", &space_, solution_.get()},
+          {"motion_reference", &motion_->space(), &motion_reference},
+          {"solution_rate", &space_, rate_.get(), true}};
+}
+
 void UnifiedContinuum::write_checkpoint(const std::string& path, const CheckpointState& state) const {
   CellTables cells;
   solid_state_.to_arrays(cells.F, cells.tau);
   solid_state_.references_to_arrays(cells.G0_inv, cells.h0, cells.carries);
   for (int c = 0; c < mesh_->num_cells(); ++c) cells.phase.push_back(static_cast<double>(phase_[c]));
   la::Vector reference = as_vector(motion_->space(), motion_->reference());
-  fsilab::write_checkpoint(
-      path, *mesh_, state,
-      {{"solution", &space_, solution_.get()}, {"motion_reference", &motion_->space(), &reference}}, cells.list());
+  fsilab::write_checkpoint(path, *mesh_, state, vectors(reference), cells.list());
 }
 
 CheckpointState UnifiedContinuum::read_checkpoint(const std::string& path) {
   CellTables cells;
   la::Vector reference(motion_->space().overlap_map());
-  const CheckpointState state = fsilab::read_checkpoint(
-      path, *mesh_, {{"solution", &space_, solution_.get()}, {"motion_reference", &motion_->space(), &reference}},
-      cells.list());
+  const CheckpointState state = fsilab::read_checkpoint(path, *mesh_, vectors(reference), cells.list());
   // The leaflets must be this case's; only contact may have closed fluid cells since.
   bool same_solid = true, changed = false;
   for (int c = 0; c < mesh_->num_cells(); ++c) {

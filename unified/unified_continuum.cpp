@@ -83,6 +83,7 @@ UnifiedContinuum::UnifiedContinuum(Mesh& mesh, std::vector<char> solid_cell, con
       controller_(settings.max_cut_backs),
       solution_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       fluid_residual_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
+      rate_(Teuchos::rcp(new la::Vector(space_.owned_map()))),
       mesh_velocity_(mesh.x.size(), 0.0) {
   if (static_cast<int>(solid_cell.size()) != mesh.num_cells())
     throw std::invalid_argument("unified: the phase must have one entry per local cell");
@@ -343,6 +344,11 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   {
     // The split relaxation begins from the iterate with its Dirichlet values.
     auto wv = w.getDataNonConst(0);
+    if (settings_.extrapolate && !steady_) {
+      const auto rate = rate_->getData(0);
+      const int nc = dim() + 1;
+      for (int i = 0; i < space_.num_owned_dofs(); ++i) wv[i] += (i % nc == dim() ? k : 0.5 * k) * rate[i];
+    }
     for (std::size_t i = 0; i < bc.dofs.size(); ++i) wv[bc.dofs[i]] = bc.values[i];
   }
   if (SplitRelaxation* relaxation = steady_ ? steady_acceleration_.get() : split_relaxation_.get())
@@ -375,7 +381,12 @@ void UnifiedContinuum::accept(const la::Vector& w, double k) {
   auto u = solution_->getDataNonConst(0);
   auto wv = w.getData(0);
   if (steady_) return accept_steady(wv.getRawPtr());
-  for (int i = 0; i < space_.num_owned_dofs(); ++i) u[i] = i % nc == dim() ? wv[i] : 2.0 * wv[i] - u[i];
+  auto rate = rate_->getDataNonConst(0);
+  for (int i = 0; i < space_.num_owned_dofs(); ++i) {
+    const double next = i % nc == dim() ? wv[i] : 2.0 * wv[i] - u[i];
+    rate[i] = (next - u[i]) / k;
+    u[i] = next;
+  }
 }
 
 StepController::Rewind UnifiedContinuum::save() {

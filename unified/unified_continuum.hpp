@@ -84,6 +84,11 @@ struct UnifiedSettings {
   /// a chord iteration that trades a few more back-substitutions for far fewer
   /// factorizations where the Jacobian moves slowly (small steps, FSI2/FSI3).
   double refactor_contraction = 0.0;
+  /// A step's iteration starts from the last step's trend (U^n + k/2 dU/dt for the mean
+  /// velocity, P^n + k dP/dt), dU/dt and dP/dt the last step's difference quotients, instead
+  /// of from (U^n, P^n): the start is then second-order close to Ū where the motion is smooth,
+  /// and the iteration has less to do. Off: the constant start.
+  bool extrapolate = false;
   /// The solid cells share the continuum's pressure and its constraint div u = 0 (the
   /// paper's incompressible leaflets): their stress is the incompressible neo-Hookean of the
   /// law's shear modulus minus p I (solid_pressure.hpp). Off: the law's own stress, the
@@ -251,6 +256,9 @@ class UnifiedContinuum {
   void follow_phases();
   void set_pressure_dofs();
   void make_quality_smoother();
+  /// The distributed vectors of the checkpoint (unified_checkpoint.cpp), the mesh motion's
+  /// reference coordinates in `motion_reference`.
+  std::vector<CheckpointVector> vectors(la::Vector& motion_reference) const;
   /// The state a failed attempt is rewound to, saved now.
   StepController::Rewind save();
 
@@ -271,6 +279,7 @@ class UnifiedContinuum {
   SolidState solid_state_;
   StepController controller_;
   Teuchos::RCP<la::Vector> solution_, fluid_residual_;
+  Teuchos::RCP<la::Vector> rate_;  ///< (U^n - U^{n-1}) / k, (P^n - P^{n-1}) / k: the extrapolated start's
   std::vector<double> mesh_velocity_;
   fluid::VelocityConditions conditions_;
   BoundaryTraction boundary_traction_;

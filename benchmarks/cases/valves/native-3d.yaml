@@ -94,9 +94,10 @@ solver:
   # smoothed aggregation stops on these blocks (benchmarks/RESULTS.md, "The native aortic root
   # in 3D").
   type: auto
-  # Newton's steps need not be solved to 1e-8: the increments' test (1e-6) decides, and at 1e-4
-  # the steps take the same iterations with half the GMRES iterations.
-  tolerance: 1.0e-4
+  # Newton's steps need not be solved to 1e-8: the increments' test (1e-6) decides. At 1e-3
+  # the steps take the same Newton iterations as at 1e-4 with a third fewer GMRES iterations,
+  # and the opening area agrees to 1e-5 (benchmarks/RESULTS.md).
+  tolerance: 1.0e-3
 
 output:
   fields: true
