@@ -5,7 +5,9 @@
 
 namespace fsilab {
 
-void add_unified_keys(Schema& s) {
+namespace {
+
+void add_unified_iteration_keys(Schema& s) {
   s.section("unified")
       .only_when("problem", {"fsi"})
       .describe("the monolithic unified-continuum solver (strategy unified)");
@@ -74,6 +76,9 @@ void add_unified_keys(Schema& s) {
       .describe(
           "the solid stress state: F per cell and the law's stress at F, or the paper's rate form (7) with "
           "the stress carried per cell (needs solid_incompressible: true)");
+}
+
+void add_unified_restart_keys(Schema& s) {
   s.integer("unified.checkpoint_interval")
       .default_to(0)
       .at_least(0)
@@ -88,6 +93,13 @@ void add_unified_keys(Schema& s) {
       .describe(
           "let a restart go on with the case's dt when the checkpoint was written with another (a time-step "
           "study from a settled periodic state); otherwise a different dt is an error");
+}
+
+}  // namespace
+
+void add_unified_keys(Schema& s) {
+  add_unified_iteration_keys(s);
+  add_unified_restart_keys(s);
 }
 
 }  // namespace fsilab

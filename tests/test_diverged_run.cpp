@@ -72,7 +72,9 @@ void expect_last_good_step_kept(const std::string& strategy, bool fields) {
   const fsilab::CheckpointState state = fsilab::read_checkpoint_state(checkpoint.string(), MPI_COMM_SELF);
   EXPECT_EQ(state.step, good);
   EXPECT_EQ(state.time, history.at("time").back());
-  if (fields) EXPECT_NEAR(last_xdmf_time(dir / "fields.xdmf"), history.at("time").back(), 1e-9);
+  if (fields) {
+    EXPECT_NEAR(last_xdmf_time(dir / "fields.xdmf"), history.at("time").back(), 1e-9);
+  }
 
   // Resumed from it (in its directory, which keeps the rows up to the checkpoint's step).
   const auto first = untimed(dir / "history.csv");
