@@ -79,6 +79,9 @@ set_tests_properties(module_dependencies PROPERTIES LABELS unit)
 # under the interpreter the charts are drawn with (Debian's, which has matplotlib and h5py).
 add_test(NAME valve_charts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_valve_charts.py)
 set_tests_properties(valve_charts PROPERTIES LABELS unit)
+# The cost-growth chart (benchmarks/charts/cost_growth.py) on synthetic compare tables.
+add_test(NAME cost_growth_chart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cost_growth_chart.py)
+set_tests_properties(cost_growth_chart PROPERTIES LABELS unit)
 # The 3D valve pictures (benchmarks/charts/plane_slice.py, valve_snapshots_3d.py): a plane's cut of
 # a cube's tetrahedra against the cross-section, and a synthetic 3D run drawn.
 add_test(NAME valve_snapshots_3d COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_valve_snapshots_3d.py)

@@ -3,14 +3,16 @@
 cube in 3 x 3 x 3 small cubes of six tetrahedra each (Kuhn's split, conforming). Checks that a
 plane's cut has the cross-section's area and perimeter, through cells, vertices and along
 edges; that a linear field is reproduced at the cut's corners; that the boundary faces of a
-set of cells enclose it; and that the script draws a run of that cube with a contact switch,
-and refuses a run without fields naming the file.
+set of cells enclose it; that the script draws a run of that cube with a contact switch,
+and refuses a run without fields naming the file; and that the Courant number of that run
+(benchmarks/valves/courant.py) is k max|u| / h with h the cells' longest edge.
 
 Run by ctest as valve_snapshots_3d (label unit): /usr/bin/python3 tests/test_valve_snapshots_3d.py
 """
 import contextlib
 import io
 import itertools
+import json
 import os
 import shutil
 import sys
@@ -27,6 +29,9 @@ import plane_slice  # noqa: E402
 import valve_snapshots  # noqa: E402
 import valve_snapshots_3d  # noqa: E402
 import xdmf_series  # noqa: E402
+
+sys.path.insert(0, os.path.join(CHARTS, "..", "valves"))
+import courant  # noqa: E402
 
 N = 3  # small cubes a side
 
@@ -179,6 +184,31 @@ class Snapshots3d(unittest.TestCase):
         code, err = run(self.dir, "--times", "0")
         self.assertNotEqual(code, 0)
         self.assertIn("3D tetrahedral meshes only", err)
+
+
+class Courant(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="courant_")
+        self.addCleanup(shutil.rmtree, self.dir)
+
+    def test_the_number_is_k_times_speed_over_the_longest_edge(self):
+        write_cube_run(self.dir)
+        with open(os.path.join(self.dir, "summary.json"), "w") as f:
+            json.dump({"settings": {"time": {"dt": 0.01}}}, f)
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertEqual(courant.main([self.dir]), 0)
+        # The fastest cells touch the top, |u| = z = 1; Kuhn's tetrahedra's longest edge is the
+        # small cube's diagonal, sqrt(3) / N.
+        expected = 0.01 * 1.0 / (np.sqrt(3) / N)
+        self.assertIn(f"largest CFL {expected:.3f}", out.getvalue())
+
+    def test_a_run_without_its_time_step_is_named(self):
+        write_cube_run(self.dir)
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            self.assertEqual(courant.main([self.dir]), 1)
+        self.assertIn("summary.json", err.getvalue())
 
 
 if __name__ == "__main__":
