@@ -5,6 +5,7 @@
 // solid, as valves_native_partitioned), 1, 2 and 3 ranks give the same history to the solver
 // tolerance (support/rank_agreement.hpp), the contact in the same steps.
 // Runs the fsilab binary (FSILAB_BINARY), so CMake builds it first.
+#include "support/native2d_window.hpp"
 #include "support/rank_agreement.hpp"
 
 using fsilab::test::expect_ranks_agree;
@@ -13,12 +14,9 @@ namespace {
 
 std::string window(const std::string& strategy) {
   return fmt::format(
-      "{}/benchmarks/cases/valves/native-2d.yaml --strategy {} --dt 0.002 --end 0.012 "
-      "--set geometry.parameters.h=0.005 --set geometry.parameters.h_valve=0.002 "
-      "--set geometry.parameters.h_leaflet=0.0005 --set geometry.parameters.L_in=0.02 "
-      "--set geometry.parameters.L_ao=0.03 --set fem.degree=1 --set output.fields=false "
-      "--set valve.contact_threshold=0.05 --set valve.cycle=0.01",
-      FSILAB_SOURCE_DIR, strategy);
+      "{}/benchmarks/cases/valves/native-2d.yaml --strategy {} --dt 0.002 --end 0.012 {} "
+      "--set fem.degree=1 --set output.fields=false",
+      FSILAB_SOURCE_DIR, strategy, fsilab::test::native2d_window_sets());
 }
 
 const std::vector<std::string> valve_quantities = {

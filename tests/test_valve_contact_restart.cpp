@@ -11,6 +11,7 @@
 // Runs the fsilab binary (FSILAB_BINARY), so CMake builds it first.
 #include "core/run_record.hpp"
 #include "support/interrupted_run.hpp"
+#include "support/native2d_window.hpp"
 
 namespace fs = std::filesystem;
 using namespace fsilab::test;
@@ -20,12 +21,9 @@ namespace {
 std::string valve_run(const std::string& end, const fs::path& dir) {
   return launcher(1) + FSILAB_BINARY +
          fmt::format(
-             " run {}/benchmarks/cases/valves/native-2d.yaml --dt 0.002 --end {} "
-             "--set geometry.parameters.h=0.005 --set geometry.parameters.h_valve=0.002 "
-             "--set geometry.parameters.h_leaflet=0.0005 --set geometry.parameters.L_in=0.02 "
-             "--set geometry.parameters.L_ao=0.03 --set output.fields=false "
-             "--set valve.contact_threshold=0.05 --set valve.cycle=0.01 --set unified.quality_threshold=0.99 -o {}",
-             FSILAB_SOURCE_DIR, end, dir.string());
+             " run {}/benchmarks/cases/valves/native-2d.yaml --dt 0.002 --end {} {} "
+             "--set output.fields=false --set unified.quality_threshold=0.99 -o {}",
+             FSILAB_SOURCE_DIR, end, native2d_window_sets(), dir.string());
 }
 
 /// Runs to `cut_end` (its checkpoint at the end), resumes in the same directory to the whole

@@ -4,6 +4,7 @@
 // threshold larger than the open valve's gap) and releases it when the next cycle starts
 // (a cycle shortened to 10 ms), after which it stays open until the leaflets have parted.
 #include "support/json_file.hpp"
+#include "support/native2d_window.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -46,12 +47,9 @@ TEST(ValvesNative, ReportsTheValveAndSwitchesContact) {
   fs::remove_all(dir);
   fs::create_directories(dir.parent_path());
   const std::string command = fmt::format(
-      "'{}' run '{}/benchmarks/cases/valves/native-2d.yaml' --dt 0.002 --end 0.02 -o '{}' "
-      "--set geometry.parameters.h=0.005 --set geometry.parameters.h_valve=0.002 "
-      "--set geometry.parameters.h_leaflet=0.0005 --set geometry.parameters.L_in=0.02 "
-      "--set geometry.parameters.L_ao=0.03 --set output.fields=false "
-      "--set valve.contact_threshold=0.05 --set valve.cycle=0.01 > '{}.log' 2>&1",
-      FSILAB_BINARY, FSILAB_SOURCE_DIR, dir.string(), dir.string());
+      "'{}' run '{}/benchmarks/cases/valves/native-2d.yaml' --dt 0.002 --end 0.02 -o '{}' {} "
+      "--set output.fields=false > '{}.log' 2>&1",
+      FSILAB_BINARY, FSILAB_SOURCE_DIR, dir.string(), fsilab::test::native2d_window_sets(), dir.string());
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "see " << dir.string() << ".log";
 

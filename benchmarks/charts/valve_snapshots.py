@@ -54,6 +54,17 @@ def pair(text, option):
     return values
 
 
+def snapshot_parser(doc):
+    """The options both snapshot scripts read: the run, the instants (requested_instants) and
+    where the PNGs go; each script adds its own."""
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("run_dir")
+    parser.add_argument("--times")
+    parser.add_argument("--phases", action="store_true")
+    parser.add_argument("-o", "--output")
+    return parser
+
+
 def requested_instants(args):
     """(label, time) of the snapshots to draw."""
     if args.times:
@@ -90,6 +101,15 @@ def figure_size(xy, xlim, ylim):
     return 10.0, min(max(8.0 * aspect, 2.5), 8.0) + 1.2
 
 
+def instant_title(case, time, asked, label):
+    """'case: t = ... s (phase, nearest output to ... s)': the snapshot's instant, the phase it
+    was asked for, and whether the output nearest the asked time is another."""
+    notes = [label.replace("_", " ")] if label else []
+    if abs(time - asked) > 1e-12:
+        notes.append(f"nearest output to {asked:g} s")
+    return f"{case}: t = {time:.4f} s" + (f" ({', '.join(notes)})" if notes else "")
+
+
 def draw(series, step, label, field, limits, view, path):
     xy = series.moved_coordinates(step) * MM
     cells = step.topology()
@@ -113,21 +133,14 @@ def draw(series, step, label, field, limits, view, path):
         ax.set_xlim(*view["xlim"])
     if view["ylim"]:
         ax.set_ylim(*view["ylim"])
-    notes = [label.replace("_", " ")] if label else []
-    if abs(step.time - view["asked"]) > 1e-12:
-        notes.append(f"nearest output to {view['asked']:g} s")
-    ax.set_title(f"{view['case']}: t = {step.time:.4f} s" + (f" ({', '.join(notes)})" if notes else ""))
+    ax.set_title(instant_title(view["case"], step.time, view["asked"], label))
     fig.tight_layout()
     fig.savefig(path, dpi=view["dpi"])
     plt.close(fig)
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("run_dir")
-    parser.add_argument("--times")
-    parser.add_argument("--phases", action="store_true")
-    parser.add_argument("-o", "--output")
+    parser = snapshot_parser(__doc__)
     parser.add_argument("--field", choices=["velocity", "pressure"], default="velocity")
     parser.add_argument("--vmax", type=float)
     parser.add_argument("--xlim")

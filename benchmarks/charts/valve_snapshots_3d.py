@@ -18,7 +18,6 @@ of valve_snapshots.py; --vmax tops the velocity scale, the displacement scale is
 over the snapshots drawn. --zlim=A,B (mm) crops the plane's z range. Writes OUT_DIR/snapshot3d_<instant>_t<time>.png
 (snapshot3d_t<time>.png for --times; default OUT_DIR: RUN_DIR/snapshots) and prints each path.
 """
-import argparse
 import os
 import sys
 
@@ -159,20 +158,13 @@ def draw(snap, label, asked, scales, view, path):
     ax = fig.add_subplot(grid[0, 2])
     image = draw_slice(ax, snap, scales["velocity"], view["zlim"])
     fig.colorbar(image, ax=ax, label="velocity magnitude [m/s]", fraction=0.05, pad=0.03, ticks=MaxNLocator(6))
-    notes = [label.replace("_", " ")] if label else []
-    if abs(snap.step.time - asked) > 1e-12:
-        notes.append(f"nearest output to {asked:g} s")
-    fig.suptitle(f"{view['case']}: t = {snap.step.time:.4f} s" + (f" ({', '.join(notes)})" if notes else ""))
+    fig.suptitle(valve_snapshots.instant_title(view["case"], snap.step.time, asked, label))
     fig.savefig(path, dpi=view["dpi"])
     plt.close(fig)
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("run_dir")
-    parser.add_argument("--times")
-    parser.add_argument("--phases", action="store_true")
-    parser.add_argument("-o", "--output")
+    parser = valve_snapshots.snapshot_parser(__doc__)
     parser.add_argument("--vmax", type=float)
     parser.add_argument("--angle", type=float, default=0.0)
     parser.add_argument("--zlim")

@@ -47,8 +47,11 @@ inline void expect_ranks_agree(const RankWindow& w) {
   for (int ranks : {2, 3}) {
     const auto many = run_on_ranks(w, ranks);
     ASSERT_EQ(many.at("step").size(), one.at("step").size()) << ranks << " ranks";
-    for (const char* iterations : {"nonlinear_iterations", "coupling_iterations"})
-      if (w.same_iterations) EXPECT_EQ(many.at(iterations), one.at(iterations)) << iterations << " on " << ranks;
+    for (const char* iterations : {"nonlinear_iterations", "coupling_iterations"}) {
+      if (w.same_iterations) {
+        EXPECT_EQ(many.at(iterations), one.at(iterations)) << iterations << " on " << ranks;
+      }
+    }
     for (const std::string& q : w.quantities) {
       ASSERT_TRUE(one.count(q) && many.count(q)) << "no column " << q;
       const std::vector<double>&a = many.at(q), &b = one.at(q);
