@@ -15,7 +15,7 @@ ContinuumMeshMotion::ContinuumMeshMotion(Mesh& mesh, const std::vector<char>& so
       assembler_(space_),
       matrix_(assembler_.new_matrix()),
       solver_(solver, {}, mesh.dim),
-      last_(space_.owned_map()) {
+      displacement_(space_.owned_map()) {
   const int d = mesh.dim;
   fluid::assemble_mesh_stiffness(mesh, assembler_, *matrix_);
   Assembler::finish(*matrix_);
@@ -37,21 +37,20 @@ void ContinuumMeshMotion::smooth_from(const std::vector<double>& base) {
   const int d = mesh_->dim;
   // g: the solid displacements, zero elsewhere (the fixed facets are at zero too). The guess
   // holds g at the solid dofs and the last move elsewhere (zero at the fixed facets as well).
-  la::Vector g(space_.owned_map()), b(space_.owned_map()), displacement(last_, Teuchos::Copy);
+  la::Vector g(space_.owned_map()), b(space_.owned_map());
   {
     auto gv = g.getDataNonConst(0);
-    auto xv = displacement.getDataNonConst(0);
+    auto xv = displacement_.getDataNonConst(0);
     for (int dof : solid_dofs_) {
       const std::size_t i = static_cast<std::size_t>(space_.node_vertex(dof / d)) * d + dof % d;
       gv[dof] = xv[dof] = mesh_->x[i] - base[i];
     }
   }
   elimination_->rhs(g, b);
-  last_iterations_ = solver_.solve(b, displacement).iterations;
-  last_.update(1.0, displacement, 0.0);
+  last_iterations_ = solver_.solve(b, displacement_).iterations;
 
   la::Vector ghosted(space_.overlap_map());
-  space_.to_ghosted(displacement, ghosted);
+  space_.to_ghosted(displacement_, ghosted);
   auto dv = ghosted.getData(0);
   for (int n = 0; n < space_.num_nodes(); ++n) {
     const std::size_t v = static_cast<std::size_t>(space_.node_vertex(n));

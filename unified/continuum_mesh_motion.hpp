@@ -58,7 +58,7 @@ class ContinuumMeshMotion {
   std::unique_ptr<DirichletElimination> elimination_;  ///< of the solid and the fixed dofs
   LinearSolver solver_;
   std::vector<int> solid_dofs_;  ///< owned dofs
-  la::Vector last_;              ///< the last move's displacement, the next solve's guess
+  la::Vector displacement_;      ///< the last move's, the next solve's guess
   int last_iterations_ = 0;
 };
 
