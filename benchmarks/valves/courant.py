@@ -10,22 +10,23 @@ Usage: courant.py RUN_DIR
 RUN_DIR holds the run's summary.json (the time step, settings.time.dt) and fields.xdmf.
 """
 import itertools
-import json
 import os
 import sys
 
 sys.dont_write_bytecode = True  # the source tree may be read-only
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "charts"))
 import numpy as np  # noqa: E402
+import valve_summary  # noqa: E402
 import xdmf_series  # noqa: E402
 
 
 def time_step(directory):
     path = os.path.join(directory, "summary.json")
     try:
-        with open(path) as f:
-            dt = json.load(f)["settings"]["time"]["dt"]
-    except (OSError, ValueError, KeyError, TypeError) as error:
+        dt = valve_summary.read(path)["settings"]["time"]["dt"]
+    except valve_summary.SummaryError as error:
+        raise xdmf_series.XdmfError(str(error))
+    except (KeyError, TypeError) as error:
         raise xdmf_series.XdmfError(f"{path}: no time step settings.time.dt ({error})")
     if not isinstance(dt, (int, float)) or dt <= 0:
         raise xdmf_series.XdmfError(f"{path}: settings.time.dt is {dt!r}, expected a positive number")
