@@ -15,9 +15,12 @@ json case_identity(const json& settings) {
   for (const char* section : {"fluid", "coupling"})
     if (id.contains(section) && id[section].is_object())
       for (const char* key : {"reference", "reference_source"}) id[section].erase(key);
+  // Where a step's iteration starts and when it refreshes its Jacobian change the path to the
+  // step's solution, not the solution (to the tolerance, which stays part of the identity).
   for (const char* section : {"unified", "coupling"})
     if (id.contains(section) && id[section].is_object())
-      for (const char* key : {"checkpoint_interval", "restart", "restart_new_dt", "start"}) id[section].erase(key);
+      for (const char* key : {"checkpoint_interval", "restart", "restart_new_dt", "start", "refactor_contraction"})
+        id[section].erase(key);
   return id;
 }
 

@@ -106,7 +106,7 @@ void LinearSolver::Impl::setup_preconditioner(const RCP<const la::CrsMatrix>& m,
       if (!teko)
         teko = std::make_unique<TekoPreconditioner>(options.block_sizes, options.teko, options.teko_inverse,
                                                     options.fill_level);
-      teko->set_operator(m, same_object);
+      teko->set_operator(m, same_graph, same_object);
       return;
     default:
       // Ifpack2 drops its symbolic setup whenever the matrix object changes, so only an

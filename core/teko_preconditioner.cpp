@@ -62,6 +62,10 @@ ParameterList default_library(int fill_level, int velocity_components) {
     smoother.set("relaxation: fix tiny diagonal entries", true);
     entry.set("coarse: max size", 1000);
     entry.set("aggregation: drop tol", 0.02);
+    // A Jacobian on the same graph (the next chord refresh, the next step) keeps the
+    // aggregates: with the graph fixed, a rebuild is then only the Galerkin products and the
+    // smoothers, not the aggregation.
+    entry.set("reuse: type", std::string("tP"));
     // Amesos2's distributed coarse solve is wrong as packaged (core/linear_solver.hpp);
     // overlapping Schwarz with exact per-rank solves is exact on one rank and close on more.
     entry.set("coarse: type", std::string("SCHWARZ"));
@@ -127,23 +131,25 @@ TekoPreconditioner::TekoPreconditioner(std::vector<int> blocks, const ParameterL
 
 TekoPreconditioner::~TekoPreconditioner() = default;
 
-void TekoPreconditioner::set_operator(const RCP<const la::CrsMatrix>& matrix, bool same_object) {
+void TekoPreconditioner::set_operator(const RCP<const la::CrsMatrix>& matrix, bool same_graph, bool same_object) {
   Impl& s = *impl_;
   const int per_node = std::accumulate(s.blocks.begin(), s.blocks.end(), 0);
   if (matrix->getNodeNumRows() % per_node != 0)
     throw std::runtime_error("solver: the Teko block layout has " + std::to_string(per_node) +
                              " unknowns per node, but a rank owns " + std::to_string(matrix->getNodeNumRows()) +
                              " rows, not a multiple of it");
-  // Teko copies the matrix into its blocks; a value change in place only needs them
-  // refreshed, and the inverse rebuilt from them.
-  if (s.strided.is_null() || !same_object) {
+  // Teko copies the matrix into its blocks. On the same graph the blocks are refreshed (a
+  // new matrix object needs its content replaced) and the inverse is rebuilt on Teko's kept
+  // state, where each block's inverse may reuse what depends on the graph only.
+  if (s.strided.is_null() || !same_graph) {
     s.strided = Teuchos::rcp(new Teko::TpetraHelpers::StridedTpetraOperator(s.blocks, matrix));
     s.preconditioner = Teuchos::rcp(new Teko::TpetraHelpers::InverseFactoryOperator(s.inverse));
     s.preconditioner->buildInverseOperator(Teuchos::rcp_static_cast<const la::Operator>(s.strided));
-  } else {
-    s.strided->RebuildOps();
-    s.preconditioner->rebuildInverseOperator(Teuchos::rcp_static_cast<const la::Operator>(s.strided));
+    return;
   }
+  if (same_object) s.strided->RebuildOps();
+  else s.strided->SetContent(s.blocks, matrix);
+  s.preconditioner->rebuildInverseOperator(Teuchos::rcp_static_cast<const la::Operator>(s.strided));
 }
 
 RCP<const la::Operator> TekoPreconditioner::op() const { return impl_->preconditioner; }

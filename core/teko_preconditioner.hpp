@@ -31,9 +31,10 @@ class TekoPreconditioner {
                      int fill_level);
   ~TekoPreconditioner();
 
-  /// Builds the preconditioner for `matrix`; with `same_object` (values changed in place)
-  /// Teko rebuilds from the blocks it already extracted.
-  void set_operator(const Teuchos::RCP<const la::CrsMatrix>& matrix, bool same_object);
+  /// Builds the preconditioner for `matrix`. On the graph of the last one (`same_graph`)
+  /// Teko rebuilds on its kept state, from the blocks it already extracted where the values
+  /// changed in place (`same_object`).
+  void set_operator(const Teuchos::RCP<const la::CrsMatrix>& matrix, bool same_graph, bool same_object);
 
   /// The preconditioner as an operator (an approximation of the inverse), for Belos.
   Teuchos::RCP<const la::Operator> op() const;

@@ -141,7 +141,9 @@ class Loop {
           fmt::format("{}: {} carries no case identity (not written by this time loop); "
                       "it cannot be checked against this case, so it is not resumed",
                       key, settings_.restart));
-    if (const std::string d = identity_differences(run.at("case"), settings_.identity); !d.empty())
+    // The written identity passes through case_identity again, so that a key freed since
+    // (one that moves nothing) does not refuse an older checkpoint.
+    if (const std::string d = identity_differences(case_identity(run.at("case")), settings_.identity); !d.empty())
       throw std::runtime_error(fmt::format("{}: {} was written for another case: {}", key, settings_.restart, d));
   }
 

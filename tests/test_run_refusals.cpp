@@ -75,6 +75,16 @@ TEST(RunRefusals, ACheckpointOfAnotherMaterial) {
   EXPECT_EQ(fsilab::test::read_json(dir / "summary.json").at("status"), "failed");
 }
 
+// The refusal is for what moves the solution: the chord's refresh policy only changes the
+// path to each step's solution, so a checkpoint resumes under another one.
+TEST(RunRefusals, NotACheckpointUnderAnotherChordPolicy) {
+  const fs::path dir = scratch("other-chord");
+  const Result r = run_fsilab(fmt::format("{} --end 1 --set unified.refactor_contraction=0.5 --set unified.restart={} -o {}",
+                                          fsi1, checkpoint().string(), dir.string()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("step 3 "), std::string::npos) << "no resumed step:\n" << r.output;
+}
+
 TEST(RunRefusals, ACheckpointOfAnotherMesh) {
   const Result r = run_fsilab(fmt::format("{} --end 1 --level 1 --strategy unified --set unified.restart={} -o {}",
                                           fsi1_any, checkpoint().string(), scratch("other-mesh").string()));

@@ -78,21 +78,33 @@ RCP<const la::Map> dof_map() {
   return Teuchos::rcp(new la::Map(3 * grid * grid, Teuchos::ArrayView<const la::GlobalOrdinal>(dofs), 0, comm));
 }
 
-RCP<la::CrsMatrix> build(const Oseen& oseen, RCP<la::CrsMatrix> on = Teuchos::null) {
-  auto map = dof_map();
-  const bool fresh = on.is_null();
-  if (fresh) on = Teuchos::rcp(new la::CrsMatrix(map, 9));
-  else on->resumeFill();
+/// The values of `oseen` into `on`: inserted into a fresh matrix, or replacing those of a
+/// matrix whose graph is fixed.
+void fill(const Oseen& oseen, la::CrsMatrix& on, bool insert) {
   std::vector<la::GlobalOrdinal> cols;
   std::vector<double> vals;
-  for (la::GlobalOrdinal g : map->getNodeElementList()) {
+  for (la::GlobalOrdinal g : on.getRowMap()->getNodeElementList()) {
     oseen.row(g, cols, vals);
     const Teuchos::ArrayView<const la::GlobalOrdinal> c(cols);
     const Teuchos::ArrayView<const double> v(vals);
-    if (fresh) on->insertGlobalValues(g, c, v);
-    else on->replaceGlobalValues(g, c, v);
+    if (insert) on.insertGlobalValues(g, c, v);
+    else on.replaceGlobalValues(g, c, v);
   }
-  on->fillComplete();
+  on.fillComplete();
+}
+
+RCP<la::CrsMatrix> build(const Oseen& oseen, RCP<la::CrsMatrix> on = Teuchos::null) {
+  const bool fresh = on.is_null();
+  if (fresh) on = Teuchos::rcp(new la::CrsMatrix(dof_map(), 9));
+  else on->resumeFill();
+  fill(oseen, *on, fresh);
+  return on;
+}
+
+/// A new matrix on `A`'s graph: what each Newton assembly hands the solver.
+RCP<la::CrsMatrix> build_on_graph(const Oseen& oseen, const la::CrsMatrix& A) {
+  auto on = Teuchos::rcp(new la::CrsMatrix(A.getCrsGraph()));
+  fill(oseen, *on, false);
   return on;
 }
 
@@ -165,6 +177,31 @@ TEST(TekoPreconditioner, NewValuesInPlaceAreTheNewOperator) {
   EXPECT_TRUE(again.stats.converged) << again.stats.message;
   EXPECT_LT(again.error, 1e-6);
   EXPECT_EQ(again.stats.iterations, first.stats.iterations);
+}
+
+// Each Newton assembly is a new matrix on the same graph. The AMG blocks then keep their
+// aggregates and rebuild the rest, which must precondition the new values about as well as
+// a fresh build: the aggregates depend on the graph and, through the dropping, weakly on the
+// values.
+TEST(TekoPreconditioner, ANewMatrixOnTheSameGraphKeepsTheAggregatesAndItsQuality) {
+  const std::string amg = R"({"method": "GMRES", "restart": 200, "tolerance": 1e-9, "max iterations": 600,
+                              "preconditioner": "Teko", "teko inverse": "SIMPLEC-AMG"})";
+  const auto A = build(Oseen{});
+  LinearSolver reused = make(amg);
+  reused.set_operator(A);
+  solve(reused, A);
+  const auto B = build_on_graph(Oseen{0.02, 0.1}, *A);
+  reused.set_operator(B);
+  const Outcome again = solve(reused, B);
+  LinearSolver fresh = make(amg);
+  fresh.set_operator(B);
+  const Outcome first = solve(fresh, B);
+  if (fsilab::test::world_rank() == 0)
+    std::cout << "  SIMPLEC-AMG on new values: " << again.stats.iterations << " iterations rebuilt on the kept "
+              << "aggregates, " << first.stats.iterations << " built afresh\n";
+  EXPECT_TRUE(again.stats.converged) << again.stats.message;
+  EXPECT_LT(again.error, 1e-6);
+  EXPECT_LE(again.stats.iterations, first.stats.iterations + first.stats.iterations / 4 + 1);
 }
 
 // A case's own entry, here plain SIMPLE (the velocity block's diagonal in the Schur
