@@ -4,8 +4,10 @@ description: >-
   cylinder with the flag held rigid. The inflow is ramped up by (1 - cos(pi t/2))/2 over
   the first 2 s, then the run continues until the shedding is periodic; drag and lift are
   reported as mean, amplitude and frequency over the last full period, against the featflow
-  reference (drag 439.45 +- 5.6183, lift -11.893 +- 437.81, 4.3956 Hz). A coarse mesh starts
-  shedding late or not at all: raise --level.
+  reference (drag 439.45 +- 5.6183, lift -11.893 +- 437.81, 4.3956 Hz). The wake sheds only
+  with a light stabilization: at kappa1 = kappa2 = 1 the streamline diffusion and the grad-div
+  term hold it steady, and lowering either alone does not free it (benchmarks/RESULTS.md,
+  "CFD3 sheds once both stabilizations are light").
 problem: fluid
 
 geometry:
@@ -13,11 +15,11 @@ geometry:
   dim: 2
   level: 0
   regions: [fluid]
-  parameters: {h: 0.04, h_body: 0.008}
+  parameters: {h: 0.02, h_body: 0.002}   # graded: 12,329 cells, fine at the cylinder and flag
 
 time:
   dt: 0.005                   # s: about 45 steps per shedding period
-  end: 8.0                    # s
+  end: 12.0                   # s: periodic from about 9 s
 
 fluid:
   rho: 1000.0                 # kg/m^3
@@ -29,6 +31,7 @@ fluid:
     waveform: cosine-ramp
     period: 2.0               # s
   nonlinear: {method: newton, tolerance: 1.0e-6, max_iterations: 15}
+  stabilization: {kappa1: 0.05, kappa2: 0.05}
   no_slip: [walls, cylinder, interface]
   outflow: [outlet]
   body: [cylinder, interface]
