@@ -19,7 +19,7 @@ geometry:
 
 time:
   dt: 0.005                   # s: about 45 steps per shedding period
-  end: 12.0                   # s: periodic from about 9 s
+  end: 12.0                   # s: periodic from about 8 s
 
 fluid:
   rho: 1000.0                 # kg/m^3
