@@ -10,7 +10,7 @@ geometry:
   file: ../../geometry/schaefer_turek.geo
   dim: 2
   level: 0
-  parameters: {h: 0.04, h_body: 0.008}
+  parameters: {h: 0.02, h_body: 0.002}   # graded: 7,588 cells
 
 time:
   dt: 0.01                    # s: about 33 steps per shedding period
@@ -26,6 +26,7 @@ fluid:
     waveform: cosine-ramp
     period: 1.0               # s
   nonlinear: {method: newton, tolerance: 1.0e-6, max_iterations: 15}
+  stabilization: {kappa1: 0.05, kappa2: 0.05}   # as CFD3's: at 1 the wake barely sheds
   no_slip: [walls, cylinder]
   outflow: [outlet]
   body: [cylinder]
