@@ -5,9 +5,7 @@ and a table in which no strategy has two meshes is refused.
 
 Run by ctest as cost_growth_chart (label unit): /usr/bin/python3 tests/test_cost_growth_chart.py
 """
-import contextlib
 import csv
-import io
 import os
 import sys
 import tempfile
@@ -16,6 +14,7 @@ import unittest
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "benchmarks", "charts"))
 import cost_growth  # noqa: E402
+from chart_main import run_main  # noqa: E402
 
 
 def write_table(path, rows):
@@ -27,10 +26,7 @@ def write_table(path, rows):
 
 
 def run(argv):
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        status = cost_growth.main(argv)
-    return status, out.getvalue(), err.getvalue()
+    return run_main(cost_growth.main, argv)
 
 
 class CostGrowth(unittest.TestCase):

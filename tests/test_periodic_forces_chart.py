@@ -5,8 +5,6 @@ a history or without a lift column is refused with the file named.
 
 Run by ctest as periodic_forces_chart (label unit): /usr/bin/python3 tests/test_periodic_forces_chart.py
 """
-import contextlib
-import io
 import json
 import math
 import os
@@ -17,6 +15,7 @@ import unittest
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "benchmarks", "charts"))
 import periodic_forces  # noqa: E402
+from chart_main import run_main  # noqa: E402
 
 
 def write_run(d, columns=("time", "drag", "lift")):
@@ -35,10 +34,7 @@ def write_run(d, columns=("time", "drag", "lift")):
 
 
 def run(argv):
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        status = periodic_forces.main(argv)
-    return status, out.getvalue(), err.getvalue()
+    return run_main(periodic_forces.main, argv)
 
 
 class PeriodicForces(unittest.TestCase):

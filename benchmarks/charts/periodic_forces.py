@@ -13,7 +13,8 @@ import json
 import os
 import sys
 
-import matplotlib
+sys.dont_write_bytecode = True  # the source tree may be read-only
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
