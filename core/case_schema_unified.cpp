@@ -70,6 +70,13 @@ void add_unified_iteration_keys(Schema& s) {
           "incompressible solid (the paper's leaflets): the solid cells share the pressure and div u = 0, "
           "their stress the incompressible neo-Hookean of solid.mu minus p I (the law's volumetric part and "
           "lambda or nu dropped); false: the law's own stress, compressible, the pressure the fluid's");
+  s.number("unified.solid_volume_penalty")
+      .default_to(0.0)
+      .at_least(0)
+      .describe(
+          "with solid_incompressible: the bulk modulus kappa [Pa] of a penalty kappa/2 (J-1)^2 on each solid "
+          "cell, which holds the cells' volumes where the P1 constraint, shared with the fluid at the "
+          "interface, does not (leaflets one or two cells thick); zero at J = 1 (0: none)");
   s.string("unified.solid_stress")
       .default_to("deformation-gradient")
       .one_of({"deformation-gradient", "rate"})

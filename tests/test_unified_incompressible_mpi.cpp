@@ -6,6 +6,8 @@
 //   tolerance (the 2D midpoint constraint is exact in det F), each cell's det F stays near 1
 //   (P1–P1 imposes the constraint weakly, per vertex), while the same block with the option
 //   off — a compressible neo-Hookean law, nu = 0.3 — changes its volume by percents;
+// * a volume penalty (unified.solid_volume_penalty) holds each cell's det F closer to 1, and
+//   the stiffening it adds falls with h;
 // * a pure-shear stretch (the top pulled at a constant speed, the right side free) gives
 //   det F = 1, the deviatoric stress mu dev(B) of the incompressible neo-Hookean law, and the
 //   pressure that leaves the free side without traction;
@@ -144,14 +146,17 @@ struct BlockResult {
 };
 
 /// A unit block clamped at its base, under gravity (down and sideways), all cells solid.
-BlockResult loaded_block(MPI_Comm comm, bool incompressible, bool rate_form = false) {
-  Mesh mesh = square_on(comm, 0.125);
+/// `volume_penalty`: unified.solid_volume_penalty, as a multiple of mu.
+BlockResult loaded_block(MPI_Comm comm, bool incompressible, bool rate_form = false, double volume_penalty = 0.0,
+                         double h = 0.125) {
+  Mesh mesh = square_on(comm, h);
   const double mu = 10.0, lambda = 15.0, rho = 1.0, k = 0.05;  // nu = 0.3
   unified::UnifiedSettings settings;
   settings.tolerance = 1e-10;
   settings.max_cut_backs = 0;
   settings.solid_incompressible = incompressible;
   settings.rate_form = rate_form;
+  settings.solid_volume_penalty = volume_penalty * mu;
   unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{},
                                {solid::make_material("neo-hookean", mu, lambda), rho, {1.0, -4.0}}, settings, {},
                                test::direct_solver());
@@ -300,6 +305,30 @@ StretchResult pure_shear(bool incompressible, bool rate_form = false, double k =
 }
 
 }  // namespace
+
+// The volume penalty (unified.solid_volume_penalty) holds each cell's det F where the weak
+// constraint lets it go (the clamped corners). A penalty on P1 cells stiffens them (a mild
+// locking), and because it vanishes at J = 1 that stiffening is a discretization error that
+// falls with h: the block's sag moves by O(h) (measured 11 %, 5.9 %, 2.7 % at h 1/8, 1/16,
+// 1/32 with 10 mu; the plain constraint's own error is 4 %, 1.3 %, 0.3 %).
+TEST(UnifiedIncompressible, VolumePenaltyHoldsEachCellAndItsStiffeningFallsWithH) {
+  std::vector<double> sag_change;
+  for (double h : {0.125, 0.0625}) {
+    const BlockResult plain = loaded_block(MPI_COMM_WORLD, true, false, 0.0, h),
+                      held = loaded_block(MPI_COMM_WORLD, true, false, 10.0, h);
+    if (world_rank() == 0)
+      for (const auto& [name, r] : {std::pair{"no penalty   ", plain}, std::pair{"penalty 10 mu", held}})
+        std::printf("  h %.4f %s: |dV|/V %.2e, |det F - 1| median %.2e max %.2e, corner (%.4e, %.4e), Newton %s\n", h,
+                    name, r.volume_change, r.det_median, r.det_error, r.corner[0], r.corner[1],
+                    joined(r.iterations).c_str());
+    EXPECT_LT(held.volume_change, 1e-12);
+    EXPECT_LT(held.det_error, 0.5 * plain.det_error);
+    EXPECT_LT(held.det_median, plain.det_median);
+    for (int its : held.iterations) EXPECT_LE(its, 6);
+    sag_change.push_back(std::abs(held.corner[1] - plain.corner[1]) / std::abs(plain.corner[1]));
+  }
+  EXPECT_LT(sag_change[1], 0.6 * sag_change[0]);
+}
 
 TEST(UnifiedIncompressible, PureShearGivesTheDeviatoricStressAndItsPressure) {
   const StretchResult on = pure_shear(true), off = pure_shear(false);

@@ -47,6 +47,11 @@ UnifiedSettings unified_settings(const json& u) {
         "unified.solid_stress is 'rate': the rate form (7) is the incompressible neo-Hookean response, so the case "
         "needs unified.solid_incompressible: true (or unified.solid_stress: deformation-gradient for a "
         "compressible law)");
+  s.solid_volume_penalty = u.at("solid_volume_penalty");
+  if (s.solid_volume_penalty > 0.0 && (!s.solid_incompressible || s.rate_form))
+    throw std::runtime_error(
+        "unified.solid_volume_penalty is set: it adds to the incompressible solid's deformation-gradient law, so the "
+        "case needs unified.solid_incompressible: true and unified.solid_stress: deformation-gradient");
   return s;
 }
 

@@ -94,6 +94,13 @@ struct UnifiedSettings {
   /// law's shear modulus minus p I (solid_pressure.hpp). Off: the law's own stress, the
   /// pressure zero where no fluid cell reaches.
   bool solid_incompressible = false;
+  /// With solid_incompressible: the bulk modulus kappa of a penalty kappa/2 (J - 1)^2 added to
+  /// the solid's energy. The P1 constraint holds one weighted sum of cell volumes per vertex,
+  /// and at the interface that sum is shared with the fluid's cells, so a leaflet one or two
+  /// cells thick, all of whose vertices are on the interface, has no constraint of its own
+  /// and its cells' volumes drift; the penalty holds each cell's. It vanishes where J = 1, so
+  /// it leaves an incompressible motion, and with it the continuous problem, unchanged.
+  double solid_volume_penalty = 0.0;
   /// The solid stress as the paper's rate form (7), tau carried per cell (rate_form_cell.hpp),
   /// instead of a law evaluated at F (path (b)). Needs solid_incompressible: (7) is the
   /// deviatoric neo-Hookean response of the law's shear modulus, the pressure the rest.

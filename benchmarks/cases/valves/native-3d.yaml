@@ -81,6 +81,11 @@ valve:
 unified:
   solid_incompressible: true
   solid_stress: deformation-gradient
+  # The leaflets are one or two cells thick, so every solid vertex is on the interface and the
+  # P1 constraint there is shared with the fluid's cells: without a penalty the leaflets gain
+  # 13 % of their volume by 0.04 s and lose 25 % by the contact, where the bases invert. 10 mu_s
+  # holds each cell within 3 % (benchmarks/RESULTS.md, "The leaflets keep their volume").
+  solid_volume_penalty: 1.0e6
   quality_threshold: 0.75
   quality_steps: 8
   max_cut_backs: 5
