@@ -13,7 +13,10 @@ volatile std::sig_atomic_t received = 0;
 
 extern "C" void record_signal(int signal) { received = signal; }
 
-constexpr int handled[] = {SIGINT, SIGTERM};
+// SIGUSR1 because mpirun forwards it to every rank and waits, where it answers SIGTERM with
+// SIGKILL a second later, before a 3D step is done.
+constexpr int handled[] = {SIGINT, SIGTERM, SIGUSR1};
+constexpr int handled_count = sizeof handled / sizeof handled[0];
 
 }  // namespace
 
@@ -26,11 +29,11 @@ InterruptHandlers::InterruptHandlers() {
   // SA_RESETHAND: the second signal takes the default action and ends the process;
   // SA_RESTART: a system call under way (MPI, HDF5 I/O) resumes instead of failing with EINTR.
   action.sa_flags = SA_RESETHAND | SA_RESTART;
-  for (int i = 0; i < 2; ++i) ::sigaction(handled[i], &action, &previous_[i]);
+  for (int i = 0; i < handled_count; ++i) ::sigaction(handled[i], &action, &previous_[i]);
 }
 
 InterruptHandlers::~InterruptHandlers() {
-  for (int i = 0; i < 2; ++i) ::sigaction(handled[i], &previous_[i], nullptr);
+  for (int i = 0; i < handled_count; ++i) ::sigaction(handled[i], &previous_[i], nullptr);
 }
 
 int agreed_interrupt(MPI_Comm comm) {
@@ -43,6 +46,7 @@ Interrupted::Interrupted(int signal, long step, double time, std::string checkpo
     : std::runtime_error(fmt::format("{} after step {} (t = {:.6g}); checkpoint {}",
                                      signal == SIGINT    ? "SIGINT"
                                      : signal == SIGTERM ? "SIGTERM"
+                                     : signal == SIGUSR1 ? "SIGUSR1"
                                                          : "signal",
                                      step, time, checkpoint)),
       signal_(signal),

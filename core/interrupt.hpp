@@ -1,5 +1,5 @@
 #pragma once
-/// SIGINT and SIGTERM ask a time loop to stop at a step boundary instead of ending the
+/// SIGINT, SIGTERM and SIGUSR1 ask a time loop to stop at a step boundary instead of ending the
 /// process at once: a killed ten-hour run then leaves a checkpoint of its last step and a
 /// summary that says how to go on. The handler only records the signal; the loop polls it
 /// once per step, on all ranks together (a signal reaches the ranks of an MPI job at
@@ -7,6 +7,10 @@
 ///
 /// A second signal of the same kind ends the process at once (the handler gives way to the
 /// default action after the first): a user who presses Ctrl-C twice abandons the step under way.
+///
+/// Under mpirun, SIGUSR1 is the signal to send to mpirun itself: Open MPI forwards it to every
+/// rank and waits for them, whereas it answers SIGTERM by sending the ranks SIGTERM and then,
+/// a second later (odls_base_sigkill_timeout), SIGKILL, which a step of seconds does not survive.
 
 #include <mpi.h>
 
@@ -26,7 +30,7 @@ class InterruptHandlers {
   InterruptHandlers& operator=(const InterruptHandlers&) = delete;
 
  private:
-  struct ::sigaction previous_[2];
+  struct ::sigaction previous_[3];  ///< SIGINT, SIGTERM, SIGUSR1
 };
 
 /// The signal number received on any rank since the handlers were installed, or 0

@@ -1,4 +1,4 @@
-// SIGINT and SIGTERM to a running unified solver, on 1 and 2 ranks (support/interrupted_run.hpp).
+// SIGINT and SIGTERM to a running unified solver, on 1 and 2 ranks, and SIGUSR1 to mpirun (support/interrupted_run.hpp).
 // Runs the fsilab binary (FSILAB_BINARY), so CMake builds it first.
 #include "support/interrupted_run.hpp"
 
@@ -12,4 +12,9 @@ TEST(InterruptResume, UnifiedSigintOneRank) {
 
 TEST(InterruptResume, UnifiedSigtermTwoRanks) {
   expect_resume_equals_whole_run({"unified", "0.1", "2.5", 2, SIGTERM}, "unified-np2");
+}
+
+// mpirun forwards SIGUSR1 to its ranks and waits for them (core/interrupt.hpp).
+TEST(InterruptResume, UnifiedSigusr1ToMpirunTwoRanks) {
+  expect_resume_equals_whole_run({"unified", "0.1", "2.5", 2, SIGUSR1, true}, "unified-np2-usr1");
 }

@@ -1,4 +1,4 @@
-// A run stopped by SIGINT or SIGTERM finishes the step under way, leaves a checkpoint of it
+// A run stopped by SIGINT, SIGTERM or SIGUSR1 (to mpirun, which forwards it) finishes the step under way, leaves a checkpoint of it
 // and a summary with status "interrupted" and the command that resumes it, and exits with
 // 128 + the signal; running that command completes the run, and its history equals the
 // uninterrupted run's bitwise in every column but the timings. Real signals to real
@@ -31,6 +31,7 @@ struct Setup {
   std::string strategy, dt, end;
   int ranks;
   int signal;
+  bool to_launcher = false;  ///< signal mpirun itself rather than its ranks
 };
 
 // A clean environment: this test process is an MPI singleton, whose variables would make a
@@ -92,7 +93,7 @@ inline void expect_resume_completes_the_whole_run(const std::string& resume, con
 /// terminal or a batch system does) once `dir`'s history has `after` rows, and returns the
 /// launcher's exit status.
 inline int signalled_run(const std::string& command, int ranks, const fs::path& dir, long after, int signal,
-                         std::chrono::milliseconds poll, std::chrono::seconds timeout) {
+                         std::chrono::milliseconds poll, std::chrono::seconds timeout, bool to_launcher = false) {
   const pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
@@ -103,7 +104,7 @@ inline int signalled_run(const std::string& command, int ranks, const fs::path& 
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (rows(dir / "history.csv") < after && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(poll);
-  if (ranks > 1)  // the ranks themselves, not mpirun (which would kill them after a grace period)
+  if (ranks > 1 && !to_launcher)  // the ranks themselves: mpirun answers SIGTERM with SIGKILL a second later
     std::system(fmt::format("pkill -{} -P {} -f fsilab", signal, pid).c_str());
   else kill(pid, signal);
   int status = 0;
@@ -117,7 +118,7 @@ inline int interrupted_run(const Setup& s, const fs::path& dir, long after) {
   const std::string command =
       launcher(s.ranks) + FSILAB_BINARY + " " + arguments(s, dir) + " > " + (dir.string() + ".log") + " 2>&1";
   return signalled_run(command, s.ranks, dir, after, s.signal, std::chrono::milliseconds(20),
-                       std::chrono::seconds(300));
+                       std::chrono::seconds(300), s.to_launcher);
 }
 
 inline void expect_resume_equals_whole_run(const Setup& s, const std::string& tag) {
