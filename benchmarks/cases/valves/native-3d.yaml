@@ -6,9 +6,9 @@ description: >-
   outflow tract below and the ascending aorta above (benchmarks/geometry/native_valve_3d.geo
   states what is assumed). The physics is the 2D section's (native-2d) but for a softer
   tissue: blood entering as plug flow with one heart cycle's waveform along the inlet's normal
-  (+z), incompressible neo-Hookean leaflets of mu_s 100 kPa (the 2D section's 1 MPa leaves
-  the curved 3D leaflets within 2 mm of open; the paper's --set solid.mu=3.3e9 --set
-  solid.rho=1000),
+  (+z), incompressible neo-Hookean leaflets of mu_s 20 kPa whose cells keep their volume (at
+  100 kPa they then stay within 2.9 mm of the open position and do not close; the paper's
+  --set solid.mu=3.3e9 --set solid.rho=1000),
   a closing surface across the orifice at the leaflets' free edges whose upstream cells switch
   to solid at contact (paper §3.6), released at the next systole. The default mesh has about
   33k vertices (the paper's coarsest: 37,631); geometry.parameters h 0.006, h_valve 0.0025,
@@ -49,7 +49,7 @@ fluid:
 solid:
   law: incompressible-neo-hookean
   rho: 1060.0
-  mu: 1.0e5                   # 1 MPa does not close the valve in 3D (benchmarks/RESULTS.md)
+  mu: 2.0e4                   # 100 kPa does not close the valve in 3D (benchmarks/RESULTS.md)
   nu: 0.49
   clamped: [annulus]          # the leaflets' attachment, where P_c cuts them
   scheme: generalized-alpha
@@ -84,8 +84,9 @@ unified:
   # The leaflets are one or two cells thick, so every solid vertex is on the interface and the
   # P1 constraint there is shared with the fluid's cells: without a penalty the leaflets gain
   # 13 % of their volume by 0.04 s and lose 25 % by the contact, where the bases invert. 10 mu_s
-  # holds each cell within 3 % (benchmarks/RESULTS.md, "The leaflets keep their volume").
-  solid_volume_penalty: 1.0e6
+  # holds each cell within 3 %, and the motion is the same from 1 to 10 mu_s
+  # (benchmarks/RESULTS.md, "The leaflets keep their volume").
+  solid_volume_penalty: 2.0e5
   quality_threshold: 0.75
   quality_steps: 8
   max_cut_backs: 5
