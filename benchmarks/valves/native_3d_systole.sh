@@ -3,9 +3,9 @@
 # unified solver on two meshes, the quick one (about 11k vertices) on one rank and the case's
 # default (about 33k; the paper's coarsest is 37,631) on two, each to END seconds; then the
 # history chart and the snapshots of each run, and the mesh study's table of the contact time
-# and the phases (benchmarks/valves/mesh_study.py, stdout). Further options go to both runs:
-# the recorded contact used `--set solid.mu=2.0e4` (at the case's 1 MPa the leaflets move
-# 2 mm and never close; benchmarks/RESULTS.md, "The native root in 3D through systole").
+# and the phases (benchmarks/valves/mesh_study.py, stdout). Further options go to both runs
+# (the case's leaflets are 20 kPa with their cells' volume held; at 100 kPa they then never
+# close: benchmarks/RESULTS.md, "The leaflets keep their volume").
 # A stopped run resumes from its last checkpoint: rerun with RESUME=1.
 #
 #   benchmarks/valves/native_3d_systole.sh [FSILAB] [DIR] [END] [--set KEY=VALUE ...]
