@@ -3,6 +3,7 @@
 #include "core/case_identity.hpp"
 #include "core/checkpoint_cadence.hpp"
 #include "core/interrupt.hpp"
+#include "core/lone_failure.hpp"
 #include "core/progress.hpp"
 #include "core/quantity.hpp"
 
@@ -159,6 +160,9 @@ class Loop {
       const std::string cause = fmt::format("step {} (t = {}): {}", n, t, e.what());
       keep_last_good(n - 1);
       throw Diverged(cause);
+    } catch (const std::exception& e) {
+      agree_on_failure_or_abort(e, n, t, record_.comm());
+      throw;
     }
     series_.add(t, quantities);
     row.values.insert(row.values.begin(), quantities.begin(), quantities.end());
