@@ -332,7 +332,10 @@ nonlinear::Problem UnifiedContinuum::step_problem(la::Vector& w_ghosted, const l
 
 UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
   const DirichletBC bc = dirichlet(t, k);
-  if (bc.dofs != dirichlet_dofs_) {  // a condition switched on or off, or a hold: another Jacobian
+  // A condition switched on or off, or a hold: another Jacobian. The dofs are each rank's own,
+  // and the inflow's stop may touch one rank's only, so the ranks decide together: a rank that
+  // alone assembled a Jacobian would meet the others' residual export with its matrix's.
+  if (any_rank(bc.dofs != dirichlet_dofs_, mesh_->comm)) {
     reuse_ = FactorizationReuse(settings_.refactor_contraction);
     dirichlet_dofs_ = bc.dofs;
   }
