@@ -4,9 +4,11 @@ fluid mesh's minimum quality over the segment, the flag's swing over the segment
 (half the range of uy_A, and the drag's mean over it: a growing or decaying swing of a settled
 flutter is energy the scheme adds or takes), the stress-state drift (unified: the largest
 |F - F(geometry)| over the solid cells at the segment's end), the iterations and the CPU
-seconds. A segment not yet finished shows the rows written so far.
+seconds. A segment not yet finished shows the rows written so far. With --chart PNG it also
+draws uy_A and the fluid mesh's minimum quality against time, one colour per strategy: a swing
+that holds its envelope over 20 s is the picture of a scheme that neither adds nor takes energy.
 
-    /usr/bin/python3 benchmarks/reliability/soak_report.py [DIR]
+    /usr/bin/python3 benchmarks/reliability/soak_report.py [DIR] [--chart PNG]
 """
 import csv
 import json
@@ -70,6 +72,42 @@ def report(directory):
     return "\n".join(out) + "\n"
 
 
+def chart(directory, png):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax_u, ax_q) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True, height_ratios=[3, 1])
+    for name in sorted(os.listdir(directory)):
+        path = os.path.join(directory, name, "history.csv")
+        if not os.path.isfile(path):
+            continue
+        rows = history(path)
+        t = [r["time"] for r in rows]
+        label = name.replace("fsi3-l1-", "")
+        ax_u.plot(t, [r["uy_A"] * 1e3 for r in rows], lw=0.4, label=label)
+        ax_q.plot(t, [r["min_quality"] for r in rows], lw=0.8, label=label)
+    ax_u.set_ylabel("uy_A [mm]")
+    ax_u.set_title("FSI3 level 1 soak")
+    ax_u.legend(loc="lower left")
+    ax_q.set_ylabel("min quality")
+    ax_q.set_xlabel("time [s]")
+    for ax in (ax_u, ax_q):
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    print(f"soak_report.py: wrote {png}")
+
+
 if __name__ == "__main__":
-    text = report(sys.argv[1] if len(sys.argv) > 1 else "out/soak")
-    print(text)
+    args = sys.argv[1:]
+    png = None
+    if "--chart" in args:
+        at = args.index("--chart")
+        png = args[at + 1]
+        del args[at:at + 2]
+    directory = args[0] if args else "out/soak"
+    print(report(directory))
+    if png:
+        chart(directory, png)
