@@ -85,6 +85,8 @@ set_tests_properties(cost_growth_chart PROPERTIES LABELS unit)
 # The drag-and-lift chart of a periodic run (benchmarks/charts/periodic_forces.py), on a synthetic run.
 add_test(NAME periodic_forces_chart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_periodic_forces_chart.py)
 set_tests_properties(periodic_forces_chart PROPERTIES LABELS unit)
+add_test(NAME soak_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_soak_report.py)
+set_tests_properties(soak_report PROPERTIES LABELS unit)
 # The 3D valve pictures (benchmarks/charts/plane_slice.py, valve_snapshots_3d.py): a plane's cut of
 # a cube's tetrahedra against the cross-section, and a synthetic 3D run drawn.
 add_test(NAME valve_snapshots_3d COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_valve_snapshots_3d.py)
