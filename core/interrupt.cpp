@@ -17,6 +17,7 @@ extern "C" void record_signal(int signal) { received = signal; }
 // SIGKILL a second later, before a 3D step is done.
 constexpr int handled[] = {SIGINT, SIGTERM, SIGUSR1};
 constexpr int handled_count = sizeof handled / sizeof handled[0];
+static_assert(handled_count == 3, "InterruptHandlers::previous_ keeps one action per handled signal");
 
 }  // namespace
 

@@ -23,12 +23,10 @@ void agree_on_failure_or_abort(const std::exception& e, long step, double time, 
     if (std::chrono::steady_clock::now() > deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  std::fprintf(stderr,
-               "%s\n",
-               fmt::format("fsilab: rank {} of {} failed alone in step {} (t = {}): {} — the other ranks cannot "
-                           "be told, so the job is aborted (history.csv holds the steps before)",
-                           rank, size, step, time, e.what())
-                   .c_str());
+  fmt::print(stderr,
+             "fsilab: rank {} of {} failed alone in step {} (t = {}): {} — the other ranks cannot be told, so the "
+             "job is aborted (history.csv holds the steps before)\n",
+             rank, size, step, time, e.what());
   std::fflush(stderr);
   MPI_Abort(comm, 1);
 }

@@ -1,4 +1,5 @@
-// SIGINT and SIGTERM to a running unified solver, on 1 and 2 ranks, and SIGUSR1 to mpirun (support/interrupted_run.hpp).
+// SIGINT and SIGTERM to a running unified solver, on 1 and 2 ranks, and SIGUSR1 to mpirun
+// (support/interrupted_run.hpp).
 // Runs the fsilab binary (FSILAB_BINARY), so CMake builds it first.
 #include "support/interrupted_run.hpp"
 

@@ -32,10 +32,10 @@ TEST(LoneFailure, AFailureOfOneRankAloneEndsTheJobWithItsCause) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size > 1) GTEST_SKIP() << "the 1-rank entry starts the child job";
   // A clean environment: this process is an MPI singleton (see support/interrupted_run.hpp).
-  const std::string command =
-      fmt::format("env -i PATH=/usr/bin:/bin HOME=/root timeout 120 {} --allow-run-as-root --oversubscribe -np 2 {} "
-                  "--gtest_also_run_disabled_tests --gtest_filter=LoneFailure.DISABLED_RankOneFailsAlone 2>&1",
-                  MPIEXEC, self());
+  const std::string command = fmt::format(
+      "env -i PATH=/usr/bin:/bin HOME=/root timeout 120 {} --allow-run-as-root --oversubscribe -np 2 {} "
+      "--gtest_also_run_disabled_tests --gtest_filter=LoneFailure.DISABLED_RankOneFailsAlone 2>&1",
+      MPIEXEC, self());
   const auto start = std::chrono::steady_clock::now();
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
@@ -55,8 +55,8 @@ TEST(LoneFailure, AFailureOfOneRankAloneEndsTheJobWithItsCause) {
 TEST(LoneFailure, DISABLED_RankOneFailsAlone) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 1) fsilab::agree_on_failure_or_abort(std::runtime_error("the solver's own error"), 7, 0.35,
-                                                    MPI_COMM_WORLD, 1.0);
+  if (rank == 1)
+    fsilab::agree_on_failure_or_abort(std::runtime_error("the solver's own error"), 7, 0.35, MPI_COMM_WORLD, 1.0);
   MPI_Barrier(MPI_COMM_WORLD);
   ADD_FAILURE() << "the job was not aborted";
 }

@@ -36,7 +36,8 @@ class SoakReport(unittest.TestCase):
     def test_segments_swing_and_chart(self):
         with tempfile.TemporaryDirectory() as d:
             write_soak(d, 0.0327, 5.0)
-            text = soak_report.report(d)
+            runs = soak_report.soak_runs(d)
+            text = soak_report.report(runs)
             rows = [line for line in text.splitlines() if line.startswith("| ") and "segment" not in line]
             self.assertEqual(len(rows), 3, text)  # 2 s and 4 s finished, 5 s running
             first = [c.strip() for c in rows[0].strip("|").split("|")]
@@ -47,7 +48,7 @@ class SoakReport(unittest.TestCase):
             self.assertEqual(first[-2], "20")
             self.assertTrue(rows[2].rstrip().endswith("running |"), rows[2])
             png = os.path.join(d, "soak.png")
-            soak_report.chart(d, png)
+            soak_report.chart(runs, png)
             self.assertGreater(os.path.getsize(png), 10000)
 
 

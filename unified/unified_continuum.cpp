@@ -29,8 +29,9 @@ double shear_modulus(const solid::Material& law) {
 ElasticSolidParameters solid_parameters(SolidMaterial solid, const UnifiedSettings& settings, double kappa1) {
   ElasticSolidParameters p;
   p.shear_modulus = shear_modulus(solid.law);
-  p.law = settings.solid_incompressible ? solid::Material(solid::NearlyIncompressibleNeoHookean{p.shear_modulus, settings.solid_volume_penalty})
-                                        : std::move(solid.law);
+  p.law = settings.solid_incompressible
+              ? solid::Material(solid::NearlyIncompressibleNeoHookean{p.shear_modulus, settings.solid_volume_penalty})
+              : std::move(solid.law);
   p.rho = solid.rho;
   p.kappa1 = kappa1;
   p.incompressible = settings.solid_incompressible;

@@ -49,13 +49,19 @@ def fmt(v, spec):
     return "–" if v is None else format(v, spec)
 
 
-def report(directory):
-    out = []
+def soak_runs(directory):
+    """Each strategy's run under `directory` that has a history: (name, folder, history rows)."""
+    runs = []
     for name in sorted(os.listdir(directory)):
         run = os.path.join(directory, name)
-        if not os.path.isfile(os.path.join(run, "history.csv")):
-            continue
-        rows = history(os.path.join(run, "history.csv"))
+        if os.path.isfile(os.path.join(run, "history.csv")):
+            runs.append((name, run, history(os.path.join(run, "history.csv"))))
+    return runs
+
+
+def report(runs):
+    out = []
+    for name, run, rows in runs:
         out.append(f"\n{name}: t = {rows[-1]['time']:.3f} s reached, {len(rows)} steps\n")
         out.append("| segment end | min quality | uy_A swing (last 1 s) | drag mean | stress-state drift |"
                    " iterations/step (run so far) | CPU s (run so far) | status |")
@@ -72,18 +78,14 @@ def report(directory):
     return "\n".join(out) + "\n"
 
 
-def chart(directory, png):
+def chart(runs, png):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, (ax_u, ax_q) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True, height_ratios=[3, 1])
-    for name in sorted(os.listdir(directory)):
-        path = os.path.join(directory, name, "history.csv")
-        if not os.path.isfile(path):
-            continue
-        rows = history(path)
+    for name, _, rows in runs:
         t = [r["time"] for r in rows]
         label = name.replace("fsi3-l1-", "")
         ax_u.plot(t, [r["uy_A"] * 1e3 for r in rows], lw=0.4, label=label)
@@ -107,7 +109,7 @@ if __name__ == "__main__":
         at = args.index("--chart")
         png = args[at + 1]
         del args[at:at + 2]
-    directory = args[0] if args else "out/soak"
-    print(report(directory))
+    runs = soak_runs(args[0] if args else "out/soak")
+    print(report(runs))
     if png:
-        chart(directory, png)
+        chart(runs, png)

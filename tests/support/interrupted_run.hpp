@@ -1,9 +1,9 @@
-// A run stopped by SIGINT, SIGTERM or SIGUSR1 (to mpirun, which forwards it) finishes the step under way, leaves a checkpoint of it
-// and a summary with status "interrupted" and the command that resumes it, and exits with
-// 128 + the signal; running that command completes the run, and its history equals the
-// uninterrupted run's bitwise in every column but the timings. Real signals to real
-// processes, sent at whatever step the run has reached, on 1 and 2 ranks, for the unified
-// solver and the partitioned coupling.
+// A run stopped by SIGINT, SIGTERM or SIGUSR1 (to mpirun, which forwards it) finishes the step
+// under way, leaves a checkpoint of it and a summary with status "interrupted" and the command
+// that resumes it, and exits with 128 + the signal; running that command completes the run,
+// and its history equals the uninterrupted run's bitwise in every column but the timings. Real
+// signals to real processes, sent at whatever step the run has reached, on 1 and 2 ranks, for
+// the unified solver and the partitioned coupling.
 #pragma once
 #include "support/fsi1_coarse.hpp"
 #include "support/json_file.hpp"
