@@ -41,6 +41,14 @@ void add_valve_keys(Schema& s) {
       .describe(
           "unified: the contact-closed cells held at rest with the leaflet tips (rigid, the partitioned strategies' "
           "closed state too) or a solid of the leaflets' law (elastic, the paper's; one cell thick in 2D it buckles)");
+  s.number("valve.crush_ratio")
+      .default_to(0.0)
+      .at_least(0)
+      .below(1)
+      .describe(
+          "unified: while the valve is closed, a fluid cell touching a leaflet whose volume falls below this fraction "
+          "of its volume as built joins the closed cells (a leaflet pressed onto the wall, where no smoother can move "
+          "the cells between; contact.hpp); 0: never");
   s.number("valve.closed_stiffness")
       .default_to(1.0)
       .greater_than(0)

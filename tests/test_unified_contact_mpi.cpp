@@ -6,7 +6,9 @@
 // * the closed valve holds a pressure difference: under the same backflow through the inlet
 //   the transvalvular pressure difference is far larger than the open valve's, because no
 //   fluid passes the orifice (the closed bridge only deflects);
-// * releasing the cells restores the phases and the solid vertices of the valve as built.
+// * releasing the cells restores the phases and the solid vertices of the valve as built;
+// * with a crush ratio, a fluid cell flattened against a leaflet while the valve is closed joins
+//   the closed cells (exactly the cells the rule names), is held with them and released with them.
 #include "core/gmsh_io.hpp"
 #include "core/partition.hpp"
 #include "fluid/boundary_conditions.hpp"
@@ -191,4 +193,87 @@ TEST(UnifiedContact, RigidClosureHoldsTheClosedCellsAtRestUntilTheRelease) {
   largest = 0.0;
   for (int dof : held) largest = std::max(largest, std::abs(v.uc->solution().getData(0)[dof]));
   EXPECT_GT(sum_over(largest, v.mesh.comm), 1e-4);
+}
+
+namespace {
+
+/// The fluid cells touching a leaflet below `ratio` of their volume in `built`: the crush rule
+/// of contact.hpp, restated.
+std::vector<int> below_ratio(const Valve& v, const std::vector<double>& built, double ratio) {
+  const std::vector<char> on_leaflet = unified::vertices_of_cells(v.mesh, v.solid);
+  std::vector<int> cells;
+  for (int c = 0; c < v.mesh.num_cells(); ++c) {
+    const int* vx = v.mesh.cell_vertices(c);
+    const bool touches = on_leaflet[vx[0]] || on_leaflet[vx[1]] || on_leaflet[vx[2]];
+    if (v.uc->phase(c) == unified::Phase::fluid && touches && v.mesh.cell_volume(c) < ratio * built[c])
+      cells.push_back(c);
+  }
+  return cells;
+}
+
+/// Flattens one fluid cell against a leaflet: rank 0 takes the first with two vertices on a
+/// leaflet and one off it that it can move to a fifth of the cell's height without inverting a
+/// cell, and every rank holding that vertex moves it (by its global number).
+void flatten_one_cell(Valve& v) {
+  const std::vector<char> on_leaflet = unified::vertices_of_cells(v.mesh, v.solid);
+  double move[3] = {-1.0, 0.0, 0.0};  // global vertex, x, y
+  for (int c = 0; v.mesh.rank() == 0 && c < v.mesh.num_cells() && move[0] < 0; ++c) {
+    const int* vx = v.mesh.cell_vertices(c);
+    int off = -1, on = 0;
+    for (int i = 0; i < 3; ++i) on_leaflet[vx[i]] ? ++on : off = i;
+    if (v.uc->phase(c) != unified::Phase::fluid || on != 2) continue;
+    const double* a = v.mesh.vertex(vx[(off + 1) % 3]);
+    const double* b = v.mesh.vertex(vx[(off + 2) % 3]);
+    double* p = &v.mesh.x[2 * vx[off]];
+    const double was[2] = {p[0], p[1]};
+    for (int d = 0; d < 2; ++d) p[d] = 0.8 * 0.5 * (a[d] + b[d]) + 0.2 * was[d];
+    bool inverted = false;
+    for (int e = 0; e < v.mesh.num_cells(); ++e) inverted = inverted || v.mesh.cell_volume(e) <= 0.0;
+    if (!inverted) move[0] = static_cast<double>(v.mesh.vertex_gid[vx[off]]), move[1] = p[0], move[2] = p[1];
+    p[0] = was[0], p[1] = was[1];
+  }
+  MPI_Bcast(move, 3, MPI_DOUBLE, 0, v.mesh.comm);
+  ASSERT_GE(move[0], 0.0) << "no fluid cell to flatten";
+  for (int i = 0; i < v.mesh.num_vertices(); ++i)
+    if (static_cast<double>(v.mesh.vertex_gid[i]) == move[0]) v.mesh.x[2 * i] = move[1], v.mesh.x[2 * i + 1] = move[2];
+}
+
+}  // namespace
+
+TEST(UnifiedContact, ACrushedFluidCellClosesWithTheValveAndIsReleasedWithIt) {
+  const double k = 1e-3;
+  Valve v(0.02);
+  std::vector<double> built;
+  for (int c = 0; c < v.mesh.num_cells(); ++c) built.push_back(v.mesh.cell_volume(c));
+  unified::ContactSettings cs;
+  cs.leaflets = {fluid::facet_tags(v.mesh, {"leaflet_1"}), fluid::facet_tags(v.mesh, {"leaflet_2"})};
+  cs.closing = fluid::facet_tags(v.mesh, {"closing"});
+  cs.threshold = 1.0;  // closes at the first look
+  cs.cycle_period = 0.005;
+  cs.solid_cell = v.solid;
+  cs.crush_ratio = 0.25;
+  unified::ValveContact contact(v.mesh, cs);
+  ASSERT_EQ(contact.after_step(*v.uc, k), unified::ValveContact::Event::closed);
+  const std::size_t closed_at_closure = contact.closed_cells().size();
+  contact.after_step(*v.uc, 2 * k);
+  EXPECT_EQ(contact.crushed_now(), 0);  // nothing has moved
+
+  flatten_one_cell(v);
+  const std::vector<int> expected = below_ratio(v, built, 0.25);
+  ASSERT_GE(sum_over(static_cast<double>(expected.size()), v.mesh.comm), 1.0);
+  contact.after_step(*v.uc, 3 * k);
+  EXPECT_EQ(static_cast<double>(contact.crushed_now()), sum_over(static_cast<double>(expected.size()), v.mesh.comm));
+  const std::vector<int> added(contact.closed_cells().begin() + static_cast<long>(closed_at_closure),
+                               contact.closed_cells().end());
+  EXPECT_EQ(added, expected);
+  for (int c : expected) EXPECT_EQ(v.uc->phase(c), unified::Phase::contact_closed);
+  // Held with the closed cells over two steps, then released with them at the next cycle.
+  const std::vector<int> held = v.uc->velocity_dofs_of_cells(expected);
+  v.march(2, k, 4);
+  double largest = 0.0;
+  for (int dof : held) largest = std::max(largest, std::abs(v.uc->solution().getData(0)[dof]));
+  EXPECT_EQ(sum_over(largest, v.mesh.comm), 0.0);
+  ASSERT_EQ(contact.after_step(*v.uc, 5 * k), unified::ValveContact::Event::released);
+  for (int c : expected) EXPECT_EQ(v.uc->phase(c), unified::Phase::fluid);
+  EXPECT_EQ(contact.crushed_now(), 0);
 }

@@ -22,9 +22,14 @@ ValveContact::ValveContact(const Mesh& mesh, ContactSettings settings)
   long long local = static_cast<long long>(cells_.size());
   MPI_Allreduce(&local, &num_cells_, 1, MPI_LONG_LONG, MPI_SUM, mesh.comm);
   if (num_cells_ == 0) throw std::invalid_argument("contact: no cell lies under the closing surface");
+  if (!(settings_.crush_ratio >= 0.0 && settings_.crush_ratio < 1.0))
+    throw std::invalid_argument("contact: the crush ratio must lie in [0, 1)");
+  for (int c = 0; c < mesh.num_cells(); ++c) built_volume_.push_back(mesh.cell_volume(c));
+  leaflet_vertex_ = vertices_of_cells(mesh, settings_.solid_cell);
 }
 
 ValveContact::Event ValveContact::after_step(UnifiedContinuum& uc, double t) {
+  crushed_now_ = 0;
   d_min_ = std::numeric_limits<double>::infinity();
   // One march per leaflet but the last, measured against every later one.
   for (std::size_t i = 0; i + 1 < settings_.leaflets.size(); ++i) {
@@ -42,6 +47,7 @@ ValveContact::Event ValveContact::after_step(UnifiedContinuum& uc, double t) {
     armed_ = false;
     return Event::released;
   }
+  if (closed_ && settings_.crush_ratio > 0.0) close_crushed(uc);
   if (!closed_ && !armed_ && d_min_ > 2.0 * settings_.threshold) armed_ = true;
   if (!closed_ && armed_ && d_min_ < settings_.threshold) {
     closed_cells_ = cells_;
@@ -80,6 +86,28 @@ std::vector<int> ValveContact::enclosed_fluid_cells(const UnifiedContinuum& uc) 
     if (all) enclosed.push_back(c);
   }
   return enclosed;
+}
+
+std::vector<int> ValveContact::crushed_fluid_cells(const UnifiedContinuum& uc) const {
+  std::vector<int> crushed;
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
+    if (uc.phase(c) != Phase::fluid) continue;
+    const int* v = mesh_->cell_vertices(c);
+    bool touches = false;
+    for (int i = 0; i <= mesh_->dim; ++i) touches = touches || leaflet_vertex_[v[i]];
+    if (touches && mesh_->cell_volume(c) < settings_.crush_ratio * built_volume_[c]) crushed.push_back(c);
+  }
+  return crushed;
+}
+
+void ValveContact::close_crushed(UnifiedContinuum& uc) {
+  const std::vector<int> crushed = crushed_fluid_cells(uc);
+  long long local = static_cast<long long>(crushed.size());
+  MPI_Allreduce(&local, &crushed_now_, 1, MPI_LONG_LONG, MPI_SUM, mesh_->comm);
+  if (crushed_now_ == 0) return;
+  uc.switch_phase(crushed, Phase::contact_closed);
+  closed_cells_.insert(closed_cells_.end(), crushed.begin(), crushed.end());
+  hold(uc);
 }
 
 void ValveContact::hold(UnifiedContinuum& uc) const {

@@ -19,6 +19,13 @@
 /// law; one cell thick in 2D, that bridge buckles under the leaflets' ringing after the
 /// closure (RESULTS.md, "Valves in 2D").
 ///
+/// A closed leaflet, pressed back towards the ventricle, swings about its attachment, and the
+/// fluid cells in the wedge between it and the root's wall — cells whose vertices lie on the
+/// leaflet and the fixed wall, which no mesh smoother can move — are crushed flat: the leaflet
+/// meets the wall. With `crush_ratio` set, such contact is handled as the leaflets' own: while
+/// the valve is closed, a fluid cell touching a leaflet whose volume has fallen below that
+/// fraction of its volume as built joins the closed cells (held with them, released with them).
+///
 /// "Under" is the side of the closing surface that `under` points to (upstream, towards the
 /// ventricle), decided once on the mesh as built. A cell is attached to the surface when it
 /// has a vertex on it, not only a facet: a fluid cell that touched the surface at one vertex
@@ -51,6 +58,9 @@ struct ContactSettings {
   /// How far from a leaflet d is marched (eikonal_distance.hpp); beyond, d_min is infinite.
   double band = std::numeric_limits<double>::infinity();
   bool rigid = true;  ///< the closed cells' vertices are held at rest
+  /// While closed: a fluid cell touching a leaflet below this fraction of its volume as built
+  /// closes too (0: never).
+  double crush_ratio = 0.0;
 };
 
 class ValveContact {
@@ -77,6 +87,8 @@ class ValveContact {
   /// The cells the valve holds closed now (this rank's); empty while open.
   const std::vector<int>& closed_cells() const { return closed_cells_; }
 
+  /// The fluid cells the last after_step found crushed and closed (on all ranks).
+  long long crushed_now() const { return crushed_now_; }
   /// The switch's state for a checkpoint, and back: closed, armed, the cycle it closed in, when.
   std::vector<double> state() const;
   /// Also holds the closed cells of `uc` again when the state is closed and rigid.
@@ -96,6 +108,14 @@ class ValveContact {
   /// the solid would move them, so they close with the valve rather than be crushed between a
   /// leaflet and the closed cells. Collective.
   std::vector<int> enclosed_fluid_cells(const UnifiedContinuum& uc) const;
+  /// The fluid cells touching a leaflet that have shrunk below crush_ratio of their volume as
+  /// built (this rank's; the ranks' copies of a cell agree, their coordinates being the same).
+  std::vector<int> crushed_fluid_cells(const UnifiedContinuum& uc) const;
+  /// Closes the crushed fluid cells with the valve (collective).
+  void close_crushed(UnifiedContinuum& uc);
+  std::vector<double> built_volume_;  ///< per local cell, the mesh as built
+  std::vector<char> leaflet_vertex_;  ///< per local vertex: on a leaflet's cells
+  long long crushed_now_ = 0;
   void hold(UnifiedContinuum& uc) const;
   EikonalDistance eikonal_;
 };

@@ -58,6 +58,7 @@ ValveMonitor::ValveMonitor(const UnifiedContinuum& uc, const json& valve, const 
     s.cycle_period = valve.at("cycle");
     s.under = direction(valve.at("under"));
     s.rigid = valve.at("closed_state") == "rigid";
+    s.crush_ratio = valve.at("crush_ratio");
     for (int c = 0; c < mesh.num_cells(); ++c) s.solid_cell.push_back(uc.phase(c) == Phase::elastic_solid);
     contact_ = std::make_unique<ValveContact>(mesh, s);
   }
@@ -110,6 +111,11 @@ void ValveMonitor::after_step(UnifiedContinuum& uc, double t, StepQuantities& qu
         std::cout << fmt::format("  t = {}: valve {} ({} cells under the closing surface), d_min = {:.3e} m\n", t,
                                  closed ? "closed" : "released", contact_->num_closing_cells(),
                                  contact_->minimal_distance());
+    }
+    if (const long long crushed = contact_->crushed_now(); crushed > 0) {
+      events_.push_back({{"time", t}, {"event", "crushed"}, {"cells", crushed}});
+      if (uc.mesh().rank() == 0)
+        std::cout << fmt::format("  t = {}: {} fluid cells crushed against a leaflet close with the valve\n", t, crushed);
     }
     quantities.push_back({"d_min", contact_->minimal_distance()});
     quantities.push_back({"contact", contact_->closed() ? 1.0 : 0.0});
