@@ -6,6 +6,34 @@
 
 namespace fsilab {
 
+namespace {
+
+/// What a closed valve is in the unified continuum, and what joins it while closed.
+void add_closed_state_keys(Schema& s) {
+  s.string("valve.closed_state")
+      .default_to("rigid")
+      .one_of({"rigid", "elastic"})
+      .describe(
+          "unified: the contact-closed cells held at rest with the leaflet tips (rigid, the partitioned strategies' "
+          "closed state too) or a solid of the leaflets' law (elastic, the paper's; one cell thick in 2D it buckles)");
+  s.number("valve.crush_ratio")
+      .default_to(0.0)
+      .at_least(0)
+      .below(1)
+      .describe(
+          "unified: while the valve is closed, a fluid cell touching a leaflet whose volume falls below this fraction "
+          "of its volume as built joins the closed cells (a leaflet pressed onto the wall, where no smoother can move "
+          "the cells between; contact.hpp); 0: never");
+  s.number("valve.closed_stiffness")
+      .default_to(1.0)
+      .greater_than(0)
+      .describe(
+          "unified, elastic closed state: the contact-closed cells' shear modulus as a multiple of the leaflets' (one cell thick, a "
+          "bridge as soft as the leaflets buckles while they still close on it)");
+}
+
+}  // namespace
+
 void add_valve_keys(Schema& s) {
   using nlohmann::json;
   s.section("valve").only_when("problem", {"fsi"}).optional().describe("a heart valve's leaflets, contact and outputs");
@@ -35,26 +63,7 @@ void add_valve_keys(Schema& s) {
       .greater_than(0)
       .in_unit("s")
       .describe("the heart cycle: the closed cells are released at the start of the next one");
-  s.string("valve.closed_state")
-      .default_to("rigid")
-      .one_of({"rigid", "elastic"})
-      .describe(
-          "unified: the contact-closed cells held at rest with the leaflet tips (rigid, the partitioned strategies' "
-          "closed state too) or a solid of the leaflets' law (elastic, the paper's; one cell thick in 2D it buckles)");
-  s.number("valve.crush_ratio")
-      .default_to(0.0)
-      .at_least(0)
-      .below(1)
-      .describe(
-          "unified: while the valve is closed, a fluid cell touching a leaflet whose volume falls below this fraction "
-          "of its volume as built joins the closed cells (a leaflet pressed onto the wall, where no smoother can move "
-          "the cells between; contact.hpp); 0: never");
-  s.number("valve.closed_stiffness")
-      .default_to(1.0)
-      .greater_than(0)
-      .describe(
-          "unified, elastic closed state: the contact-closed cells' shear modulus as a multiple of the leaflets' (one cell thick, a "
-          "bridge as soft as the leaflets buckles while they still close on it)");
+  add_closed_state_keys(s);
   s.number("valve.inflow_stop")
       .default_to(0.005)
       .greater_than(0)

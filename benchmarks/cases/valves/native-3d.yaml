@@ -72,6 +72,11 @@ valve:
   # 2 ranks, each waiting on both, and the switch needs d_min only up to 2 thresholds.
   distance_band: 0.01
   closed_state: rigid
+  # Closed, the leaflets swing back about their attachment and flatten the fluid cells in the
+  # wedge between them and the wall, whose vertices all lie on the leaflet or the fixed wall (no
+  # smoother can move them): without this, a cell there inverts 13 ms after the contact on the
+  # 6.8k mesh (3 ms on 33k). A cell below a quarter of its volume closes with the valve instead.
+  crush_ratio: 0.25
   inflow_stop: 0.002
   cycle: 1.124
   under: [0.0, 0.0, -1.0]     # the cells upstream of the closing disc close
