@@ -24,8 +24,10 @@ ValveContact::ValveContact(const Mesh& mesh, ContactSettings settings)
   if (num_cells_ == 0) throw std::invalid_argument("contact: no cell lies under the closing surface");
   if (!(settings_.crush_ratio >= 0.0 && settings_.crush_ratio < 1.0))
     throw std::invalid_argument("contact: the crush ratio must lie in [0, 1)");
-  for (int c = 0; c < mesh.num_cells(); ++c) built_volume_.push_back(mesh.cell_volume(c));
-  leaflet_vertex_ = vertices_of_cells(mesh, settings_.solid_cell);
+  if (settings_.crush_ratio > 0.0) {  // only the crush rule needs them
+    for (int c = 0; c < mesh.num_cells(); ++c) built_volume_.push_back(mesh.cell_volume(c));
+    leaflet_vertex_ = vertices_of_cells(mesh, settings_.solid_cell);
+  }
 }
 
 ValveContact::Event ValveContact::after_step(UnifiedContinuum& uc, double t) {

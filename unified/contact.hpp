@@ -113,11 +113,11 @@ class ValveContact {
   std::vector<int> crushed_fluid_cells(const UnifiedContinuum& uc) const;
   /// Closes the crushed fluid cells with the valve (collective).
   void close_crushed(UnifiedContinuum& uc);
-  std::vector<double> built_volume_;  ///< per local cell, the mesh as built
-  std::vector<char> leaflet_vertex_;  ///< per local vertex: on a leaflet's cells
-  long long crushed_now_ = 0;
   void hold(UnifiedContinuum& uc) const;
   EikonalDistance eikonal_;
+  std::vector<double> built_volume_;  ///< per local cell, the mesh as built (with a crush ratio)
+  std::vector<char> leaflet_vertex_;  ///< per local vertex: on a leaflet's cells (with a crush ratio)
+  long long crushed_now_ = 0;
 };
 
 }  // namespace fsilab::unified
