@@ -179,3 +179,43 @@ TEST(UnifiedContinuum, SplitIterationReachesTheCoupledSolution) {
   EXPECT_LT(difference, 1e-7);
   EXPECT_GT(iterations[1], iterations[0]);
 }
+
+// The step's first iterate is the last velocity: a stiff block clamped on its sides and set
+// moving inwards fast enough that one step at that speed would turn its cells inside out. The
+// block's stiffness stops it within the step (its period is far below the step), so the
+// step's solution hardly moves it: the step must be solved from rest, with no cut-back, and
+// counted. A slow start is left alone.
+TEST(UnifiedContinuum, AStartThatInvertsACellIsBegunAgainFromRest) {
+  const double k = 0.1;
+  for (const double speed : {20.0, 2.0}) {  // k * speed: 2 turns the cells over, 0.2 does not
+    Mesh mesh = square(0.125);
+    const fluid::VelocityCondition clamp{{mesh.names.facet_tag("left"), mesh.names.facet_tag("right"),
+                                          mesh.names.facet_tag("bottom"), mesh.names.facet_tag("top")},
+                                         [](const std::array<double, 3>&, double) {
+                                           return std::array<double, 3>{0, 0, 0};
+                                         }};
+    unified::UnifiedSettings settings;
+    settings.tolerance = 1e-10;
+    settings.max_cut_backs = 0;
+    unified::UnifiedContinuum uc(mesh, std::vector<char>(mesh.num_cells(), 1), fluid::FluidParameters{},
+                                 {solid::make_material("neo-hookean", 1e6, 1e6), 1.0, {}}, settings, {}, direct());
+    uc.add_velocity_condition(clamp);
+    {
+      auto u = uc.solution().getDataNonConst(0);
+      for (int n = 0; n < uc.space().num_owned_nodes(); ++n)
+        u[n * 3] = -speed * (uc.space().node_coordinates(n)[0] - 0.5);
+    }
+    const std::vector<double> X = mesh.x;
+    const unified::UnifiedStepResult r = uc.step(k, k);
+    std::vector<double> moved(X.size()), volumes;
+    for (std::size_t i = 0; i < X.size(); ++i) moved[i] = mesh.x[i] - X[i];
+    double smallest = 1.0;
+    for (int c = 0; c < mesh.num_cells(); ++c) smallest = std::min(smallest, mesh.cell_volume(c));
+    std::printf("  k * speed %.1f: begun from rest %d time(s), %d iterations, largest move %.2e\n", k * speed,
+                r.rest_starts, r.iterations, max_abs(moved, MPI_COMM_WORLD));
+    EXPECT_EQ(r.rest_starts, k * speed > 1.0 ? 1 : 0);
+    EXPECT_EQ(r.cut_backs, 0);
+    EXPECT_GT(smallest, 0.0);
+    EXPECT_LT(max_abs(moved, MPI_COMM_WORLD), 1e-3 * k * speed);
+  }
+}

@@ -101,10 +101,14 @@ class UnifiedStepper final : public TimeStepper {
     total_nonlinear_ += r.iterations;
     max_nonlinear_ = std::max<long>(max_nonlinear_, r.iterations);
     total_cut_backs_ += r.cut_backs;
+    total_rest_starts_ += r.rest_starts;
     total_factorizations_ += r.factorizations;
     if (record_.rank() == 0)
       for (const std::string& cause : r.cut_back_causes)
         std::cout << fmt::format("  step {} (t = {}) cut back: {}\n", n, t, cause);
+    if (record_.rank() == 0 && r.rest_starts > 0)
+      std::cout << fmt::format("  step {} (t = {}): begun again from rest {} time(s), its start inverted a cell\n", n,
+                               t, r.rest_starts);
     const double fluid_quality = uc_.fluid_min_quality();
     row.iterations.nonlinear = r.iterations;
     row.iterations.linear = r.linear_iterations;
@@ -152,6 +156,7 @@ class UnifiedStepper final : public TimeStepper {
     return {{"total_nonlinear", total_nonlinear_},
             {"max_nonlinear", max_nonlinear_},
             {"total_cut_backs", total_cut_backs_},
+            {"total_rest_starts", total_rest_starts_},
             {"total_factorizations", total_factorizations_},
             {"quality_smoothings", quality_smoothings()}};
   }
@@ -159,6 +164,7 @@ class UnifiedStepper final : public TimeStepper {
     total_nonlinear_ = m.at("total_nonlinear");
     max_nonlinear_ = m.at("max_nonlinear");
     total_cut_backs_ = m.at("total_cut_backs");
+    total_rest_starts_ = m.value("total_rest_starts", 0L);  // checkpoints before it have none
     total_factorizations_ = m.at("total_factorizations");
     earlier_quality_smoothings_ = m.value("quality_smoothings", 0L);
   }
@@ -204,6 +210,7 @@ class UnifiedStepper final : public TimeStepper {
     const double mean = steps > 0 ? static_cast<double>(total_nonlinear_) / static_cast<double>(steps) : 0.0;
     record.set_quantity("nonlinear_iterations", {{"total", total_nonlinear_}, {"mean", mean}, {"max", max_nonlinear_}});
     record.set_quantity("cut_backs", {{"total", total_cut_backs_}});
+    record.set_quantity("rest_starts", {{"total", total_rest_starts_}});
     if (settings_.refactor_contraction > 0.0)  // Newton's equals the nonlinear iterations
       record.set_quantity("factorizations", {{"total", total_factorizations_}});
     record.set_quantity("quality_smoothings", {{"total", quality_smoothings()}});
@@ -234,6 +241,7 @@ class UnifiedStepper final : public TimeStepper {
   std::vector<int> windkessel_markers_;
   std::unique_ptr<HingeConstraint> hinges_;  ///< the bileaflet valve's model (a), hinge_constraint.hpp
   long total_nonlinear_ = 0, max_nonlinear_ = 0, total_cut_backs_ = 0, total_factorizations_ = 0;
+  long total_rest_starts_ = 0;
   long earlier_quality_smoothings_ = 0;  ///< by the processes before a restart
 
   /// The quality smoother's runs over the whole run, those before a restart included.

@@ -40,6 +40,12 @@ ElasticSolidParameters solid_parameters(SolidMaterial solid, const UnifiedSettin
   return p;
 }
 
+/// The step's first iterate inverts a cell: the start, not the step, is at fault.
+class InvertedStart : public Diverged {
+ public:
+  using Diverged::Diverged;
+};
+
 bool any_rank(bool local, MPI_Comm comm) {
   int l = local ? 1 : 0, g = 0;
   MPI_Allreduce(&l, &g, 1, MPI_INT, MPI_MAX, comm);
@@ -57,6 +63,7 @@ void add_attempt(UnifiedStepResult& step, const UnifiedStepResult& attempt) {
   step.setup_seconds += attempt.setup_seconds;
   step.smoothing_seconds += attempt.smoothing_seconds;
   step.mesh_seconds += attempt.mesh_seconds;
+  step.rest_starts += attempt.rest_starts;
   step.velocity_increment = attempt.velocity_increment;
   step.pressure_increment = attempt.pressure_increment;
   step.residual_norm = attempt.residual_norm;
@@ -295,9 +302,12 @@ nonlinear::Linearization UnifiedContinuum::linearize(const la::Vector& w_ghosted
   auto r = Assembler::finish(*rhs_fe);
   r->scale(-1.0);  // the assembly gives -r
   fluid_residual_ = Assembler::finish(*r_fe);
-  if (any_rank(!valid, mesh_->comm))
-    throw Diverged(fmt::format("unified: a cell inverted at t = {} (iteration {}, step {:.3e}; {})", t, iteration, k,
-                               worst_fluid_cell()));
+  if (any_rank(!valid, mesh_->comm)) {
+    const std::string what = fmt::format("unified: a cell inverted at t = {} (iteration {}, step {:.3e}; {})", t,
+                                         iteration, k, worst_fluid_cell());
+    if (iteration == 0) throw InvertedStart(what);
+    throw Diverged(what);
+  }
   nonlinear::Linearization lin;
   lin.residual = r;
   lin.jacobian = J;
@@ -344,29 +354,38 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
 
   la::Vector old_ghosted(space_.overlap_map()), w_ghosted(space_.overlap_map());
   space_.to_ghosted(*solution_, old_ghosted);
-  la::Vector w(*solution_, Teuchos::Copy);
-  {
-    // The split relaxation begins from the iterate with its Dirichlet values.
-    auto wv = w.getDataNonConst(0);
-    if (settings_.extrapolate && !steady_) {
-      const auto rate = rate_->getData(0);
-      const int nc = dim() + 1;
-      for (int i = 0; i < space_.num_owned_dofs(); ++i) wv[i] += (i % nc == dim() ? k : 0.5 * k) * rate[i];
-    }
-    for (std::size_t i = 0; i < bc.dofs.size(); ++i) wv[bc.dofs[i]] = bc.values[i];
-  }
-  if (SplitRelaxation* relaxation = steady_ ? steady_acceleration_.get() : split_relaxation_.get())
-    relaxation->begin_step(w);
   reuse_.begin_step(steady_ ? 0.0 : k);
-
   nonlinear::IncrementTest test(settings_.tolerance);
   // The split iteration assembles its Jacobian every iteration and factors its own blocks.
   nonlinear::NonlinearSolver newton(solver_, test, {settings_.max_iterations, nonlinear::DirichletPolicy::held},
                                     split_ ? nullptr : &reuse_);
   const double smoothing_before = smoothing_seconds_;
-  const nonlinear::Report report = newton.solve(step_problem(w_ghosted, old_ghosted, x_old, bc, t, k), bc, w);
+  const auto solve_from = [&](bool at_rest) {
+    la::Vector w = first_iterate(bc, k, at_rest);
+    if (SplitRelaxation* relaxation = steady_ ? steady_acceleration_.get() : split_relaxation_.get())
+      relaxation->begin_step(w);  // the split relaxation begins from the iterate with its Dirichlet values
+    nonlinear::Report report = newton.solve(step_problem(w_ghosted, old_ghosted, x_old, bc, t, k), bc, w);
+    return std::make_pair(std::move(w), std::move(report));
+  };
+  // The last velocity as the start carries the solid on at its speed. After a jump (the
+  // release of a held leaflet springs it back within a fraction of a step, and cG(1) ends that
+  // step at twice the mean velocity) it carries a leaflet through the fluid cells beside it,
+  // at any step length the cut-backs reach. From rest the mesh is the last step's, which is
+  // valid: the step itself decides whether the solution inverts a cell.
+  int rest_starts = 0;
+  std::pair<la::Vector, nonlinear::Report> solved = [&] {
+    try {
+      return solve_from(false);
+    } catch (const InvertedStart&) {
+      ++rest_starts;
+      return solve_from(true);
+    }
+  }();
+  const la::Vector& w = solved.first;
+  const nonlinear::Report& report = solved.second;
 
   UnifiedStepResult result = fluid::step_result_of<UnifiedStepResult>(report);
+  result.rest_starts = rest_starts;
   result.mesh_seconds = report.prepare_seconds;
   result.smoothing_seconds = smoothing_seconds_ - smoothing_before;
   fluid::throw_unless_converged(
@@ -375,6 +394,21 @@ UnifiedStepResult UnifiedContinuum::attempt(double t, double k) {
       settings_.tolerance);
   accept(w, k);
   return result;
+}
+
+la::Vector UnifiedContinuum::first_iterate(const DirichletBC& bc, double k, bool at_rest) const {
+  la::Vector w(*solution_, Teuchos::Copy);
+  auto wv = w.getDataNonConst(0);
+  const int nc = dim() + 1;
+  if (at_rest) {
+    for (int i = 0; i < space_.num_owned_dofs(); ++i)
+      if (i % nc != dim()) wv[i] = 0.0;
+  } else if (settings_.extrapolate && !steady_) {
+    const auto rate = rate_->getData(0);
+    for (int i = 0; i < space_.num_owned_dofs(); ++i) wv[i] += (i % nc == dim() ? k : 0.5 * k) * rate[i];
+  }
+  for (std::size_t i = 0; i < bc.dofs.size(); ++i) wv[bc.dofs[i]] = bc.values[i];
+  return w;
 }
 
 void UnifiedContinuum::accept(const la::Vector& w, double k) {

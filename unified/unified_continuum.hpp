@@ -120,6 +120,7 @@ struct UnifiedStepResult {
   int sub_steps = 1;  ///< 2^cuts when the step was cut back
   int cut_backs = 0;
   int factorizations = 0;                    ///< of the coupled Jacobian (Newton: one per iteration)
+  int rest_starts = 0;                       ///< attempts begun again from rest (attempt())
   std::vector<std::string> cut_back_causes;  ///< why each failed attempt failed, in order
   double velocity_increment = 0.0, pressure_increment = 0.0, residual_norm = 0.0;
   double assembly_seconds = 0.0, solve_seconds = 0.0, mesh_seconds = 0.0;
@@ -252,6 +253,9 @@ class UnifiedContinuum {
   nonlinear::Linearization linearize(const la::Vector& w_ghosted, const la::Vector& old_ghosted, double t, double k,
                                      int iteration, bool jacobian);
   void move_mesh(const la::Vector& w_ghosted, const std::vector<double>& x_old, double k);
+  /// The step's start with the Dirichlet values: the last state (extrapolated, if asked), or
+  /// the same at rest (no velocity: the mesh stays where the last step left it).
+  la::Vector first_iterate(const DirichletBC& bc, double k, bool at_rest) const;
   /// The converged iterate becomes the state at t^n: U^n = 2 Ū - U^{n-1}, P^n, F^n and tau^n.
   void accept(const la::Vector& w, double k);
   /// The steady solve's U and P from its iterate (owned values): the solid at rest.
