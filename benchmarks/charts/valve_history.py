@@ -3,7 +3,8 @@
 summary.json: opening area, flow rate and transvalvular pressure drop, and the leaflet
 angles and angular velocities where the run logged them (the mechanical valve), one panel
 each on a shared time axis. The valve's phases (summary.json, core/valve_phases.cpp) are
-shaded on every panel, the contact time and the reopening marked by vertical lines.
+shaded on every panel, the contact time and the reopening marked by vertical lines, and the
+contacts of later cycles (the summary's contact events) too.
 
 Usage: valve_history.py RUN_DIR [-o PNG] [--area COL] [--flow COL] [--pressure-drop COL]
                         [--angles REGEX] [--contact COL]
@@ -91,7 +92,15 @@ def contact_from_history(columns, name, time):
     return None
 
 
-def mark_phases(ax, record, end_time, contact, label):
+def later_contacts(summary, contact):
+    """The contacts of later cycles: the contact's "closed" events after the first."""
+    quantities = summary.get("quantities", {}) if isinstance(summary, dict) else {}
+    events = quantities.get("valve_contact", {}).get("events", []) if isinstance(quantities, dict) else []
+    return [e["time"] for e in events
+            if isinstance(e, dict) and e.get("event") == "closed" and contact is not None and e.get("time", 0) > contact]
+
+
+def mark_phases(ax, record, end_time, contact, label, later=()):
     if record is not None:
         for name in valve_summary.PHASES:
             phase = record["phases"][name]
@@ -107,6 +116,9 @@ def mark_phases(ax, record, end_time, contact, label):
                        label=f"reopening {record['reopening_time']:.4f} s" if label else None)
     if contact is not None:
         ax.axvline(contact, color="k", ls="--", lw=1, label=f"contact {contact:.4f} s" if label else None)
+    for i, t in enumerate(later):
+        ax.axvline(t, color="0.4", ls="--", lw=1,
+                   label=f"contact, cycle {i + 2}: {t:.4f} s" if label else None)
 
 
 def panels(columns, args, path):
@@ -145,12 +157,12 @@ def main():
 
     fig, axes = plt.subplots(len(chosen), 1, sharex=True, figsize=(9, 2.2 * len(chosen) + 0.8), squeeze=False)
     for i, (ax, (name, label)) in enumerate(zip(axes[:, 0], chosen)):
-        mark_phases(ax, record, time[-1], contact, label=i == 0)
+        mark_phases(ax, record, time[-1], contact, label=i == 0, later=later_contacts(summary, contact))
         ax.plot(time, columns[name], color="k", lw=1.2)
         ax.set_ylabel(label, fontsize=8)
         ax.grid(True, alpha=0.3)
     if axes[0, 0].get_legend_handles_labels()[0]:
-        axes[0, 0].legend(fontsize=7, loc="upper right", ncol=2)
+        axes[0, 0].legend(fontsize=7, loc="best", ncol=2)  # over the least of the curves
     axes[-1, 0].set_xlabel("time [s]")
     axes[0, 0].set_title(valve_summary.case_name(summary, args.run_dir))
     fig.tight_layout()
