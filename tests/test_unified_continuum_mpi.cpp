@@ -207,7 +207,7 @@ TEST(UnifiedContinuum, AStartThatInvertsACellIsBegunAgainFromRest) {
     }
     const std::vector<double> X = mesh.x;
     const unified::UnifiedStepResult r = uc.step(k, k);
-    std::vector<double> moved(X.size()), volumes;
+    std::vector<double> moved(X.size());
     for (std::size_t i = 0; i < X.size(); ++i) moved[i] = mesh.x[i] - X[i];
     double smallest = 1.0;
     for (int c = 0; c < mesh.num_cells(); ++c) smallest = std::min(smallest, mesh.cell_volume(c));

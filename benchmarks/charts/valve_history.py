@@ -94,10 +94,11 @@ def contact_from_history(columns, name, time):
 
 def later_contacts(summary, contact):
     """The contacts of later cycles: the contact's "closed" events after the first."""
+    if contact is None:
+        return []
     quantities = summary.get("quantities", {}) if isinstance(summary, dict) else {}
     events = quantities.get("valve_contact", {}).get("events", []) if isinstance(quantities, dict) else []
-    return [e["time"] for e in events
-            if isinstance(e, dict) and e.get("event") == "closed" and contact is not None and e.get("time", 0) > contact]
+    return [e["time"] for e in events if isinstance(e, dict) and e.get("event") == "closed" and e.get("time", 0) > contact]
 
 
 def mark_phases(ax, record, end_time, contact, label, later=()):
